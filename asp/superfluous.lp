@@ -1,0 +1,9 @@
+%*! Root: the superfluous steps, as the brave consequences of choosing a valid subsequence.
+Run:  clingo asp/superfluous.lp INSTANCE --enum-mode=brave
+Shows: superfluous(T).
+*%
+#include "lib/input.lp".
+#include "lib/basics.lp".
+#include "lib/subsequence.lp".
+#show.
+#show superfluous/1.

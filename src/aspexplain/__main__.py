@@ -1,0 +1,8 @@
+"""`python -m aspexplain`."""
+
+import sys
+
+from aspexplain.cli import main
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,64 @@
+"""The Python API: explain a plan, validate a plan, write a plan's ASP instance."""
+
+from __future__ import annotations
+
+from aspexplain import solver
+from aspexplain.explanation import GOAL, INIT, CausalLink, Consumer, Demander, Explanation, Link, Producer
+from aspexplain.instance import instance_facts
+from aspexplain.sources import Source, load
+from aspexplain.task import Task
+from aspexplain.validate import validate
+
+
+def _producer(raw: int) -> Producer:
+    return INIT if raw == solver.INIT_PRODUCER else raw
+
+
+def _consumer(raw: int, task: Task) -> Consumer:
+    return GOAL if raw == len(task.steps) else raw
+
+
+def explain_task(task: Task) -> Explanation:
+    """Explain a ground task whose plan is valid (see `validate`)."""
+    solution = solver.solve(task, instance_facts(task))
+    links = [
+        Link(kind, _producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
+        for kind, group in (("E", solution.e_links), ("D", solution.d_links))
+        for raw in group
+    ]
+    causal = [
+        CausalLink(_producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
+        for raw in solution.causal_links
+    ]
+    demanders = [Demander(str(fact), step) for fact, step in solution.demanders]
+    return Explanation(
+        plan=tuple(str(step) for step in task.steps),
+        links=tuple(sorted(links, key=Link.sort_key)),
+        causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
+        demanders=tuple(sorted(demanders, key=Demander.sort_key)),
+        superfluous_steps=tuple(sorted(solution.superfluous_steps)),
+    )
+
+
+def explain(domain: Source, problem: Source, plan: Source) -> Explanation:
+    """Explain `plan` for `problem` in `domain`; each is a path or the text itself.
+
+    A plan string that starts with '(' is plan text: one step per line, or `(a x);(b y)`.
+    Raises an `AspexplainError` subclass for unreadable input or an invalid plan.
+    """
+    loaded = load(domain, problem, plan)
+    validate(loaded.task, loaded.plan_name)
+    return explain_task(loaded.task)
+
+
+def validate_plan(domain: Source, problem: Source, plan: Source) -> None:
+    """Raise `InvalidPlanError` naming the first failing step or the unmet goal facts."""
+    loaded = load(domain, problem, plan)
+    validate(loaded.task, loaded.plan_name)
+
+
+def facts(domain: Source, problem: Source, plan: Source) -> str:
+    """The ASP instance of a valid plan, as `aspexplain facts` prints it."""
+    loaded = load(domain, problem, plan)
+    validate(loaded.task, loaded.plan_name)
+    return instance_facts(loaded.task)

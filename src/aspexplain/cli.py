@@ -1,0 +1,91 @@
+"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
+
+from aspexplain import __version__
+from aspexplain.api import explain_task
+from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, AspexplainError
+from aspexplain.instance import instance_facts
+from aspexplain.render import superfluous_warnings, to_json, to_text
+from aspexplain.sources import Loaded, folder_triple, load
+from aspexplain.validate import validate
+
+EXIT_INTERNAL = 70
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        """One line instead of argparse's usage block."""
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="aspexplain",
+        description="Explain a task plan step by step: E-links (enables) and D-links (demands), "
+        "computed with counterfactual reasoning in ASP.",
+    )
+    parser.add_argument("--version", action="version", version=f"aspexplain {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                                     parser_class=_Parser)
+    inputs_help = ("DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and a "
+                   "plan; PLAN may be a file or a string such as '(a x);(b y)'")
+    explain = commands.add_parser("explain", help="explain each step of a valid plan")
+    explain.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
+    explain.add_argument("--format", choices=("text", "json"), default="text",
+                         help="output format (default: text)")
+    validate_cmd = commands.add_parser("validate", help="check that a plan is valid")
+    validate_cmd.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
+    facts = commands.add_parser("facts", help="print the plan as ASP instance facts")
+    facts.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
+    return parser
+
+
+def _load(inputs: list[str], parser: argparse.ArgumentParser) -> Loaded:
+    if len(inputs) == 1:
+        domain, problem, plan = folder_triple(Path(inputs[0]))
+        return load(domain, problem, plan)
+    if len(inputs) == 3:
+        return load(Path(inputs[0]), Path(inputs[1]), inputs[2])
+    parser.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+
+
+def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    loaded = _load(arguments.inputs, parser)
+    for warning in loaded.warnings:
+        print(f"aspexplain: warning: {warning}", file=sys.stderr)
+    validate(loaded.task, loaded.plan_name)
+    if arguments.command == "validate":
+        print("valid")
+        return EXIT_OK
+    if arguments.command == "facts":
+        sys.stdout.write(instance_facts(loaded.task))
+        return EXIT_OK
+    explanation = explain_task(loaded.task)
+    for warning in superfluous_warnings(explanation):
+        print(f"aspexplain: {warning}", file=sys.stderr)
+    output = to_json(explanation) if arguments.format == "json" else to_text(explanation)
+    sys.stdout.write(output)
+    return EXIT_OK
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    arguments = parser.parse_args(argv)
+    try:
+        return _run(arguments, parser)
+    except AspexplainError as error:
+        print(f"aspexplain: {error}", file=sys.stderr)
+        return error.exit_code
+    except KeyboardInterrupt:
+        return 130
+    except Exception as error:  # noqa: BLE001 - the promise is one line, never a traceback
+        print(f"aspexplain: internal error ({type(error).__name__}: {error}); please report it",
+              file=sys.stderr)
+        return EXIT_INTERNAL

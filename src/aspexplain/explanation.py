@@ -1,0 +1,97 @@
+"""The result of explaining a plan: typed, frozen values with a stable JSON form."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+INIT: Literal["init"] = "init"
+GOAL: Literal["goal"] = "goal"
+
+Producer = int | Literal["init"]
+Consumer = int | Literal["goal"]
+
+
+def _producer_key(producer: Producer) -> tuple[int, int]:
+    return (0, 0) if producer == INIT else (1, int(producer))
+
+
+def _consumer_key(consumer: Consumer) -> tuple[int, int]:
+    return (1, 0) if consumer == GOAL else (0, int(consumer))
+
+
+@dataclass(frozen=True)
+class Link:
+    """An E-link (producer enables consumer) or D-link (producer's fact demands consumer).
+
+    `fact` is in PDDL form, `(inFridge coke)` or `(not (inFridge coke))`.
+    """
+
+    kind: Literal["E", "D"]
+    producer: Producer
+    fact: str
+    consumer: Consumer
+
+    def sort_key(self) -> tuple[Any, ...]:
+        return (_consumer_key(self.consumer), _producer_key(self.producer), self.fact, self.kind)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"type": self.kind, "producer": self.producer, "fact": self.fact,
+                "consumer": self.consumer}
+
+
+@dataclass(frozen=True)
+class CausalLink:
+    """The nearest producer of a precondition or goal fact (the standard approach)."""
+
+    producer: Producer
+    fact: str
+    consumer: Consumer
+
+    def sort_key(self) -> tuple[Any, ...]:
+        return (_consumer_key(self.consumer), _producer_key(self.producer), self.fact)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"producer": self.producer, "fact": self.fact, "consumer": self.consumer}
+
+
+@dataclass(frozen=True)
+class Demander:
+    """Had `fact` not held before `step`, a subsequence of the later steps reaches the goal."""
+
+    fact: str
+    step: int
+
+    def sort_key(self) -> tuple[Any, ...]:
+        return (self.step, self.fact)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"fact": self.fact, "step": self.step}
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON."""
+
+    plan: tuple[str, ...]
+    links: tuple[Link, ...]
+    causal_links: tuple[CausalLink, ...]
+    demanders: tuple[Demander, ...]
+    superfluous_steps: tuple[int, ...]
+
+    @property
+    def e_links(self) -> tuple[Link, ...]:
+        return tuple(link for link in self.links if link.kind == "E")
+
+    @property
+    def d_links(self) -> tuple[Link, ...]:
+        return tuple(link for link in self.links if link.kind == "D")
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "plan": list(self.plan),
+            "links": [link.to_json() for link in self.links],
+            "causal_links": [link.to_json() for link in self.causal_links],
+            "demanders": [demander.to_json() for demander in self.demanders],
+            "superfluous_steps": list(self.superfluous_steps),
+        }

@@ -1,0 +1,96 @@
+"""Ground the plan's steps against the domain, and the problem's init and goal, into a `Task`.
+
+Only the plan's own actions are grounded: each step's arguments are substituted into its schema.
+"""
+
+from __future__ import annotations
+
+from aspexplain.errors import InvalidPlanError, PlanError
+from aspexplain.pddl import AtomTemplate, Domain, Problem, TypedName
+from aspexplain.plan import PlanStep
+from aspexplain.task import Atom, Fact, Step, Task
+
+
+class _Names:
+    """Canonical spellings of the problem's objects and the domain's predicates."""
+
+    def __init__(self, domain: Domain, problem: Problem) -> None:
+        self.domain = domain
+        self.objects: dict[str, TypedName] = {**domain.constants, **problem.objects}
+
+    def atom(self, predicate: str, args: tuple[str, ...]) -> Atom:
+        name = self.domain.predicates[predicate].name.text
+        return Atom(name, tuple(self.objects[a].name.text for a in args))
+
+
+def _ground_atom(template: AtomTemplate, binding: dict[str, str], names: _Names) -> Atom:
+    args = tuple(binding.get(term, term) for term in template.terms)
+    return names.atom(template.predicate, args)
+
+
+def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -> Step:
+    label = "(" + " ".join((written.action, *written.args)) + ")"
+    action = domain.actions.get(written.action.lower())
+    if action is None:
+        raise PlanError(f"step {index} {label}: unknown action '{written.action}'",
+                        written.location)
+    if len(written.args) != len(action.parameters):
+        raise PlanError(
+            f"step {index} {label}: action '{action.name.text}' takes "
+            f"{len(action.parameters)} argument(s), given {len(written.args)}",
+            written.location,
+        )
+    binding: dict[str, str] = {}
+    for parameter, arg in zip(action.parameters, written.args, strict=True):
+        obj = names.objects.get(arg.lower())
+        if obj is None:
+            raise PlanError(f"step {index} {label}: unknown object '{arg}'", written.location)
+        if not any(domain.is_subtype(have, want) for have in obj.types for want in parameter.types):
+            wanted = " or ".join(domain.type_names.get(t, t) for t in parameter.types)
+            has = " or ".join(domain.type_names.get(t, t) for t in obj.types)
+            raise PlanError(
+                f"step {index} {label}: object '{obj.name.text}' is of type {has}, "
+                f"but parameter {parameter.name.text} of '{action.name.text}' needs {wanted}",
+                written.location,
+            )
+        binding[parameter.name.text.lower()] = arg.lower()
+    precondition: list[Fact] = []
+    failed_equalities: list[str] = []
+    for literal in action.precondition:
+        if literal.atom.predicate == "=":
+            left, right = (binding.get(t, t) for t in literal.atom.terms)
+            if (left == right) != literal.positive:
+                shown = f"(= {names.objects[left].name.text} {names.objects[right].name.text})"
+                failed_equalities.append(shown if literal.positive else f"(not {shown})")
+            continue
+        precondition.append(Fact(_ground_atom(literal.atom, binding, names), literal.positive))
+    add = tuple(dict.fromkeys(_ground_atom(a, binding, names) for a in action.add))
+    delete = tuple(dict.fromkeys(_ground_atom(a, binding, names) for a in action.delete))
+    return Step(
+        index=index,
+        action=action.name.text,
+        args=tuple(names.objects[a.lower()].name.text for a in written.args),
+        precondition=tuple(dict.fromkeys(precondition)),
+        add=add,
+        delete=delete,
+        line=written.location.line,
+        failed_equalities=tuple(failed_equalities),
+    )
+
+
+def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
+    """Build the ground task: closed-world init, goal facts and the plan's steps."""
+    names = _Names(domain, problem)
+    init = [names.atom(lit.predicate, lit.args) for lit in problem.init if lit.predicate != "="]
+    goal: list[Fact] = []
+    for lit in problem.goal:
+        if lit.predicate != "=":
+            goal.append(Fact(names.atom(lit.predicate, lit.args), lit.positive))
+        elif (lit.args[0] == lit.args[1]) != lit.positive:
+            shown = "(= " + " ".join(names.objects[a].name.text for a in lit.args) + ")"
+            raise InvalidPlanError(
+                f"the goal can never be reached: it asks for {shown if lit.positive else f'(not {shown})'}",
+                lit.location,
+            )
+    steps = [_ground_step(i, written, domain, names) for i, written in enumerate(plan)]
+    return Task.build(init, goal, steps)

@@ -1,0 +1,65 @@
+"""Read sequential plans: IPC plan files and the compact `(a x);(b y)` form.
+
+IPC files (Fast Downward, LAMA, VAL's input) hold one `(action arg ...)` per line, with `;`
+comments, blank lines, optional `N:` step prefixes and `[duration]` suffixes, in any case.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from aspexplain.errors import Location, PlanError
+
+_STEP = re.compile(
+    r"^(?P<prefix>\s*(?:\d+(?:\.\d*)?\s*:)?\s*)\((?P<body>[^()]*)\)\s*(?:\[[^\[\]]*\])?\s*$"
+)
+
+
+@dataclass(frozen=True)
+class PlanStep:
+    """A step as written: action name and arguments, with where it stands."""
+
+    action: str
+    args: tuple[str, ...]
+    location: Location
+
+
+def _step(text: str, location: Location) -> PlanStep:
+    match = _STEP.match(text)
+    if match is None:
+        raise PlanError(f"expected a step such as (action arg ...), found '{text.strip()}'",
+                        location)
+    names = match.group("body").split()
+    if not names:
+        raise PlanError("empty step '()': expected (action arg ...)", location)
+    column = location.column + len(match.group("prefix"))
+    return PlanStep(names[0], tuple(names[1:]), Location(location.file, location.line, column))
+
+
+def parse_plan_file(text: str, file: str) -> list[PlanStep]:
+    """Read an IPC plan file."""
+    steps: list[PlanStep] = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        content = line.split(";", 1)[0]
+        if content.strip():
+            steps.append(_step(content, Location(file, number, 1)))
+    return steps
+
+
+def parse_compact(text: str, file: str = "<plan>") -> list[PlanStep]:
+    """Read the command-line form `(a x);(b y)` (an empty string is the empty plan)."""
+    steps: list[PlanStep] = []
+    column = 1
+    for piece in text.split(";"):
+        if piece.strip():
+            offset = len(piece) - len(piece.lstrip())
+            steps.append(_step(piece.strip(), Location(file, 1, column + offset)))
+        column += len(piece) + 1
+    return steps
+
+
+def looks_compact(text: str) -> bool:
+    """Whether a command-line argument is a compact plan rather than a path."""
+    stripped = text.strip()
+    return stripped == "" or stripped.startswith("(")

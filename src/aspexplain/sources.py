@@ -1,0 +1,120 @@
+"""Read the user's inputs, given as paths or as text, into a ground `Task`.
+
+Reading files is where most bad input shows up first: a missing file, a directory, a binary
+or non-UTF-8 file. Each becomes one `InputError` line naming the file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from aspexplain.errors import InputError, Location
+from aspexplain.grounding import ground
+from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
+from aspexplain.plan import looks_compact, parse_compact, parse_plan_file
+from aspexplain.task import Task
+
+Source = str | Path
+
+PLAN_NAMES = ("plan", "plan.txt", "plan.ipc")
+
+
+@dataclass(frozen=True)
+class Text:
+    """An input's text and the name errors should use for it."""
+
+    text: str
+    name: str
+
+
+def read_file(path: Path) -> Text:
+    name = str(path)
+    if not path.exists():
+        raise InputError("no such file", Location(name))
+    if path.is_dir():
+        raise InputError("is a directory, expected a file", Location(name))
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
+    if b"\0" in data:
+        raise InputError("is a binary file, expected text", Location(name))
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        before = data[: error.start]
+        line = before.count(b"\n") + 1
+        column = error.start - (before.rfind(b"\n") + 1) + 1
+        raise InputError("is not UTF-8 text", Location(name, line, column)) from None
+    return Text(text, name)
+
+
+def read_pddl(source: Source, kind: str) -> Text:
+    """A domain or problem: a path, or PDDL text itself (anything holding a parenthesis)."""
+    if isinstance(source, str) and "(" in source:
+        return Text(source, f"<{kind}>")
+    return read_file(Path(source))
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """A parsed, grounded input, with the warnings reading it produced."""
+
+    domain: Domain
+    problem: Problem
+    task: Task
+    plan_name: str
+    warnings: tuple[str, ...]
+
+
+def load(domain: Source, problem: Source, plan: Source) -> Loaded:
+    """Parse domain, problem and plan, and ground the plan's steps."""
+    domain_text = read_pddl(domain, "domain")
+    problem_text = read_pddl(problem, "problem")
+    parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
+    parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
+                                                     parsed_domain)
+    if isinstance(plan, str) and looks_compact(plan):
+        if "\n" in plan.strip():
+            steps = parse_plan_file(plan, "<plan>")
+        else:
+            steps = parse_compact(plan)
+        plan_name = "<plan>"
+    else:
+        plan_text = read_file(Path(plan))
+        steps = parse_plan_file(plan_text.text, plan_text.name)
+        plan_name = plan_text.name
+    task = ground(parsed_domain, parsed_problem, steps)
+    warnings = tuple(domain_warnings + problem_warnings)
+    return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings)
+
+
+def folder_triple(folder: Path) -> tuple[Path, Path, Path]:
+    """domain.pddl, the one problem and the plan inside an example folder."""
+    if not folder.is_dir():
+        raise InputError("is not a folder; give DOMAIN PROBLEM PLAN or a FOLDER",
+                         Location(str(folder)))
+    domain = folder / "domain.pddl"
+    if not domain.is_file():
+        raise InputError("holds no domain.pddl", Location(str(folder)))
+    problem = folder / "problem.pddl"
+    if not problem.is_file():
+        others = sorted(p.name for p in folder.glob("*.pddl") if p.name != "domain.pddl")
+        if len(others) != 1:
+            found = ", ".join(others) if others else "none"
+            raise InputError(
+                f"needs one problem file besides domain.pddl (found: {found}); "
+                "give DOMAIN PROBLEM PLAN instead",
+                Location(str(folder)),
+            )
+        problem = folder / others[0]
+    plans = [folder / name for name in PLAN_NAMES if (folder / name).is_file()]
+    plans += sorted(folder.glob("*.plan"))
+    if len(plans) != 1:
+        raise InputError(
+            f"needs exactly one plan file ({', '.join(PLAN_NAMES)} or *.plan), "
+            f"found {len(plans)}",
+            Location(str(folder)),
+        )
+    return domain, problem, plans[0]

@@ -18,9 +18,12 @@ def _consumer(raw: int, task: Task) -> Consumer:
     return GOAL if raw == len(task.steps) else raw
 
 
-def explain_task(task: Task) -> Explanation:
-    """Explain a ground task whose plan is valid (see `validate`)."""
-    solution = solver.solve(task, instance_facts(task))
+def explain_task(task: Task, shortcuts: bool = True) -> Explanation:
+    """Explain a ground task whose plan is valid (see `validate`).
+
+    `shortcuts=False` turns off every sound shortcut: the ASP search decides every candidate.
+    """
+    solution = solver.solve(task, instance_facts(task), shortcuts)
     links = [
         Link(kind, _producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
         for kind, group in (("E", solution.e_links), ("D", solution.d_links))
@@ -40,7 +43,9 @@ def explain_task(task: Task) -> Explanation:
     )
 
 
-def explain(domain: Source, problem: Source, plan: Source) -> Explanation:
+def explain(
+    domain: Source, problem: Source, plan: Source, *, shortcuts: bool = True
+) -> Explanation:
     """Explain `plan` for `problem` in `domain`; each is a path or the text itself.
 
     A plan string that starts with '(' is plan text: one step per line, or `(a x);(b y)`.
@@ -48,7 +53,7 @@ def explain(domain: Source, problem: Source, plan: Source) -> Explanation:
     """
     loaded = load(domain, problem, plan)
     validate(loaded.task, loaded.plan_name)
-    return explain_task(loaded.task)
+    return explain_task(loaded.task, shortcuts)
 
 
 def validate_plan(domain: Source, problem: Source, plan: Source) -> None:

@@ -53,8 +53,6 @@ UNSUPPORTED_CONSTRUCTS = {
     ">": "numeric comparisons ('>')",
     "<=": "numeric comparisons ('<=')",
     ">=": "numeric comparisons ('>=')",
-    "at": "timed literals ('at')",
-    "over": "durative conditions ('over')",
     "preference": "preferences ('preference')",
 }
 UNSUPPORTED_SECTIONS = {

@@ -13,6 +13,7 @@ import clingo
 
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
+from aspexplain.relevance import consumed_after, follows_droppable, needs_search
 from aspexplain.task import Atom, Fact, Task
 
 log = logging.getLogger("aspexplain.clingo")
@@ -66,19 +67,34 @@ class _Reader:
         return RawLink(number, self.fact(fact), consumer.number)
 
 
-def demanders(task: Task, instance: str) -> frozenset[tuple[Fact, int]]:
-    """Decide every candidate (fact, step) with one solve call under the assumption negate(F,T)."""
+def demanders(task: Task, instance: str, shortcuts: bool = True) -> frozenset[tuple[Fact, int]]:
+    """Decide every candidate (fact, step), by one solve call under the assumption negate(F,T).
+
+    With `shortcuts`, first ask per step whether it is droppable, and settle with that answer
+    the candidates `relevance` shows it decides; without, search every candidate.
+    """
     reader = _Reader(task)
     control = _control([], encoding("demanders.lp"), instance)
-    candidates = sorted(
-        (atom.symbol for atom in control.symbolic_atoms.by_signature("negate", 2)),
-        key=lambda s: (s.arguments[1].number, str(s.arguments[0])),
-    )
+    by_step: dict[int, list[clingo.Symbol]] = {}
+    for atom in control.symbolic_atoms.by_signature("negate", 2):
+        by_step.setdefault(atom.symbol.arguments[1].number, []).append(atom.symbol)
+    consumed = consumed_after(task)
     found: set[tuple[Fact, int]] = set()
-    for candidate in candidates:
-        if control.solve(assumptions=[(candidate, True)]).satisfiable:
-            fact, step = candidate.arguments
-            found.add((reader.fact(fact), step.number))
+    for step in sorted(by_step):
+        null = clingo.Function("negate", [clingo.Function("none"), clingo.Number(step)])
+        droppable = control.solve(assumptions=[(null, True)]).satisfiable if shortcuts else False
+        for candidate in sorted(by_step[step], key=str):
+            if candidate == null:
+                continue
+            fact = reader.fact(candidate.arguments[0])
+            if shortcuts and follows_droppable(fact, consumed[step]):
+                decided = droppable
+            elif shortcuts and not droppable and not needs_search(fact, consumed[step]):
+                decided = False
+            else:
+                decided = control.solve(assumptions=[(candidate, True)]).satisfiable
+            if decided:
+                found.add((fact, step))
     return frozenset(found)
 
 
@@ -111,9 +127,9 @@ def superfluous_steps(instance: str) -> frozenset[int]:
     return frozenset(symbol.arguments[0].number for symbol in _single_model(control))
 
 
-def solve(task: Task, instance: str) -> Solution:
+def solve(task: Task, instance: str, shortcuts: bool = True) -> Solution:
     """Demanders first (they are input to the links), then links and superfluous steps."""
-    found = demanders(task, instance)
+    found = demanders(task, instance, shortcuts)
     grouped = links(task, instance, found)
     return Solution(
         demanders=found,

@@ -1,0 +1,95 @@
+"""A tiny brute-force implementation of design.md section 3, to check the ASP against.
+
+It follows the definitions word for word: memoised search over subsequences, no ASP, no
+shortcuts. Results use the same typed values as `aspexplain.explanation`.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Link
+from aspexplain.task import Atom, Fact, Task
+
+
+class Reference:
+    def __init__(self, task: Task) -> None:
+        self.task = task
+        self.n = len(task.steps)
+        self.states = task.states()
+        self.reaches = cache(self._reaches)
+
+    def goal_holds(self, state: frozenset[Atom]) -> bool:
+        return all(f.holds_in(state) for f in self.task.goal)
+
+    def _reaches(self, state: frozenset[Atom], first: int, skip: int = -1) -> bool:
+        """Some subsequence of steps first.. (never `skip`), run from state, reaches the goal."""
+        if first == self.n:
+            return self.goal_holds(state)
+        step = self.task.steps[first]
+        if self.reaches(state, first + 1, skip):
+            return True
+        return (first != skip and step.applicable(state)
+                and self.reaches(step.apply(state), first + 1, skip))
+
+    def holding_facts(self, t: int) -> list[Fact]:
+        return [Fact(a, a in self.states[t]) for a in self.task.atoms]
+
+    def demanders(self) -> set[tuple[Fact, int]]:
+        found = set()
+        for t in range(self.n):
+            for fact in self.holding_facts(t):
+                flipped = self.states[t] ^ {fact.atom}
+                if self.reaches(flipped, t + 1):
+                    found.add((fact, t))
+        return found
+
+    def makes(self, j: int, fact: Fact) -> bool:
+        return fact in self.task.steps[j].effects()
+
+    def producers(self, fact: Fact, t: int) -> list[int | str]:
+        result: list[int | str] = []
+        if fact.holds_in(self.task.init) and not any(
+            self.makes(k, fact.negated()) for k in range(t)
+        ):
+            result.append(INIT)
+        for j in range(t):
+            if self.makes(j, fact) and not any(
+                self.makes(k, fact.negated()) for k in range(j + 1, t)
+            ):
+                result.append(j)
+        return result
+
+    def consumed(self) -> list[tuple[Fact, int]]:
+        pairs = [(f, s.index) for s in self.task.steps for f in s.precondition]
+        return pairs + [(f, self.n) for f in self.task.goal]
+
+    def consumer(self, t: int) -> int | str:
+        return GOAL if t == self.n else t
+
+    def causal_links(self) -> set[CausalLink]:
+        links = set()
+        for fact, t in self.consumed():
+            producers = self.producers(fact, t)
+            steps = [p for p in producers if p != INIT]
+            nearest = max(steps) if steps else INIT
+            links.add(CausalLink(nearest, str(fact), self.consumer(t)))
+        return links
+
+    def links(self) -> set[Link]:
+        demanders = self.demanders()
+        links = set()
+        for fact, t in set(self.consumed()):
+            if (fact, t) not in demanders:
+                for p in self.producers(fact, t):
+                    links.add(Link("E", p, str(fact), self.consumer(t)))
+        for fact, t in demanders:
+            for p in self.producers(fact, t):
+                links.add(Link("D", p, str(fact), t))
+        return links
+
+    def demander_records(self) -> set[Demander]:
+        return {Demander(str(f), t) for f, t in self.demanders()}
+
+    def superfluous_steps(self) -> set[int]:
+        return {t for t in range(self.n) if self.reaches(self.task.init, 0, t)}

@@ -3,7 +3,16 @@
 from __future__ import annotations
 
 from aspexplain import solver
-from aspexplain.explanation import GOAL, INIT, CausalLink, Consumer, Demander, Explanation, Link, Producer
+from aspexplain.explanation import (
+    GOAL,
+    INIT,
+    CausalLink,
+    Consumer,
+    Demander,
+    Explanation,
+    Link,
+    Producer,
+)
 from aspexplain.instance import instance_facts
 from aspexplain.sources import Source, load
 from aspexplain.task import Task

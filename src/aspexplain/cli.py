@@ -52,7 +52,9 @@ def _load(inputs: list[str], parser: argparse.ArgumentParser) -> Loaded:
         domain, problem, plan = folder_triple(Path(inputs[0]))
         return load(domain, problem, plan)
     if len(inputs) == 3:
-        return load(Path(inputs[0]), Path(inputs[1]), inputs[2])
+        plan = inputs[2]
+        is_text = "(" in plan or not plan.strip()
+        return load(Path(inputs[0]), Path(inputs[1]), plan if is_text else Path(plan))
     parser.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
 
 
@@ -85,7 +87,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return error.exit_code
     except KeyboardInterrupt:
         return 130
-    except Exception as error:  # noqa: BLE001 - the promise is one line, never a traceback
+    except Exception as error:
         print(f"aspexplain: internal error ({type(error).__name__}: {error}); please report it",
               file=sys.stderr)
         return EXIT_INTERNAL

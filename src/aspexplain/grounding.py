@@ -88,8 +88,10 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
             goal.append(Fact(names.atom(lit.predicate, lit.args), lit.positive))
         elif (lit.args[0] == lit.args[1]) != lit.positive:
             shown = "(= " + " ".join(names.objects[a].name.text for a in lit.args) + ")"
+            if not lit.positive:
+                shown = f"(not {shown})"
             raise InvalidPlanError(
-                f"the goal can never be reached: it asks for {shown if lit.positive else f'(not {shown})'}",
+                f"the goal can never be reached: it asks for {shown}",
                 lit.location,
             )
     steps = [_ground_step(i, written, domain, names) for i, written in enumerate(plan)]

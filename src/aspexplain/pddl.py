@@ -177,7 +177,8 @@ def _define(text: str, file: str, kind: str) -> tuple[Token, list[SExpr], Locati
     """Check the `(define (KIND name) ...)` frame; return the name token and the sections."""
     top = parse(text, file)
     if not top:
-        raise PDDLSyntaxError(f"empty file: expected (define ({kind} ...) ...)", Location(file, 1, 1))
+        raise PDDLSyntaxError(f"empty file: expected (define ({kind} ...) ...)",
+                              Location(file, 1, 1))
     if len(top) > 1:
         raise PDDLSyntaxError("unexpected text after the closing ')' of define", top[1].location)
     define = _expect_list(top[0], "(define ...)")

@@ -58,8 +58,3 @@ def parse_compact(text: str, file: str = "<plan>") -> list[PlanStep]:
         column += len(piece) + 1
     return steps
 
-
-def looks_compact(text: str) -> bool:
-    """Whether a command-line argument is a compact plan rather than a path."""
-    stripped = text.strip()
-    return stripped == "" or stripped.startswith("(")

@@ -110,7 +110,9 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     return symbols
 
 
-def links(task: Task, instance: str, found: frozenset[tuple[Fact, int]]) -> dict[str, frozenset[RawLink]]:
+def links(
+    task: Task, instance: str, found: frozenset[tuple[Fact, int]]
+) -> dict[str, frozenset[RawLink]]:
     """E-links, D-links and causal links, given the demanders."""
     reader = _Reader(task)
     demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(found))

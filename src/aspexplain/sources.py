@@ -12,7 +12,7 @@ from pathlib import Path
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
 from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
-from aspexplain.plan import looks_compact, parse_compact, parse_plan_file
+from aspexplain.plan import parse_compact, parse_plan_file
 from aspexplain.task import Task
 
 Source = str | Path
@@ -69,17 +69,19 @@ class Loaded:
 
 
 def load(domain: Source, problem: Source, plan: Source) -> Loaded:
-    """Parse domain, problem and plan, and ground the plan's steps."""
+    """Parse domain, problem and plan, and ground the plan's steps.
+
+    A `str` holding a parenthesis is the text itself (for the plan, so is a blank string: the
+    empty plan); anything else is a path.
+    """
     domain_text = read_pddl(domain, "domain")
     problem_text = read_pddl(problem, "problem")
     parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
     parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
                                                      parsed_domain)
-    if isinstance(plan, str) and looks_compact(plan):
-        if "\n" in plan.strip():
-            steps = parse_plan_file(plan, "<plan>")
-        else:
-            steps = parse_compact(plan)
+    if isinstance(plan, str) and ("(" in plan or not plan.strip()):
+        # plan text: one step per line as in a plan file, or the compact "(a x);(b y)"
+        steps = parse_plan_file(plan, "<plan>") if "\n" in plan.strip() else parse_compact(plan)
         plan_name = "<plan>"
     else:
         plan_text = read_file(Path(plan))

@@ -1,0 +1,61 @@
+"""Shared paths and helpers: the examples, the IPC corpus (optional), running the CLI."""
+
+from __future__ import annotations
+
+import logging
+import os
+import subprocess
+import sys
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+EXAMPLES = REPO / "examples"
+DATA = Path(__file__).resolve().parent / "data"
+CORPUS = Path(os.environ.get("ASPEXPLAIN_CORPUS", REPO.parent / "shared" / "corpus"))
+
+
+@dataclass(frozen=True)
+class Triple:
+    """One corpus entry: domain, problem and plan files, and the plan's length."""
+
+    name: str
+    domain: Path
+    problem: Path
+    plan: Path
+    length: int
+
+
+def corpus_triples() -> list[Triple]:
+    """Every triple listed in the corpus index; empty when the corpus is absent."""
+    index = CORPUS / "INDEX.tsv"
+    if not index.is_file():
+        return []
+    triples = []
+    for line in index.read_text().splitlines()[1:]:
+        domain, problem, plan, length, *_ = line.split("\t")
+        triples.append(Triple(problem.removesuffix(".pddl"), CORPUS / domain / "domain.pddl",
+                              CORPUS / problem, CORPUS / plan, int(length)))
+    return triples
+
+
+def needs_corpus() -> pytest.MarkDecorator:
+    return pytest.mark.skipif(not corpus_triples(), reason=f"no IPC corpus at {CORPUS}")
+
+
+def run_cli(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
+    """Run aspexplain as a user would, in a fresh interpreter."""
+    return subprocess.run([sys.executable, "-m", "aspexplain", *args], capture_output=True,
+                          text=True, cwd=cwd, timeout=600, check=False)
+
+
+@pytest.fixture(autouse=True)
+def no_clingo_messages(caplog: pytest.LogCaptureFixture) -> Iterator[None]:
+    """clingo's warnings (undefined atoms, unsafe variables) are bugs of ours: fail on them."""
+    caplog.set_level(logging.WARNING, logger="aspexplain.clingo")
+    yield
+    messages = [r.getMessage() for r in caplog.records if r.name == "aspexplain.clingo"]
+    assert not messages, f"clingo reported: {messages}"

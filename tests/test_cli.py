@@ -1,0 +1,95 @@
+"""The command line as a user runs it: commands, formats, one-line errors and exit codes."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from conftest import EXAMPLES, run_cli
+
+COKE = EXAMPLES / "coke"
+
+
+def test_version_and_help() -> None:
+    version = run_cli("--version")
+    assert version.returncode == 0
+    assert version.stdout.startswith("aspexplain ")
+    helped = run_cli("--help")
+    assert helped.returncode == 0
+    for command in ("explain", "validate", "facts"):
+        assert command in helped.stdout
+
+
+def test_console_script_is_installed() -> None:
+    script = shutil.which("aspexplain", path=str(Path(sys.executable).parent))
+    assert script is not None
+    result = subprocess.run([script, "validate", str(COKE)], capture_output=True, text=True,
+                            check=False)
+    assert (result.returncode, result.stdout) == (0, "valid\n")
+
+
+def test_explain_text_lists_links() -> None:
+    result = run_cli("explain", str(COKE))
+    assert result.returncode == 0
+    assert "D-LINK(0 (Serve coke), (not (inFridge coke)), 1 (RefillFridge coke))" in result.stdout
+
+
+def test_three_inputs_with_compact_plan_equal_the_folder() -> None:
+    folder = run_cli("explain", str(COKE), "--format", "json")
+    compact = run_cli("explain", str(COKE / "domain.pddl"), str(COKE / "problem.pddl"),
+                      "(serve COKE);(refillfridge coke)", "--format", "json")
+    assert compact.returncode == 0
+    assert json.loads(compact.stdout) == json.loads(folder.stdout)
+
+
+def test_validate_reports_invalid_plan_in_one_line() -> None:
+    result = run_cli("validate", str(COKE / "domain.pddl"), str(COKE / "problem.pddl"),
+                     "(Serve coke);(Serve coke)")
+    assert result.returncode == 1
+    assert result.stdout == ""
+    assert result.stderr == ("aspexplain: <plan>:1: step 1 (Serve coke) is not applicable: "
+                             "unsatisfied (inFridge coke)\n")
+
+
+def test_explain_refuses_an_invalid_plan(tmp_path: Path) -> None:
+    plan = tmp_path / "plan"
+    plan.write_text("(Serve coke)\n")
+    result = run_cli("explain", str(COKE / "domain.pddl"), str(COKE / "problem.pddl"), str(plan))
+    assert result.returncode == 1
+    assert result.stderr.count("\n") == 1
+    assert "goal is not reached after 1 step(s): unmet (inFridge coke)" in result.stderr
+
+
+def test_facts_writes_the_instance() -> None:
+    result = run_cli("facts", str(COKE))
+    assert result.returncode == 0
+    assert 'pre(neg("(inFridge coke)"),1).' in result.stdout.splitlines()
+
+
+def test_bad_usage_is_one_line_exit_2() -> None:
+    for args in (["explain", "a", "b"], ["explode"], []):
+        result = run_cli(*args)
+        assert result.returncode == 2, args
+        assert result.stderr.count("\n") == 1, result.stderr
+        assert "Traceback" not in result.stderr
+
+
+def test_missing_and_unreadable_inputs(tmp_path: Path) -> None:
+    missing = run_cli("explain", str(tmp_path / "nowhere"))
+    assert missing.returncode == 2
+    assert missing.stderr == f"aspexplain: {tmp_path / 'nowhere'}: is not a folder; give " \
+                             "DOMAIN PROBLEM PLAN or a FOLDER\n"
+    syntax = tmp_path / "domain.pddl"
+    syntax.write_text("(define (domain d)\n  (:predicates (p))\n  (:action a :parameters ()\n")
+    result = run_cli("explain", str(syntax), str(COKE / "problem.pddl"), str(COKE / "plan"))
+    assert result.returncode == 2
+    assert result.stderr == f"aspexplain: {syntax}:3:3: '(' is never closed\n"
+
+
+def test_chair_folder_asks_for_the_problem() -> None:
+    result = run_cli("explain", str(EXAMPLES / "chair"))
+    assert result.returncode == 2
+    assert "hallway.pddl, out-of-office.pddl" in result.stderr

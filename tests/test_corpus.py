@@ -1,0 +1,36 @@
+"""Real IPC plans: every one validates; on the short ones the ASP equals the brute force."""
+
+from __future__ import annotations
+
+import pytest
+
+from aspexplain.api import explain_task
+from aspexplain.sources import load
+from aspexplain.validate import validate
+from conftest import Triple, corpus_triples, needs_corpus
+from reference import Reference
+
+BRUTE_FORCE_MAX_STEPS = 25
+TRIPLES = corpus_triples()
+SHORT = [t for t in TRIPLES if t.length <= BRUTE_FORCE_MAX_STEPS]
+
+
+@needs_corpus()
+@pytest.mark.parametrize("triple", TRIPLES, ids=lambda t: t.name)
+def test_corpus_plan_validates(triple: Triple) -> None:
+    loaded = load(triple.domain, triple.problem, triple.plan)
+    states = validate(loaded.task, loaded.plan_name)
+    assert len(loaded.task.steps) == triple.length
+    assert len(states) == triple.length + 1
+
+
+@needs_corpus()
+@pytest.mark.parametrize("triple", SHORT, ids=lambda t: t.name)
+def test_corpus_links_equal_brute_force(triple: Triple) -> None:
+    task = load(triple.domain, triple.problem, triple.plan).task
+    explanation = explain_task(task)
+    reference = Reference(task)
+    assert set(explanation.links) == reference.links()
+    assert set(explanation.causal_links) == reference.causal_links()
+    assert set(explanation.demanders) == reference.demander_records()
+    assert set(explanation.superfluous_steps) == reference.superfluous_steps()

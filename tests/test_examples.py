@@ -1,0 +1,118 @@
+"""The four paper examples give exactly the links of design.md section 4, and their goldens."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import aspexplain
+from aspexplain import GOAL, INIT
+from conftest import DATA, EXAMPLES, run_cli
+
+# (example folder, problem file, expected JSON) for every golden run
+RUNS = {
+    "coke": ("coke", "problem.pddl", "expected.json"),
+    "proxemics": ("proxemics", "problem.pddl", "expected.json"),
+    "chair-hallway": ("chair", "hallway.pddl", "expected-hallway.json"),
+    "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office.json"),
+    "door": ("door", "problem.pddl", "expected.json"),
+}
+
+# design.md section 4, written out with this project's argument names
+LINKS = {
+    "coke": {
+        ("E", INIT, "(inFridge coke)", 0),
+        ("D", INIT, "(not (served coke))", 0),
+        ("E", 0, "(served coke)", GOAL),
+        ("D", 0, "(not (inFridge coke))", 1),
+        ("E", 1, "(inFridge coke)", GOAL),
+    },
+    "proxemics": {
+        ("D", INIT, "(not (atGoalPose))", 0),
+        ("E", 0, "(atGoalPose)", GOAL),
+        ("D", 0, "(violation)", 1),
+        ("E", 1, "(not (violation))", GOAL),
+    },
+    "chair-hallway": {
+        ("E", INIT, "(chairInOffice)", 0),
+        ("D", INIT, "(not (chairInHallway))", 0),
+        ("E", 0, "(chairInHallway)", GOAL),
+    },
+    "chair-out-of-office": {
+        ("D", INIT, "(chairInOffice)", 0),
+        ("E", 0, "(not (chairInOffice))", GOAL),
+    },
+    "door": {
+        ("D", INIT, "(not (inLab))", 0),
+        ("D", INIT, "(not (labOpen))", 0),
+        ("D", INIT, "(not (inLab))", 1),
+        ("E", INIT, "(inOffice)", 1),
+        ("E", 0, "(labOpen)", 1),
+        ("E", 1, "(inLab)", GOAL),
+        ("D", 0, "(not (soundProtected))", 2),
+        ("E", 2, "(soundProtected)", GOAL),
+    },
+}
+
+
+def _explain(run: str) -> aspexplain.Explanation:
+    folder, problem, _ = RUNS[run]
+    return aspexplain.explain(EXAMPLES / folder / "domain.pddl", EXAMPLES / folder / problem,
+                              EXAMPLES / folder / "plan")
+
+
+@pytest.mark.parametrize("run", sorted(LINKS))
+def test_links_are_those_of_the_design(run: str) -> None:
+    explanation = _explain(run)
+    got = {(link.kind, link.producer, link.fact, link.consumer) for link in explanation.links}
+    assert got == LINKS[run]
+    assert explanation.superfluous_steps == ()
+
+
+@pytest.mark.parametrize("run", sorted(RUNS))
+def test_json_matches_golden(run: str) -> None:
+    folder, problem, expected = RUNS[run]
+    path = EXAMPLES / folder
+    result = run_cli("explain", str(path / "domain.pddl"), str(path / problem),
+                     str(path / "plan"), "--format", "json")
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
+    assert json.loads(result.stdout) == json.loads((path / expected).read_text())
+    assert result.stdout == (path / expected).read_text()
+
+
+def test_same_action_is_enabled_or_required_by_the_goal() -> None:
+    """The paper's point with the chair: one action, two goals, two different roles."""
+    hallway = {(link.kind, link.fact) for link in _explain("chair-hallway").links}
+    out = {(link.kind, link.fact) for link in _explain("chair-out-of-office").links}
+    assert ("E", "(chairInOffice)") in hallway
+    assert ("D", "(chairInOffice)") in out
+
+
+def test_door_as_published_reports_open_and_close_superfluous() -> None:
+    folder = DATA / "door-as-published"
+    explanation = aspexplain.explain(folder / "domain.pddl", folder / "problem.pddl",
+                                     folder / "plan")
+    assert explanation.superfluous_steps == (0, 2)
+    result = run_cli("explain", str(folder))
+    assert result.returncode == 0
+    warnings = [line for line in result.stderr.splitlines() if "superfluous" in line]
+    assert len(warnings) == 2
+    assert "step 0 (AskHumanToOpenLabDoor)" in warnings[0]
+    assert "step 2 (AskHumanToCloseLabDoor)" in warnings[1]
+
+
+def test_causal_links_of_coke_are_the_standard_approach() -> None:
+    causal = {(c.producer, c.fact, c.consumer) for c in _explain("coke").causal_links}
+    assert causal == {
+        (INIT, "(inFridge coke)", 0),
+        (0, "(not (inFridge coke))", 1),
+        (0, "(served coke)", GOAL),
+        (1, "(inFridge coke)", GOAL),
+    }
+
+
+def test_demanders_of_proxemics_need_not_be_preconditions() -> None:
+    demanders = {(d.fact, d.step) for d in _explain("proxemics").demanders}
+    assert ("(violation)", 1) in demanders

@@ -1,0 +1,181 @@
+"""The PDDL and plan readers: the quirks of real files, and one clear line for bad input."""
+
+from __future__ import annotations
+
+import pytest
+
+import aspexplain
+from aspexplain.errors import (
+    InputError,
+    InvalidPlanError,
+    PDDLSemanticError,
+    PDDLSyntaxError,
+    PlanError,
+    UnsupportedError,
+)
+from aspexplain.plan import parse_compact, parse_plan_file
+from aspexplain.sources import load
+from conftest import EXAMPLES
+
+COKE = EXAMPLES / "coke"
+COKE_DOMAIN = (COKE / "domain.pddl").read_text()
+COKE_PROBLEM = (COKE / "problem.pddl").read_text()
+
+TYPED = """
+(define (domain Typed)
+  (:requirements :strips :typing :equality :negative-preconditions :action-costs)
+  (:types Vehicle Place - object Truck - Vehicle Cargo)
+  (:constants Depot - Place)
+  (:predicates (AT ?v - (either Vehicle Cargo) ?p - Place) (in ?x ?x))
+  (:functions (total-cost) - number)
+  (:action Drive
+    :parameters (?t - Truck ?from ?to - Place)
+    :precondition (and (AT ?t ?from) (not (= ?from ?to)))
+    :effect (and (not (AT ?t ?from)) (AT ?t ?to) (increase (total-cost) 1))))
+"""
+TYPED_PROBLEM = """
+(define (problem P) (:domain typed)
+  (:objects T1 - truck Home - place Box - cargo)
+  (:INIT (at t1 home) (= (total-cost) 0))
+  (:goal (AND (at T1 depot))))
+"""
+
+
+def test_case_insensitive_names_keep_declared_spelling() -> None:
+    task = load(TYPED, TYPED_PROBLEM, "0: (DRIVE t1 HOME depot) [1]").task
+    assert str(task.steps[0]) == "(Drive T1 Home Depot)"
+    assert [str(f) for f in task.steps[0].precondition] == ["(AT T1 Home)"]
+    assert [str(a) for a in task.steps[0].add] == ["(AT T1 Depot)"]
+    assert [str(f) for f in task.goal] == ["(AT T1 Depot)"]
+
+
+def test_equality_is_checked_when_grounding() -> None:
+    with pytest.raises(InvalidPlanError, match=r"unsatisfied \(not \(= Home Home\)\)"):
+        aspexplain.validate_plan(TYPED, TYPED_PROBLEM, "(drive t1 home home)")
+
+
+def test_wrongly_typed_object_names_the_step() -> None:
+    with pytest.raises(PlanError, match=r"step 0 \(drive box home depot\): object 'Box' is of "
+                                        r"type Cargo, but parameter \?t of 'Drive' needs Truck"):
+        load(TYPED, TYPED_PROBLEM, "(drive box home depot)")
+
+
+@pytest.mark.parametrize(
+    ("plan", "message"),
+    [
+        ("(fly t1 home depot)", r"<plan>:1:1: step 0 \(fly t1 home depot\): unknown action 'fly'"),
+        ("(drive t1 home)", r"step 0 \(drive t1 home\): action 'Drive' takes 3 argument\(s\), given 2"),
+        ("(drive t1 home moon)", r"step 0 \(drive t1 home moon\): unknown object 'moon'"),
+        ("(drive t1 home depot);(fly)", r"<plan>:1:23: step 1 \(fly\): unknown action"),
+    ],
+)
+def test_bad_plan_steps_are_named(plan: str, message: str) -> None:
+    with pytest.raises(PlanError, match=message):
+        load(TYPED, TYPED_PROBLEM, plan)
+
+
+def test_ipc_plan_file_format() -> None:
+    text = "; a comment\n\n0: (Serve coke) [1]\n  1.000: (REFILLFRIDGE Coke)  ; again\n; cost = 2 (unit cost)\n"
+    steps = parse_plan_file(text, "plan")
+    assert [(s.action, s.args, s.location.line) for s in steps] == [
+        ("Serve", ("coke",), 3),
+        ("REFILLFRIDGE", ("Coke",), 4),
+    ]
+    assert parse_compact("(Serve coke); (RefillFridge coke)")[1].location.column == 15
+    assert parse_compact("") == []
+
+
+def test_plan_line_that_is_not_a_step() -> None:
+    with pytest.raises(PlanError, match=r"^plan:2:1: expected a step such as \(action arg ...\)"):
+        parse_plan_file("(a)\nserve coke\n", "plan")
+
+
+def test_invalid_plan_names_step_and_facts() -> None:
+    with pytest.raises(InvalidPlanError) as caught:
+        aspexplain.validate_plan(COKE / "domain.pddl", COKE / "problem.pddl",
+                                 "(RefillFridge coke);(Serve coke)")
+    assert str(caught.value) == (
+        "<plan>:1: step 0 (RefillFridge coke) is not applicable: unsatisfied "
+        "(not (inFridge coke))"
+    )
+    assert caught.value.exit_code == 1
+
+
+def test_unmet_goal_names_the_facts() -> None:
+    with pytest.raises(InvalidPlanError, match=r"goal is not reached after 1 step\(s\): unmet "
+                                               r"\(inFridge coke\)$"):
+        aspexplain.validate_plan(COKE / "domain.pddl", COKE / "problem.pddl", "(Serve coke)")
+
+
+@pytest.mark.parametrize(
+    ("domain", "error", "message"),
+    [
+        ("(define (domain d) (:predicates (p))", PDDLSyntaxError, r"<domain>:1:1: '\(' is never closed"),
+        ("(define (domain d)))", PDDLSyntaxError, r"<domain>:1:20: unexpected '\)'"),
+        ("(define (domain d) (:predicate (p)))", PDDLSyntaxError,
+         r"<domain>:1:20: unknown section keyword ':predicate'"),
+        ("(define (domain d) (:requirements :durative-actions))", UnsupportedError,
+         r"requirement :durative-actions \(durative actions\) is not supported"),
+        ("(define (domain d) (:requirements :numeric-fluents))", UnsupportedError, "numeric fluents"),
+        ("(define (domain d) (:requirements :derived-predicates))", UnsupportedError,
+         "derived predicates"),
+        ("(define (domain d) (:requirements :strips :foo))", PDDLSyntaxError,
+         "unknown requirement ':foo'"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (q)))",
+         PDDLSemanticError, r"<domain>:1:78: action 'a': undefined predicate 'q'"),
+        ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (p)))",
+         PDDLSemanticError, r"predicate 'p' takes 1 argument\(s\), given 0"),
+        ("(define (domain d) (:predicates (p ?x - thing)))", PDDLSemanticError,
+         "undefined type 'thing'"),
+        ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (p ?y)))",
+         PDDLSemanticError, "undefined variable '\\?y'"),
+        ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (p c)))",
+         PDDLSemanticError, "undefined constant 'c'"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters ()) (:action A :parameters ()))",
+         PDDLSemanticError, r"action 'A' is declared twice \(first at <domain>:1:47\)"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p))))",
+         UnsupportedError, r"disjunctive preconditions \('or'\) is not supported"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (p))))",
+         UnsupportedError, r"conditional effects \('when'\)"),
+        ("(define (domain d) (:durative-action a))", UnsupportedError, "durative actions"),
+        ("(define (problem p) (:domain d))", PDDLSyntaxError, "this is a problem file, expected a domain"),
+        ("", PDDLSyntaxError, "empty file"),
+    ],
+)
+def test_bad_domains(domain: str, error: type[Exception], message: str) -> None:
+    text = domain or "; only a comment"
+    with pytest.raises(error, match=message):
+        load(text if "(" in text else text + " ()", COKE_PROBLEM, "(Serve coke)")
+
+
+def test_bad_problem_object_is_named() -> None:
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", "(:init (inFridge pepsi))")
+    with pytest.raises(PDDLSemanticError, match=r"<problem>:5:10: undefined object 'pepsi'"):
+        load(COKE_DOMAIN, problem, "(Serve coke)")
+
+
+def test_duplicate_object() -> None:
+    problem = COKE_PROBLEM.replace("(:objects coke - drink)", "(:objects coke coke - drink)")
+    with pytest.raises(PDDLSemanticError, match="object 'coke' is declared twice"):
+        load(COKE_DOMAIN, problem, "(Serve coke)")
+
+
+def test_files_that_cannot_be_read(tmp_path) -> None:
+    binary = tmp_path / "binary.pddl"
+    binary.write_bytes(b"\x00\x01\x02")
+    latin = tmp_path / "latin.pddl"
+    latin.write_bytes(b"(define (domain caf\xe9))")
+    for path, message in [
+        (tmp_path / "missing.pddl", "missing.pddl: no such file"),
+        (tmp_path, "is a directory, expected a file"),
+        (binary, "is a binary file"),
+        (latin, "latin.pddl:1:20: is not UTF-8 text"),
+    ]:
+        with pytest.raises(InputError, match=message):
+            load(path, COKE / "problem.pddl", COKE / "plan")
+
+
+def test_deep_nesting_does_not_crash() -> None:
+    deep = "(define (domain d) (:predicates " + "(" * 100_000 + ")" * 100_000 + "))"
+    with pytest.raises(PDDLSyntaxError):
+        load(deep, COKE_PROBLEM, "(Serve coke)")

@@ -31,10 +31,12 @@ def test_console_script_is_installed() -> None:
     assert (result.returncode, result.stdout) == (0, "valid\n")
 
 
-def test_explain_text_lists_links() -> None:
+def test_explain_prints_the_explanation_text() -> None:
     result = run_cli("explain", str(COKE))
     assert result.returncode == 0
-    assert "D-LINK(0 (Serve coke), (not (inFridge coke)), 1 (RefillFridge coke))" in result.stdout
+    assert result.stdout == (COKE / "expected.txt").read_text()
+    json_text = run_cli("explain", str(COKE), "--format", "json").stdout
+    assert '"explanations": [' in json_text
 
 
 def test_three_inputs_with_compact_plan_equal_the_folder() -> None:

@@ -10,13 +10,13 @@ import aspexplain
 from aspexplain import GOAL, INIT
 from conftest import DATA, EXAMPLES, run_cli
 
-# (example folder, problem file, expected JSON) for every golden run
+# (example folder, problem file, golden name without suffix) for every golden run
 RUNS = {
-    "coke": ("coke", "problem.pddl", "expected.json"),
-    "proxemics": ("proxemics", "problem.pddl", "expected.json"),
-    "chair-hallway": ("chair", "hallway.pddl", "expected-hallway.json"),
-    "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office.json"),
-    "door": ("door", "problem.pddl", "expected.json"),
+    "coke": ("coke", "problem.pddl", "expected"),
+    "proxemics": ("proxemics", "problem.pddl", "expected"),
+    "chair-hallway": ("chair", "hallway.pddl", "expected-hallway"),
+    "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office"),
+    "door": ("door", "problem.pddl", "expected"),
 }
 
 # design.md section 4, written out with this project's argument names
@@ -70,16 +70,23 @@ def test_links_are_those_of_the_design(run: str) -> None:
     assert explanation.superfluous_steps == ()
 
 
-@pytest.mark.parametrize("run", sorted(RUNS))
-def test_json_matches_golden(run: str) -> None:
-    folder, problem, expected = RUNS[run]
+def golden_args(run: str) -> list[str]:
+    folder, problem, _ = RUNS[run]
     path = EXAMPLES / folder
-    result = run_cli("explain", str(path / "domain.pddl"), str(path / problem),
-                     str(path / "plan"), "--format", "json")
+    return ["explain", str(path / "domain.pddl"), str(path / problem), str(path / "plan")]
+
+
+@pytest.mark.parametrize("run", sorted(RUNS))
+@pytest.mark.parametrize("suffix", [".json", ".txt"])
+def test_output_matches_golden(run: str, suffix: str) -> None:
+    folder, _, expected = RUNS[run]
+    result = run_cli(*golden_args(run), *(["--format", "json"] if suffix == ".json" else []))
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
-    assert json.loads(result.stdout) == json.loads((path / expected).read_text())
-    assert result.stdout == (path / expected).read_text()
+    golden = (EXAMPLES / folder / f"{expected}{suffix}").read_text()
+    if suffix == ".json":
+        assert json.loads(result.stdout) == json.loads(golden)
+    assert result.stdout == golden
 
 
 def test_same_action_is_enabled_or_required_by_the_goal() -> None:

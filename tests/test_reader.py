@@ -145,7 +145,8 @@ def test_unmet_goal_names_the_facts() -> None:
 def test_bad_domains(domain: str, error: type[Exception], message: str) -> None:
     text = domain or "; only a comment"
     with pytest.raises(error, match=message):
-        load(text if "(" in text else text + " ()", COKE_PROBLEM, "(Serve coke)")
+        load(text if "(" in text else text + " ()", "(define (problem p) (:domain d) (:goal (and)))",
+             "")
 
 
 def test_bad_problem_object_is_named() -> None:
@@ -179,3 +180,20 @@ def test_deep_nesting_does_not_crash() -> None:
     deep = "(define (domain d) (:predicates " + "(" * 100_000 + ")" * 100_000 + "))"
     with pytest.raises(PDDLSyntaxError):
         load(deep, COKE_PROBLEM, "(Serve coke)")
+
+
+def test_liberties_of_plan_explainer_files_are_warnings() -> None:
+    domain = """(define (domain lab)
+      (:predicates (at ?r ?p) (open))
+      (:action Move :parameters (?from ?to)
+        :precondition (and (at robot ?from) (open))
+        :effect (and (not (at robot ?from)) (at robot ?to))))"""
+    problem = "(define (problem p) (:domain lab) (:objects robot office lab) (:goal (at robot lab)))"
+    loaded = load(domain, problem, "")
+    assert len(loaded.warnings) == 3
+    assert "has no :requirements" in loaded.warnings[0]
+    assert "has no :init section" in loaded.warnings[1]
+    assert "uses 'robot' as a constant, but only the problem declares it" in loaded.warnings[2]
+    assert loaded.task.init == frozenset()
+    with pytest.raises(PDDLSemanticError, match="undefined constant 'robot'"):
+        load(domain, problem.replace("robot office", "office"), "")

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from pathlib import Path
+
 from aspexplain import solver
 from aspexplain.explanation import (
     GOAL,
@@ -14,9 +17,11 @@ from aspexplain.explanation import (
     Producer,
 )
 from aspexplain.instance import instance_facts
-from aspexplain.sources import Source, load
+from aspexplain.lexicon import LEXICON_NAME, Lexicon, load_lexicon
+from aspexplain.sources import Loaded, Source, load
 from aspexplain.task import Task
 from aspexplain.validate import validate
+from aspexplain.verbalize import causal_explanations, explanations
 
 
 def _producer(raw: int) -> Producer:
@@ -27,8 +32,8 @@ def _consumer(raw: int, task: Task) -> Consumer:
     return GOAL if raw == len(task.steps) else raw
 
 
-def explain_task(task: Task, shortcuts: bool = True) -> Explanation:
-    """Explain a ground task whose plan is valid (see `validate`).
+def explain_task(task: Task, shortcuts: bool = True, lexicon: Lexicon | None = None) -> Explanation:
+    """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
     `shortcuts=False` turns off every sound shortcut: the ASP search decides every candidate.
     """
@@ -43,26 +48,50 @@ def explain_task(task: Task, shortcuts: bool = True) -> Explanation:
         for raw in solution.causal_links
     ]
     demanders = [Demander(str(fact), step) for fact, step in solution.demanders]
-    return Explanation(
+    computed = Explanation(
         plan=tuple(str(step) for step in task.steps),
         links=tuple(sorted(links, key=Link.sort_key)),
         causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
         demanders=tuple(sorted(demanders, key=Demander.sort_key)),
         superfluous_steps=tuple(sorted(solution.superfluous_steps)),
     )
+    words = lexicon or Lexicon()
+    return replace(
+        computed,
+        explanations=tuple(explanations(computed, task, words)),
+        causal_explanations=tuple(causal_explanations(computed, task, words)),
+    )
+
+
+def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:
+    """The lexicon given, else `lexicon.toml` beside the domain file, else the default wording."""
+    if lexicon is None:
+        beside = Path(loaded.domain.file).parent / LEXICON_NAME
+        if loaded.domain.file.startswith("<") or not beside.is_file():
+            return Lexicon()
+        lexicon = beside
+    objects = {**loaded.domain.constants, **loaded.problem.objects}
+    return load_lexicon(Path(lexicon), loaded.domain,
+                        {key: entry.name.text for key, entry in objects.items()})
 
 
 def explain(
-    domain: Source, problem: Source, plan: Source, *, shortcuts: bool = True
+    domain: Source,
+    problem: Source,
+    plan: Source,
+    *,
+    lexicon: Source | None = None,
+    shortcuts: bool = True,
 ) -> Explanation:
     """Explain `plan` for `problem` in `domain`; each is a path or the text itself.
 
-    A plan string that starts with '(' is plan text: one step per line, or `(a x);(b y)`.
+    A plan string holding '(' is plan text: one step per line, or `(a x);(b y)`. The wording
+    comes from `lexicon` (a TOML file), else from `lexicon.toml` beside the domain file.
     Raises an `AspexplainError` subclass for unreadable input or an invalid plan.
     """
     loaded = load(domain, problem, plan)
     validate(loaded.task, loaded.plan_name)
-    return explain_task(loaded.task, shortcuts)
+    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon))
 
 
 def validate_plan(domain: Source, problem: Source, plan: Source) -> None:

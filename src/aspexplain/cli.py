@@ -9,10 +9,10 @@ from pathlib import Path
 from typing import NoReturn
 
 from aspexplain import __version__
-from aspexplain.api import explain_task
+from aspexplain.api import explain_task, find_lexicon
 from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, AspexplainError
 from aspexplain.instance import instance_facts
-from aspexplain.render import superfluous_warnings, to_json, to_text
+from aspexplain.render import superfluous_warnings, to_json, to_plan_explainer, to_text
 from aspexplain.sources import Loaded, folder_triple, load
 from aspexplain.validate import validate
 
@@ -38,8 +38,15 @@ def build_parser() -> argparse.ArgumentParser:
                    "plan; PLAN may be a file or a string such as '(a x);(b y)'")
     explain = commands.add_parser("explain", help="explain each step of a valid plan")
     explain.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
-    explain.add_argument("--format", choices=("text", "json"), default="text",
-                         help="output format (default: text)")
+    explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
+                         help="text (default), json, or the JSON of the paper's plan-explainer")
+    explain.add_argument("--links", choices=("ed", "causal"), default="ed",
+                         help="word the E- and D-links (default), or the causal links as the "
+                         "standard approach reads them, for contrast")
+    explain.add_argument("--step", type=int, metavar="N", help="explain only step N (from 0)")
+    explain.add_argument("--lexicon", metavar="FILE",
+                         help="TOML lexicon for the wording (default: lexicon.toml beside the "
+                         "domain, if there is one)")
     validate_cmd = commands.add_parser("validate", help="check that a plan is valid")
     validate_cmd.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
     facts = commands.add_parser("facts", help="print the plan as ASP instance facts")
@@ -69,10 +76,24 @@ def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if arguments.command == "facts":
         sys.stdout.write(instance_facts(loaded.task))
         return EXIT_OK
-    explanation = explain_task(loaded.task)
+    steps = len(loaded.task.steps)
+    if arguments.step is not None and not 0 <= arguments.step < steps:
+        parser.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
+                     if steps else f"--step {arguments.step}: the plan has no steps")
+    lexicon = find_lexicon(loaded, arguments.lexicon)
+    explanation = explain_task(loaded.task, lexicon=lexicon)
     for warning in superfluous_warnings(explanation):
         print(f"aspexplain: {warning}", file=sys.stderr)
-    output = to_json(explanation) if arguments.format == "json" else to_text(explanation)
+    entries = (explanation.causal_explanations if arguments.links == "causal"
+               else explanation.explanations)
+    if arguments.step is not None:
+        entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
+    if arguments.format == "json":
+        output = to_json(explanation, entries)
+    elif arguments.format == "plan-explainer":
+        output = to_plan_explainer(explanation, entries)
+    else:
+        output = to_text(entries)
     sys.stdout.write(output)
     return EXIT_OK
 

@@ -70,6 +70,21 @@ class Demander:
 
 
 @dataclass(frozen=True)
+class StepExplanation:
+    """The words for one step: its index, its action as in the plan, and the sentences.
+
+    A last entry with action "goal" holds what Init alone contributes to the goal, if anything.
+    """
+
+    step: int
+    action: str
+    text: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"step": self.step, "action": self.action, "text": self.text}
+
+
+@dataclass(frozen=True)
 class Explanation:
     """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON."""
 
@@ -78,6 +93,8 @@ class Explanation:
     causal_links: tuple[CausalLink, ...]
     demanders: tuple[Demander, ...]
     superfluous_steps: tuple[int, ...]
+    explanations: tuple[StepExplanation, ...] = ()
+    causal_explanations: tuple[StepExplanation, ...] = ()
 
     @property
     def e_links(self) -> tuple[Link, ...]:
@@ -94,4 +111,5 @@ class Explanation:
             "causal_links": [link.to_json() for link in self.causal_links],
             "demanders": [demander.to_json() for demander in self.demanders],
             "superfluous_steps": list(self.superfluous_steps),
+            "explanations": [entry.to_json() for entry in self.explanations],
         }

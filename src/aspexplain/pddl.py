@@ -123,6 +123,9 @@ class Domain:
     constants: dict[str, TypedName]
     predicates: dict[str, Predicate]
     actions: dict[str, Action]
+    # names the actions use as constants without declaring them: a liberty some files take,
+    # settled when the problem declares them as objects (see parse_problem)
+    undeclared_constants: dict[str, Location]
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """Whether type `sub` is `sup` or below it (lower-case names)."""
@@ -358,7 +361,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     """Read a domain file; return it and any warnings (liberties taken)."""
     warnings: list[str] = []
     name, sections, _ = _define(text, file, "domain")
-    requirements: frozenset[str] = frozenset()
+    requirements: frozenset[str] | None = None
     types: dict[str, tuple[str, ...]] = {}
     type_names: dict[str, str] = {ROOT_TYPE: ROOT_TYPE}
     constants: dict[str, TypedName] = {}
@@ -408,9 +411,14 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
         else:
             raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'",
                                   section.location)
+    if requirements is None:
+        warnings.append(f"{name.location}: domain '{name.text}' has no :requirements; reading "
+                        "it with every supported feature (negation, typing, equality)")
+        requirements = frozenset()
     actions: dict[str, Action] = {}
+    undeclared: dict[str, Location] = {}
     for section, action_name in raw_actions:
-        action = _action(section, action_name, predicates, constants, type_uses)
+        action = _action(section, action_name, predicates, constants, type_uses, undeclared)
         if action_name.lower in actions:
             first = actions[action_name.lower].name.location
             raise PDDLSemanticError(
@@ -422,7 +430,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
         if type_name != ROOT_TYPE and type_name not in types:
             raise PDDLSemanticError(f"undefined type '{type_name}'", location)
     domain = Domain(name.text, file, requirements, types, type_names, constants, predicates,
-                    actions)
+                    actions, undeclared)
     return domain, warnings
 
 
@@ -432,6 +440,7 @@ def _action(
     predicates: dict[str, Predicate],
     constants: dict[str, TypedName],
     type_uses: list[tuple[str, Location]],
+    undeclared: dict[str, Location],
 ) -> Action:
     parameters: list[TypedName] = []
     precondition: list[LiteralTemplate] = []
@@ -462,11 +471,12 @@ def _action(
                                   key_node.location)
     variables = {p.name.text.lower() for p in parameters}
     for literal in precondition:
-        _check_atom(literal.atom, predicates, variables, constants, f"action '{name.text}'")
+        _check_atom(literal.atom, predicates, variables, constants, undeclared,
+                    f"action '{name.text}'")
     for atom in (*add, *delete):
         if atom.predicate == "=":
             raise PDDLSemanticError("equality cannot be an effect", atom.location)
-        _check_atom(atom, predicates, variables, constants, f"action '{name.text}'")
+        _check_atom(atom, predicates, variables, constants, undeclared, f"action '{name.text}'")
     return Action(Name(name.text, name.location), tuple(parameters), tuple(precondition),
                   tuple(add), tuple(delete))
 
@@ -476,6 +486,7 @@ def _check_atom(
     predicates: dict[str, Predicate],
     variables: set[str],
     constants: dict[str, TypedName],
+    undeclared: dict[str, Location],
     where: str,
 ) -> None:
     if atom.predicate == "=":
@@ -498,7 +509,7 @@ def _check_atom(
             if term not in variables:
                 raise PDDLSemanticError(f"{where}: undefined variable '{term}'", atom.location)
         elif term not in constants:
-            raise PDDLSemanticError(f"{where}: undefined constant '{term}'", atom.location)
+            undeclared.setdefault(term, atom.location)
 
 
 def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[str]]:
@@ -509,7 +520,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     objects: dict[str, TypedName] = {}
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
-    seen_goal = False
+    seen_goal = seen_init = False
     for node in sections:
         head, section = _section(node)
         if head == ":domain":
@@ -533,6 +544,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                         raise PDDLSemanticError(f"undefined type '{type_name}'",
                                                 entry.name.location)
         elif head == ":init":
+            seen_init = True
             for item in section.items[1:]:
                 fact = _expect_list(item, "an initial fact in parentheses")
                 if fact.head() == "=":
@@ -563,6 +575,14 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                                   section.location)
     if not seen_goal:
         raise PDDLSyntaxError("the problem has no (:goal ...) section", define_location)
+    if not seen_init:
+        warnings.append(f"{define_location}: problem '{name.text}' has no :init section; "
+                        "reading the initial state as empty")
+    for constant, location in domain.undeclared_constants.items():
+        if constant not in objects:
+            raise PDDLSemanticError(f"undefined constant '{constant}'", location)
+        warnings.append(f"{location}: the domain uses '{objects[constant].name.text}' as a "
+                        "constant, but only the problem declares it (as an object)")
     names = {**domain.constants, **objects}
     for literal in (*init, *goal):
         _check_ground(literal, domain, names)

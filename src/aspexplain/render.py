@@ -1,35 +1,53 @@
-"""Render an explanation for people (text) and programs (JSON)."""
+"""Render an explanation for people (text) and programs (JSON, plan-explainer's JSON)."""
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
+from typing import Any
 
-from aspexplain.explanation import GOAL, INIT, Consumer, Explanation, Producer
-
-
-def _producer(producer: Producer, plan: tuple[str, ...]) -> str:
-    return "Init" if producer == INIT else f"{producer} {plan[int(producer)]}"
+from aspexplain.explanation import GOAL, INIT, Explanation, Link, StepExplanation
 
 
-def _consumer(consumer: Consumer, plan: tuple[str, ...]) -> str:
-    return "Goal" if consumer == GOAL else f"{consumer} {plan[int(consumer)]}"
+def to_text(entries: Sequence[StepExplanation]) -> str:
+    """One paragraph per step, opened by the step's number and action."""
+    paragraphs = []
+    for entry in entries:
+        heading = "Goal" if entry.action == "goal" else f"{entry.step} {entry.action}"
+        paragraphs.append(f"{heading}\n{entry.text}\n")
+    return "\n".join(paragraphs)
 
 
-def to_text(explanation: Explanation) -> str:
-    plan = explanation.plan
-    lines = [f"Plan ({len(plan)} steps):"]
-    lines += [f"  {index} {step}" for index, step in enumerate(plan)]
-    lines.append("Links (D: the fact demands the consumer; E: it enables it):")
-    for link in explanation.links:
-        lines.append(
-            f"  {link.kind}-LINK({_producer(link.producer, plan)}, {link.fact}, "
-            f"{_consumer(link.consumer, plan)})"
-        )
-    return "\n".join(lines) + "\n"
+def _dump(data: dict[str, Any]) -> str:
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
-def to_json(explanation: Explanation) -> str:
-    return json.dumps(explanation.to_json(), indent=2, ensure_ascii=False) + "\n"
+def to_json(explanation: Explanation, entries: Sequence[StepExplanation]) -> str:
+    data = explanation.to_json()
+    data["explanations"] = [entry.to_json() for entry in entries]
+    return _dump(data)
+
+
+def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanation]) -> str:
+    """The JSON of the paper's own tool (existenzquantor/plan-explainer), names in lower case."""
+    goal_step = len(explanation.plan)
+
+    def row(link: Link) -> list[Any]:
+        if link.producer == INIT:
+            producer: list[Any] = [-1, "Init"]
+        else:
+            producer = [link.producer, explanation.plan[int(link.producer)].lower()]
+        if link.consumer == GOAL:
+            consumer: list[Any] = [goal_step, "Goal"]
+        else:
+            consumer = [link.consumer, explanation.plan[int(link.consumer)].lower()]
+        return [*producer, link.fact.lower(), *consumer]
+
+    return _dump({
+        "D-LINKS": [row(link) for link in explanation.d_links],
+        "E-LINKS": [row(link) for link in explanation.e_links],
+        "VERBALIZATION": {f"ACTION{e.step}": e.text for e in entries if e.action != "goal"},
+    })
 
 
 def superfluous_warnings(explanation: Explanation) -> list[str]:

@@ -108,3 +108,9 @@ def test_asp_readme_shows_what_the_links_command_prints() -> None:
         with contextlib.suppress(FileNotFoundError):
             (REPO / leftover).unlink()
     assert _atoms(result.stdout) == shown_atoms
+
+
+def test_readme_door_paragraph_is_what_explain_prints() -> None:
+    shown = re.search(r"then what it makes possible:\n\n```\n(.*?)```", README, re.DOTALL)[1]
+    result = run_cli("explain", "examples/door", "--step", "2")
+    assert result.stdout == shown

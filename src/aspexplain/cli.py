@@ -13,7 +13,7 @@ from aspexplain.api import explain_task, find_lexicon
 from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, AspexplainError
 from aspexplain.instance import instance_facts
 from aspexplain.render import superfluous_warnings, to_json, to_plan_explainer, to_text
-from aspexplain.sources import Loaded, folder_triple, load
+from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, folder_triple, load
 from aspexplain.validate import validate
 
 EXIT_INTERNAL = 70
@@ -34,9 +34,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"aspexplain {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                      parser_class=_Parser)
+    limits = argparse.ArgumentParser(add_help=False)
+    limits.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
+                        help=f"refuse input files larger than this (default: "
+                        f"{DEFAULT_MAX_INPUT_MB})")
     inputs_help = ("DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and a "
                    "plan; PLAN may be a file or a string such as '(a x);(b y)'")
-    explain = commands.add_parser("explain", help="explain each step of a valid plan")
+    explain = commands.add_parser("explain", help="explain each step of a valid plan",
+                                  parents=[limits])
     explain.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
     explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
                          help="text (default), json, or the JSON of the paper's plan-explainer")
@@ -47,26 +52,28 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
-    validate_cmd = commands.add_parser("validate", help="check that a plan is valid")
+    validate_cmd = commands.add_parser("validate", help="check that a plan is valid",
+                                       parents=[limits])
     validate_cmd.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
-    facts = commands.add_parser("facts", help="print the plan as ASP instance facts")
+    facts = commands.add_parser("facts", help="print the plan as ASP instance facts",
+                                parents=[limits])
     facts.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
     return parser
 
 
-def _load(inputs: list[str], parser: argparse.ArgumentParser) -> Loaded:
+def _load(inputs: list[str], max_mb: float, parser: argparse.ArgumentParser) -> Loaded:
     if len(inputs) == 1:
         domain, problem, plan = folder_triple(Path(inputs[0]))
-        return load(domain, problem, plan)
+        return load(domain, problem, plan, max_mb)
     if len(inputs) == 3:
         plan = inputs[2]
         is_text = "(" in plan or not plan.strip()
-        return load(Path(inputs[0]), Path(inputs[1]), plan if is_text else Path(plan))
+        return load(Path(inputs[0]), Path(inputs[1]), plan if is_text else Path(plan), max_mb)
     parser.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
 
 
 def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    loaded = _load(arguments.inputs, parser)
+    loaded = _load(arguments.inputs, arguments.max_input_mb, parser)
     for warning in loaded.warnings:
         print(f"aspexplain: warning: {warning}", file=sys.stderr)
     validate(loaded.task, loaded.plan_name)

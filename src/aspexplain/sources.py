@@ -18,6 +18,9 @@ from aspexplain.task import Task
 Source = str | Path
 
 PLAN_NAMES = ("plan", "plan.txt", "plan.ipc")
+# Reading costs about 2 s and 70 MB of memory per MB of PDDL; real domains and problems are far
+# smaller (the largest IPC corpus problem has 159 KB), so larger files are refused up front.
+DEFAULT_MAX_INPUT_MB = 20
 
 
 @dataclass(frozen=True)
@@ -28,13 +31,17 @@ class Text:
     name: str
 
 
-def read_file(path: Path) -> Text:
+def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
     name = str(path)
     if not path.exists():
         raise InputError("no such file", Location(name))
     if path.is_dir():
         raise InputError("is a directory, expected a file", Location(name))
     try:
+        size = path.stat().st_size
+        if size > max_mb * 2**20:
+            raise InputError(f"is {size / 2**20:.1f} MB, over the input limit of {max_mb:g} MB "
+                             "(--max-input-mb raises it)", Location(name))
         data = path.read_bytes()
     except OSError as error:
         raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
@@ -50,11 +57,11 @@ def read_file(path: Path) -> Text:
     return Text(text, name)
 
 
-def read_pddl(source: Source, kind: str) -> Text:
+def read_pddl(source: Source, kind: str, max_mb: float) -> Text:
     """A domain or problem: a path, or PDDL text itself (anything holding a parenthesis)."""
     if isinstance(source, str) and "(" in source:
         return Text(source, f"<{kind}>")
-    return read_file(Path(source))
+    return read_file(Path(source), max_mb)
 
 
 @dataclass(frozen=True)
@@ -68,14 +75,16 @@ class Loaded:
     warnings: tuple[str, ...]
 
 
-def load(domain: Source, problem: Source, plan: Source) -> Loaded:
+def load(
+    domain: Source, problem: Source, plan: Source, max_mb: float = DEFAULT_MAX_INPUT_MB
+) -> Loaded:
     """Parse domain, problem and plan, and ground the plan's steps.
 
     A `str` holding a parenthesis is the text itself (for the plan, so is a blank string: the
     empty plan); anything else is a path.
     """
-    domain_text = read_pddl(domain, "domain")
-    problem_text = read_pddl(problem, "problem")
+    domain_text = read_pddl(domain, "domain", max_mb)
+    problem_text = read_pddl(problem, "problem", max_mb)
     parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
     parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
                                                      parsed_domain)
@@ -84,7 +93,7 @@ def load(domain: Source, problem: Source, plan: Source) -> Loaded:
         steps = parse_plan_file(plan, "<plan>") if "\n" in plan.strip() else parse_compact(plan)
         plan_name = "<plan>"
     else:
-        plan_text = read_file(Path(plan))
+        plan_text = read_file(Path(plan), max_mb)
         steps = parse_plan_file(plan_text.text, plan_text.name)
         plan_name = plan_text.name
     task = ground(parsed_domain, parsed_problem, steps)

@@ -1,0 +1,87 @@
+"""Bad input: one clear line on stderr and a documented exit code, never a traceback.
+
+Each folder in tests/bad/ is a case: the files it holds replace those of examples/coke, and
+`case.toml` gives the arguments (default: explain DOMAIN PROBLEM PLAN), the exit code and the
+start of the message. `{case}`, `{domain}`, `{problem}` and `{plan}` stand for paths.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from conftest import EXAMPLES, REPO, run_cli
+
+BAD = Path(__file__).resolve().parent / "bad"
+CASES = sorted(p.name for p in BAD.iterdir() if (p / "case.toml").is_file())
+
+
+def documented_exit_codes() -> set[int]:
+    table = (REPO / "README.md").read_text().split("### Exit codes", 1)[1].split("\n\n", 2)[1]
+    return {int(code) for code in re.findall(r"^\| (\d+) \|", table, flags=re.MULTILINE)}
+
+
+def _relative(path: Path) -> str:
+    return str(path.relative_to(REPO))
+
+
+def _fill(text: str, paths: dict[str, str]) -> str:
+    for key, path in paths.items():
+        text = text.replace(f"{{{key}}}", path)
+    return text
+
+
+def test_there_are_enough_cases() -> None:
+    assert len(CASES) >= 40
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_bad_input(name: str) -> None:
+    folder = BAD / name
+    case = tomllib.loads((folder / "case.toml").read_text())
+    paths = {"case": _relative(folder)}
+    for key, file in (("domain", "domain.pddl"), ("problem", "problem.pddl"), ("plan", "plan")):
+        own = folder / file
+        paths[key] = _relative(own if own.exists() else EXAMPLES / "coke" / file)
+    args = [_fill(a, paths) for a in case.get("args", ["explain", "{domain}", "{problem}",
+                                                        "{plan}"])]
+    if (folder / "lexicon.toml").is_file():
+        args += ["--lexicon", _relative(folder / "lexicon.toml")]
+    result = run_cli(*args)
+    message = _fill(case["message"], paths)
+    if not message.startswith("aspexplain:"):
+        message = f"aspexplain: {message}"
+    assert result.returncode == case["exit"], result.stderr
+    assert case["exit"] in documented_exit_codes()
+    assert result.stderr.startswith(message), result.stderr
+    assert result.stderr.count("\n") == 1
+    assert "Traceback" not in result.stderr
+    assert result.stdout == ""
+
+
+def test_nesting_100000_deep_is_one_line(tmp_path: Path) -> None:
+    domain = tmp_path / "domain.pddl"
+    domain.write_text("(define (domain d)\n(:predicates " + "(" * 100_000 + ")" * 100_000 + "))\n")
+    result = run_cli("validate", str(domain), str(EXAMPLES / "coke" / "problem.pddl"),
+                     str(EXAMPLES / "coke" / "plan"))
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"aspexplain: {domain}:2:")
+    assert result.stderr.count("\n") == 1
+
+
+def test_a_50_mb_problem_is_refused_quickly(tmp_path: Path) -> None:
+    problem = tmp_path / "problem.pddl"
+    filler = "(inFridge coke) " * 4 + "\n"
+    with problem.open("w") as out:
+        out.write("(define (problem big) (:domain coke) (:objects coke - drink) (:init\n")
+        for _ in range(50 * 2**20 // len(filler)):
+            out.write(filler)
+        out.write(") (:goal (served coke)))\n")
+    result = run_cli("explain", str(EXAMPLES / "coke" / "domain.pddl"), str(problem),
+                     str(EXAMPLES / "coke" / "plan"))
+    assert result.returncode == 2
+    assert result.stderr == (f"aspexplain: {problem}: is 50.0 MB, over the input limit of 20 MB "
+                             "(--max-input-mb raises it)\n")

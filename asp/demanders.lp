@@ -5,6 +5,8 @@ Shows: demander(F,T).
 #include "lib/input.lp".
 #include "lib/basics.lp".
 #include "lib/states.lp".
+#include "lib/candidates.lp".
+#include "lib/run.lp".
 #include "lib/counterfactual.lp".
 #show.
 #show demander/2.

@@ -4,7 +4,6 @@ Shows: e_link(P,F,T), d_link(P,F,T), causal_link(P,F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
-#include "lib/states.lp".
 #include "lib/producers.lp".
 #include "lib/causal_links.lp".
 #include "lib/enablers.lp".

@@ -4,6 +4,9 @@ Shows: superfluous(T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/run.lp".
 #include "lib/subsequence.lp".
+#defined candidate/2.
+#defined negate/2.
 #show.
 #show superfluous/1.

@@ -1,12 +1,10 @@
 %*! Literals, time points and what each step makes true.
-Reads:   length/1, atom/1, add/2, del/2.
-Defines: time(T)          T is a time point 0..N (N, the goal's time, included).
-         complement(F,G)  G is the negation of fact F.
+Reads:   atom/1, add/2, del/2.
+Defines: complement(F,G)  G is the negation of fact F.
          makes(F,T)       fact F holds after step T whatever held before (effects are
                           applied deletes first, then adds).
 The only place effects are read: conditional effects would change makes/2, not its users.
 *%
-time(0..N) :- length(N).
 complement(pos(A),neg(A)) :- atom(A).
 complement(neg(A),pos(A)) :- atom(A).
 makes(pos(A),T) :- add(A,T).

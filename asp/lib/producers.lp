@@ -1,9 +1,13 @@
-%*! PRODUCER (design 3): who made a fact true for the consumer reading it at time T.
-Reads:   holds/2, step/2, complement/2, makes/2.
-Defines: producer(P,F,T)  P (a step number, or init) produced F and nothing between P and T
-                          made F false. Re-producing a true fact adds a producer
-                          (overdetermination), so a fact can have several.
+%*! PRODUCER (design 3), for the facts whose producers are asked for.
+Reads:   need/2, makes/2, complement/2, init/1, atom/1.
+Defines: producer(P,F,T)  P (a step, or init) produced F for consumer time T, and no step
+                          between P and T made F false. Re-producing a true fact adds a
+                          producer (overdetermination), so a fact can have several.
+         initially(F)     F holds in s_0.
 *%
-producer(init,F,0) :- holds(F,0).
-producer(J,F,J+1) :- makes(F,J).
-producer(P,F,T+1) :- producer(P,F,T), step(T,_), complement(F,G), not makes(G,T).
+initially(pos(A)) :- init(A).
+initially(neg(A)) :- atom(A), not init(A).
+falsified(F,J) :- makes(G,J), complement(F,G).
+last_false(F,T,L) :- need(F,T), L = #max { J : falsified(F,J), J < T }.
+producer(J,F,T) :- need(F,T), last_false(F,T,L), makes(F,J), L < J, J < T.
+producer(init,F,T) :- need(F,T), last_false(F,T,#inf), initially(F).

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
 from aspexplain import solver
+from aspexplain.decisions import decide_all
 from aspexplain.explanation import (
     GOAL,
     INIT,
@@ -18,6 +20,7 @@ from aspexplain.explanation import (
 )
 from aspexplain.instance import instance_facts
 from aspexplain.lexicon import LEXICON_NAME, Lexicon, load_lexicon
+from aspexplain.solver import Deadline
 from aspexplain.sources import Loaded, Source, load
 from aspexplain.task import Task
 from aspexplain.validate import validate
@@ -32,28 +35,41 @@ def _consumer(raw: int, task: Task) -> Consumer:
     return GOAL if raw == len(task.steps) else raw
 
 
-def explain_task(task: Task, shortcuts: bool = True, lexicon: Lexicon | None = None) -> Explanation:
+def explain_task(
+    task: Task,
+    shortcuts: bool = True,
+    lexicon: Lexicon | None = None,
+    timeout: float | None = None,
+    progress: Callable[[int, int], None] = lambda done, total: None,
+) -> Explanation:
     """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
-    `shortcuts=False` turns off every sound shortcut: the ASP search decides every candidate.
+    `shortcuts=False` turns off every sound shortcut: the ASP search decides every question.
+    With `timeout` (seconds), questions not decided in time are listed as undecided.
     """
-    solution = solver.solve(task, instance_facts(task), shortcuts)
+    instance = instance_facts(task)
+    decided = decide_all(task, instance, shortcuts, Deadline(timeout), progress)
+    grouped = solver.links(task, instance, decided.demanders)
     links = [
         Link(kind, _producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
-        for kind, group in (("E", solution.e_links), ("D", solution.d_links))
-        for raw in group
+        for kind, name in (("E", "e_link"), ("D", "d_link"))
+        for raw in grouped[name]
+        if kind == "D" or (raw.fact, raw.consumer) not in decided.undecided
     ]
     causal = [
         CausalLink(_producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
-        for raw in solution.causal_links
+        for raw in grouped["causal_link"]
     ]
-    demanders = [Demander(str(fact), step) for fact, step in solution.demanders]
+    demanders = [Demander(str(fact), step) for fact, step in decided.demanders]
+    undecided = [Demander(str(fact), step) for fact, step in decided.undecided]
     computed = Explanation(
         plan=tuple(str(step) for step in task.steps),
         links=tuple(sorted(links, key=Link.sort_key)),
         causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
         demanders=tuple(sorted(demanders, key=Demander.sort_key)),
-        superfluous_steps=tuple(sorted(solution.superfluous_steps)),
+        superfluous_steps=tuple(sorted(decided.superfluous_steps)),
+        undecided=tuple(sorted(undecided, key=Demander.sort_key)),
+        undecided_steps=tuple(sorted(decided.undecided_steps)),
     )
     words = lexicon or Lexicon()
     return replace(

@@ -86,15 +86,28 @@ class StepExplanation:
 
 @dataclass(frozen=True)
 class Explanation:
-    """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON."""
+    """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON.
+
+    `undecided` holds the (fact, step) questions a time limit left open: such a fact is neither
+    in `demanders` nor behind an E-link. `undecided_steps` are steps not known to be
+    superfluous or not.
+    """
+
 
     plan: tuple[str, ...]
     links: tuple[Link, ...]
     causal_links: tuple[CausalLink, ...]
     demanders: tuple[Demander, ...]
     superfluous_steps: tuple[int, ...]
+    undecided: tuple[Demander, ...] = ()
+    undecided_steps: tuple[int, ...] = ()
     explanations: tuple[StepExplanation, ...] = ()
     causal_explanations: tuple[StepExplanation, ...] = ()
+
+    @property
+    def complete(self) -> bool:
+        """Whether every question was decided (no time limit cut the search short)."""
+        return not self.undecided and not self.undecided_steps
 
     @property
     def e_links(self) -> tuple[Link, ...]:
@@ -111,5 +124,7 @@ class Explanation:
             "causal_links": [link.to_json() for link in self.causal_links],
             "demanders": [demander.to_json() for demander in self.demanders],
             "superfluous_steps": list(self.superfluous_steps),
+            **({"undecided": [d.to_json() for d in self.undecided],
+                "undecided_steps": list(self.undecided_steps)} if not self.complete else {}),
             "explanations": [entry.to_json() for entry in self.explanations],
         }

@@ -1,11 +1,14 @@
 """The one module that talks to clingo: ground the encodings on an instance, read the answers.
 
-Everything it returns is plain typed Python (facts, step numbers); no `clingo.Symbol` leaves it.
+Everything it takes and returns is plain typed Python (facts, step numbers); no `clingo.Symbol`
+leaves it.
 """
 
 from __future__ import annotations
 
 import logging
+import time
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,12 +16,14 @@ import clingo
 
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
-from aspexplain.relevance import consumed_after, follows_droppable, needs_search
 from aspexplain.task import Atom, Fact, Task
 
 log = logging.getLogger("aspexplain.clingo")
 
 INIT_PRODUCER = -1  # how an Init producer comes back from the encodings
+
+# A demander question: does `fact` (None: nothing, i.e. is the step droppable) demand `step`?
+Question = tuple[Fact | None, int]
 
 
 @dataclass(frozen=True)
@@ -30,24 +35,15 @@ class RawLink:
     consumer: int
 
 
-@dataclass(frozen=True)
-class Solution:
-    demanders: frozenset[tuple[Fact, int]]
-    e_links: frozenset[RawLink]
-    d_links: frozenset[RawLink]
-    causal_links: frozenset[RawLink]
-    superfluous_steps: frozenset[int]
-
-
 def _on_message(code: clingo.MessageCode, message: str) -> None:
     # An unsafe or ill-formed program, or an undefined atom, is a bug of ours: tests fail on it.
     log.warning("clingo %s: %s", code.name, message.strip())
 
 
-def _control(arguments: list[str], root: Path, instance: str) -> clingo.Control:
+def _control(arguments: list[str], root: Path, program: str) -> clingo.Control:
     control = clingo.Control(arguments, logger=_on_message)
     control.load(str(root))
-    control.add("base", [], instance)
+    control.add("base", [], program)
     control.ground([("base", [])])
     return control
 
@@ -67,35 +63,91 @@ class _Reader:
         return RawLink(number, self.fact(fact), consumer.number)
 
 
-def demanders(task: Task, instance: str, shortcuts: bool = True) -> frozenset[tuple[Fact, int]]:
-    """Decide every candidate (fact, step), by one solve call under the assumption negate(F,T).
+def _question_term(question: Question) -> str:
+    fact, step = question
+    return f"{'none' if fact is None else fact_term(fact)},{step}"
 
-    With `shortcuts`, first ask per step whether it is droppable, and settle with that answer
-    the candidates `relevance` shows it decides; without, search every candidate.
+
+class Deadline:
+    """A wall-clock limit shared by the solve calls of one explanation (None: no limit)."""
+
+    def __init__(self, seconds: float | None) -> None:
+        self.end = None if seconds is None else time.monotonic() + seconds
+
+    def left(self) -> float | None:
+        return None if self.end is None else self.end - time.monotonic()
+
+    def passed(self) -> bool:
+        left = self.left()
+        return left is not None and left <= 0
+
+
+def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
+           deadline: Deadline) -> bool | None:
+    """Satisfiable under the assumption; None when the deadline passed first."""
+    left = deadline.left()
+    if left is None:
+        return bool(control.solve(assumptions=[(assumption, value)]).satisfiable)
+    if left <= 0:
+        return None
+    with control.solve(assumptions=[(assumption, value)], async_=True) as handle:
+        if not handle.wait(left):
+            handle.cancel()
+            return None
+        return bool(handle.get().satisfiable)
+
+
+def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
+           progress: Callable[[], None] = lambda: None) -> dict[Question, bool]:
+    """Answer the questions, one brave-enumeration solve per step.
+
+    Under the assumption start(T), the brave consequences over negate/2 are exactly the
+    questions about step T whose answer is yes: each model witnesses at least one new one, and
+    the last call proves there are no more. When the deadline passes, a question already
+    witnessed is yes; the others of that step are missing from the result.
     """
-    reader = _Reader(task)
-    control = _control([], encoding("demanders.lp"), instance)
-    by_step: dict[int, list[clingo.Symbol]] = {}
-    for atom in control.symbolic_atoms.by_signature("negate", 2):
-        by_step.setdefault(atom.symbol.arguments[1].number, []).append(atom.symbol)
-    consumed = consumed_after(task)
-    found: set[tuple[Fact, int]] = set()
-    for step in sorted(by_step):
-        null = clingo.Function("negate", [clingo.Function("none"), clingo.Number(step)])
-        droppable = control.solve(assumptions=[(null, True)]).satisfiable if shortcuts else False
-        for candidate in sorted(by_step[step], key=str):
-            if candidate == null:
-                continue
-            fact = reader.fact(candidate.arguments[0])
-            if shortcuts and follows_droppable(fact, consumed[step]):
-                decided = droppable
-            elif shortcuts and not droppable and not needs_search(fact, consumed[step]):
-                decided = False
-            else:
-                decided = control.solve(assumptions=[(candidate, True)]).satisfiable
-            if decided:
-                found.add((fact, step))
-    return frozenset(found)
+    if not questions:
+        return {}
+    facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
+    control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
+                       instance + facts)
+    by_step: dict[int, list[Question]] = {}
+    for question in questions:
+        by_step.setdefault(question[1], []).append(question)
+    answers: dict[Question, bool] = {}
+    for step, asked in by_step.items():
+        witnessed: set[str] = set()
+
+        def keep(model: clingo.Model, witnessed: set[str] = witnessed) -> None:
+            witnessed.update(str(symbol) for symbol in model.symbols(shown=True))
+
+        finished = _enumerate(control, clingo.Function("start", [clingo.Number(step)]), keep,
+                              deadline)
+        for question in asked:
+            yes = f"negate({_question_term(question)})" in witnessed
+            if yes or finished:
+                answers[question] = yes
+        progress()
+        if not finished:
+            break
+    return answers
+
+
+def _enumerate(control: clingo.Control, assumption: clingo.Symbol,
+               on_model: Callable[[clingo.Model], None], deadline: Deadline) -> bool:
+    """Enumerate under the assumption; False when the deadline cut it short."""
+    left = deadline.left()
+    if left is None:
+        control.solve(assumptions=[(assumption, True)], on_model=on_model)
+        return True
+    if left <= 0:
+        return False
+    with control.solve(assumptions=[(assumption, True)], on_model=on_model,
+                       async_=True) as handle:
+        if not handle.wait(left):
+            handle.cancel()
+            return False
+    return True
 
 
 def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
@@ -110,12 +162,11 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     return symbols
 
 
-def links(
-    task: Task, instance: str, found: frozenset[tuple[Fact, int]]
-) -> dict[str, frozenset[RawLink]]:
+def links(task: Task, instance: str,
+          demanders: Iterable[tuple[Fact, int]]) -> dict[str, frozenset[RawLink]]:
     """E-links, D-links and causal links, given the demanders."""
     reader = _Reader(task)
-    demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(found))
+    demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(demanders))
     control = _control([], encoding("links.lp"), instance + demander_facts)
     grouped: dict[str, set[RawLink]] = {"e_link": set(), "d_link": set(), "causal_link": set()}
     for symbol in _single_model(control):
@@ -123,20 +174,15 @@ def links(
     return {name: frozenset(values) for name, values in grouped.items()}
 
 
-def superfluous_steps(instance: str) -> frozenset[int]:
-    """Steps some valid subsequence of the plan omits (brave consequences)."""
-    control = _control(["--enum-mode=brave", "--models=0"], encoding("superfluous.lp"), instance)
-    return frozenset(symbol.arguments[0].number for symbol in _single_model(control))
-
-
-def solve(task: Task, instance: str, shortcuts: bool = True) -> Solution:
-    """Demanders first (they are input to the links), then links and superfluous steps."""
-    found = demanders(task, instance, shortcuts)
-    grouped = links(task, instance, found)
-    return Solution(
-        demanders=found,
-        e_links=grouped["e_link"],
-        d_links=grouped["d_link"],
-        causal_links=grouped["causal_link"],
-        superfluous_steps=superfluous_steps(instance),
-    )
+def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:
+    """For each step: does some valid subsequence of the plan leave it out?"""
+    if not steps:
+        return {}
+    control = _control([], encoding("superfluous.lp"), instance)
+    answers: dict[int, bool] = {}
+    for step in steps:
+        answer = _solve(control, clingo.Function("in", [clingo.Number(step)]), False, deadline)
+        if answer is None:
+            break
+        answers[step] = answer
+    return answers

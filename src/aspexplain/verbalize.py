@@ -13,7 +13,6 @@ from collections.abc import Callable, Sequence
 from aspexplain.explanation import (
     GOAL,
     INIT,
-    CausalLink,
     Consumer,
     Explanation,
     Link,
@@ -68,11 +67,28 @@ def _step_link(words: _Words, link: Link) -> str:
                      f"{words.consumer(link.consumer)}")
 
 
+class _Index:
+    """Links grouped by consumer and by producer, so each step finds its own at once."""
+
+    def __init__(self, links: Sequence[Link]) -> None:
+        self.by_consumer: dict[Consumer, list[Link]] = {}
+        self.by_producer: dict[object, list[Link]] = {}
+        for link in links:
+            self.by_consumer.setdefault(link.consumer, []).append(link)
+            self.by_producer.setdefault(link.producer, []).append(link)
+
+    def consumed(self, consumer: Consumer) -> list[Link]:
+        return self.by_consumer.get(consumer, [])
+
+    def produced(self, producer: object) -> list[Link]:
+        return self.by_producer.get(producer, [])
+
+
 def _init_sentence(
-    words: _Words, links: Sequence[Link], kind: str, consumer: Consumer
+    words: _Words, index: _Index, kind: str, consumer: Consumer
 ) -> list[str]:
-    facts = [words.fact(link.fact) for link in links
-             if link.kind == kind and link.producer == INIT and link.consumer == consumer]
+    facts = [words.fact(link.fact) for link in index.consumed(consumer)
+             if link.kind == kind and link.producer == INIT]
     if not facts:
         return []
     if consumer == GOAL:
@@ -94,18 +110,17 @@ def _paragraphs(task: Task, sentences_of: Callable[[int], list[str]],
 def explanations(explanation: Explanation, task: Task, lexicon: Lexicon) -> list[StepExplanation]:
     """One explanation per step (and one for the goal when Init alone fulfills part of it)."""
     words = _Words(task, lexicon)
-    links = explanation.links
+    index = _Index(explanation.links)
 
-    def sentences_of(index: int) -> list[str]:
-        required = _init_sentence(words, links, "D", index)
-        required += [_step_link(words, link) for link in links
-                     if link.kind == "D" and link.consumer == index and link.producer != INIT]
-        enabled = [_step_link(words, link) for link in links
-                   if link.kind == "E" and link.producer == index]
-        enabled += _init_sentence(words, links, "E", index)
+    def sentences_of(step: int) -> list[str]:
+        required = _init_sentence(words, index, "D", step)
+        required += [_step_link(words, link) for link in index.consumed(step)
+                     if link.kind == "D" and link.producer != INIT]
+        enabled = [_step_link(words, link) for link in index.produced(step) if link.kind == "E"]
+        enabled += _init_sentence(words, index, "E", step)
         return required + enabled
 
-    return _paragraphs(task, sentences_of, _init_sentence(words, links, "E", GOAL))
+    return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL))
 
 
 def causal_explanations(explanation: Explanation, task: Task,
@@ -113,15 +128,16 @@ def causal_explanations(explanation: Explanation, task: Task,
     """The standard approach: every causal link read as intended (the paper's (1) and (2))."""
     words = _Words(task, lexicon)
     as_links = [Link("E", c.producer, c.fact, c.consumer) for c in explanation.causal_links]
+    index = _Index(as_links)
 
-    def intended(link: CausalLink) -> str:
+    def intended(link: Link) -> str:
         target = ("fulfills the goal" if link.consumer == GOAL
                   else f"enables {words.consumer(link.consumer)}")
         return _sentence(f"the robot executes {words.step(int(link.producer))} in order to "
                          f"achieve {words.fact(link.fact)}, which {target}")
 
-    def sentences_of(index: int) -> list[str]:
-        produced = [intended(c) for c in explanation.causal_links if c.producer == index]
-        return produced + _init_sentence(words, as_links, "E", index)
+    def sentences_of(step: int) -> list[str]:
+        produced = [intended(link) for link in index.produced(step)]
+        return produced + _init_sentence(words, index, "E", step)
 
-    return _paragraphs(task, sentences_of, _init_sentence(words, as_links, "E", GOAL))
+    return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL))

@@ -1,0 +1,34 @@
+%*! A run of some of the plan's steps, with at most one fact negated before one step, read
+sparsely: an atom's value is followed only through the points that write it.
+Reads:   in/1 (the steps that run), negate/2 and candidate/2 (the negated fact, if any),
+         makes/2, init/1, pre/2, goal/1, length/1.
+Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 2S is a
+                        negation before step S.
+         prev(A,K,P)    P is the point of A before K (#inf: none, A has its initial value).
+         read(A,T,P)    consumer T (a step, or the goal at time N) sees A as point P left it.
+         true(A,P)      A is true after point P in this run.
+         run_holds(F,T) fact F holds for consumer T in this run.
+Only steps and points that touch an atom are visited, so the program grows with the plan's
+effects and preconditions, not with atoms times steps.
+*%
+point(A,2*J+1) :- makes(pos(A),J).
+point(A,2*J+1) :- makes(neg(A),J).
+point(A,2*S) :- candidate(pos(A),S).
+point(A,2*S) :- candidate(neg(A),S).
+prev(A,K,P) :- point(A,K), P = #max { Q : point(A,Q), Q < K }.
+
+reads(A,T) :- pre(pos(A),T).
+reads(A,T) :- pre(neg(A),T).
+reads(A,N) :- goal(pos(A)), length(N).
+reads(A,N) :- goal(neg(A)), length(N).
+read(A,T,P) :- reads(A,T), P = #max { Q : point(A,Q), Q < 2*T }.
+
+true(A,#inf) :- init(A).
+true(A,2*J+1) :- point(A,2*J+1), in(J), makes(pos(A),J).
+true(A,2*J+1) :- point(A,2*J+1), not in(J), prev(A,2*J+1,P), true(A,P).
+true(A,2*S) :- negate(neg(A),S).
+true(A,2*S) :- point(A,2*S), not negate(pos(A),S), not negate(neg(A),S),
+               prev(A,2*S,P), true(A,P).
+
+run_holds(pos(A),T) :- read(A,T,P), true(A,P).
+run_holds(neg(A),T) :- read(A,T,P), not true(A,P).

@@ -1,0 +1,274 @@
+"""Decide every demander question and every superfluous step, exactly, mostly without search.
+
+The ASP search (solver.decide, solver.omittable) is the decision procedure. Before asking it, a
+question goes through sound tests that settle almost all of them in bulk:
+
+- Relevance. Let e hold before step t and let consumed(t) be the preconditions of the steps
+  after t and the goal facts. If neither e nor its negation is consumed, the runs from s_t and
+  from s_t with e negated pass the same conditions: e demands t exactly when t is droppable
+  (the later steps reach the goal from s_t itself). If only the negation is not consumed, a run
+  that works with e negated also works without the negation, so e demands t only if t is
+  droppable.
+- Refutation. The relaxed run goes through the later steps in order and fires each step whose
+  preconditions are all in a set of literals, adding its effects and removing nothing. Any
+  real run of a subsequence only ever holds literals of that set, so if the goal is not in the
+  final set, no subsequence reaches it. A cheaper bound comes first: steps that fire only
+  because of a literal l come at or after the first later step that consumes l, so a missing
+  goal fact whose last producer is earlier refutes l at once.
+- Witness. The greedy run executes the later steps in order, skipping any that is not
+  applicable; if it reaches the goal, it is a subsequence that does.
+
+Literals are integers here: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+
+from aspexplain import solver
+from aspexplain.solver import Deadline, Question
+from aspexplain.task import Fact, Task
+
+
+@dataclass
+class Decisions:
+    """What was decided: demanders and superfluous steps, and the questions left undecided."""
+
+    demanders: set[tuple[Fact, int]] = field(default_factory=set)
+    superfluous_steps: set[int] = field(default_factory=set)
+    undecided: set[tuple[Fact, int]] = field(default_factory=set)
+    undecided_steps: set[int] = field(default_factory=set)
+    searched: int = 0
+    candidates: int = 0
+
+
+class _Literals:
+    """The task with atoms numbered, so that states and runs are sets of small integers."""
+
+    def __init__(self, task: Task) -> None:
+        self.task = task
+        self.atoms = list(task.atoms)
+        index = {atom: i for i, atom in enumerate(self.atoms)}
+        self.fact_of = [Fact(a, positive) for a in self.atoms for positive in (True, False)]
+        self.literal_of = {fact: i for i, fact in enumerate(self.fact_of)}
+        self.pre = [tuple(self.literal_of[f] for f in s.precondition) for s in task.steps]
+        self.eff = [tuple(self.literal_of[f] for f in s.effects()) for s in task.steps]
+        self.undone = [tuple(literal ^ 1 for literal in eff) for eff in self.eff]
+        self.goal = tuple(self.literal_of[f] for f in task.goal)
+        self.n = len(task.steps)
+        self.last_producer = [-1] * (2 * len(self.atoms))
+        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        for j in range(self.n):
+            for literal in self.eff[j]:
+                self.last_producer[literal] = j
+            for literal in self.pre[j]:
+                self.consumers[literal].append(j)
+        true = {index[a] for a in task.init}
+        self.init = {2 * i + (i not in true) for i in range(len(self.atoms))}
+
+    def states_backwards(self) -> Iterable[tuple[int, set[int]]]:
+        """(t, s_t) for t = n-1 down to 0; the set is reused, so copy what you keep."""
+        state = set(self.init)
+        changes: list[list[int]] = []
+        for j in range(self.n):
+            changed = [literal for literal in self.eff[j] if literal not in state]
+            for literal in changed:
+                state.discard(literal ^ 1)
+                state.add(literal)
+            changes.append(changed)
+        for t in reversed(range(self.n)):
+            for literal in changes[t]:
+                state.discard(literal)
+                state.add(literal ^ 1)
+            yield t, state
+
+    def first_consumer_after(self, literal: int, t: int) -> int:
+        """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
+        for j in self.consumers[literal]:
+            if j > t:
+                return j
+        return self.n if literal in self.goal else self.n + 1
+
+    def relaxed_final(self, start: set[int], first: int, skip: int = -1) -> set[int]:
+        literals = set(start)
+        pre, eff = self.pre, self.eff
+        for j in range(first, self.n):
+            if j != skip and literals.issuperset(pre[j]):
+                literals.update(eff[j])
+        return literals
+
+    def greedy_reaches(self, start: set[int], first: int, skip: int = -1) -> bool:
+        """Whether the greedy run reaches the goal."""
+        literals = set(start)
+        pre, eff, undone = self.pre, self.eff, self.undone
+        for j in range(first, self.n):
+            if j != skip and literals.issuperset(pre[j]):
+                literals.difference_update(undone[j])
+                literals.update(eff[j])
+        return literals.issuperset(self.goal)
+
+    def greedy_reads(self, start: set[int], first: int) -> tuple[bool, set[int]]:
+        """As greedy_reaches, and the start literals the run read before anything overwrote
+        them."""
+        literals = set(start)
+        written: set[int] = set()
+        read: set[int] = set()
+        for j in range(first, self.n):
+            if not literals.issuperset(self.pre[j]):
+                continue
+            read.update(p for p in self.pre[j] if p >> 1 not in written)
+            literals.difference_update(self.undone[j])
+            literals.update(self.eff[j])
+            written.update(literal >> 1 for literal in self.eff[j])
+        read.update(g for g in self.goal if g >> 1 not in written)
+        return literals.issuperset(self.goal), read
+
+    def reaches_goal(self, final: set[int]) -> bool:
+        return final.issuperset(self.goal)
+
+
+class _Step:
+    """What the tests need to know about one step t, computed once."""
+
+    def __init__(self, lits: _Literals, state: set[int], t: int) -> None:
+        self.lits, self.state, self.t = lits, state, t
+        relaxed = lits.relaxed_final(state, t + 1)
+        # goal facts the relaxed run without step t misses, earliest last producer first
+        self.missing = sorted((lits.last_producer[g], g) for g in lits.goal if g not in relaxed)
+        if self.missing:
+            self.droppable: bool | None = False
+        else:
+            self.droppable = True if lits.greedy_reaches(state, t + 1) else None
+
+    def demands(self, negation: int) -> bool | None:
+        """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
+        lits, t = self.lits, self.t
+        first = lits.first_consumer_after(negation, t)
+        # facts that fire only thanks to `negation` come from steps >= first
+        for last_producer, goal in self.missing[:2]:
+            if goal != negation:
+                if last_producer < first:
+                    return False
+                break
+        start = (self.state - {negation ^ 1}) | {negation}
+        if not lits.reaches_goal(lits.relaxed_final(start, t + 1)):
+            return False
+        if lits.greedy_reaches(start, t + 1):
+            return True
+        return None
+
+
+def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,
+               progress: Callable[[int, int], None] = lambda done, total: None) -> Decisions:
+    """Every demander of every step, and every superfluous step."""
+    deadline = deadline or Deadline(None)
+    lits = _Literals(task)
+    decisions = Decisions()
+    open_questions: list[Question] = []
+    waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
+    droppable: dict[int, bool] = {}
+    consumed = set(lits.goal)
+    for t, state in lits.states_backwards():
+        decisions.candidates += len(state)
+        if not shortcuts:
+            open_questions.append((None, t))
+            open_questions += [(lits.fact_of[e], t) for e in sorted(state)]
+            consumed.update(lits.pre[t])
+            continue
+        step = _Step(lits, set(state), t)
+        for negation in consumed:
+            if negation not in state:
+                answer = step.demands(negation)
+                if answer is None:
+                    open_questions.append((lits.fact_of[negation ^ 1], t))
+                elif answer:
+                    decisions.demanders.add((lits.fact_of[negation ^ 1], t))
+        if step.droppable is not False:
+            # only facts whose negation nothing later reads are left, and they hinge on this
+            follow = [e for e in state if e ^ 1 not in consumed]
+            exact = [e for e in follow if e not in consumed]
+            only_if = [e for e in follow if e in consumed]
+            if step.droppable is None:
+                open_questions.append((None, t))
+                waiting[t] = (step, exact, only_if)
+            else:
+                droppable[t] = True
+                open_questions += _droppable_step(lits, step, exact, only_if, decisions)
+        else:
+            droppable[t] = False
+        consumed.update(lits.pre[t])
+        progress(lits.n - t, lits.n)
+    answers = solver.decide(instance, open_questions, deadline)
+    later: list[Question] = []
+    for question in open_questions:
+        fact, t = question
+        answer = answers.get(question)
+        if fact is None:
+            if answer is None:
+                _, exact, only_if = waiting.get(t, (None, [], []))
+                decisions.undecided.update((lits.fact_of[e], t) for e in exact + only_if)
+            else:
+                droppable[t] = answer
+                if answer and t in waiting:
+                    step, exact, only_if = waiting[t]
+                    later += _droppable_step(lits, step, exact, only_if, decisions)
+        elif answer is None:
+            decisions.undecided.add((fact, t))
+        elif answer:
+            decisions.demanders.add((fact, t))
+    answers = solver.decide(instance, later, deadline)
+    for question in later:
+        fact, t = question
+        assert fact is not None
+        answer = answers.get(question)
+        if answer is None:
+            decisions.undecided.add((fact, t))
+        elif answer:
+            decisions.demanders.add((fact, t))
+    decisions.searched = len(open_questions) + len(later)
+    _superfluous(lits, instance, shortcuts, droppable, decisions, deadline)
+    return decisions
+
+
+def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: list[int],
+                    decisions: Decisions) -> list[Question]:
+    """Settle the facts relevance ties to a droppable step; return what needs search."""
+    t = step.t
+    decisions.demanders.update((lits.fact_of[e], t) for e in exact)
+    reached, read = lits.greedy_reads(step.state, t + 1)
+    questions: list[Question] = []
+    for e in only_if:
+        if reached and e not in read:
+            # the greedy witness never reads e, so it works with e negated too
+            decisions.demanders.add((lits.fact_of[e], t))
+            continue
+        answer = step.demands(e ^ 1)
+        if answer is None:
+            questions.append((lits.fact_of[e], t))
+        elif answer:
+            decisions.demanders.add((lits.fact_of[e], t))
+    return questions
+
+
+def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
+                 decisions: Decisions, deadline: Deadline) -> None:
+    """Steps some valid subsequence of the whole plan leaves out."""
+    open_steps: list[int] = []
+    for t in range(lits.n):
+        if not shortcuts:
+            open_steps.append(t)
+        elif droppable.get(t):
+            decisions.superfluous_steps.add(t)
+        elif not lits.reaches_goal(lits.relaxed_final(lits.init, 0, skip=t)):
+            continue
+        elif lits.greedy_reaches(lits.init, 0, skip=t):
+            decisions.superfluous_steps.add(t)
+        else:
+            open_steps.append(t)
+    answers = solver.omittable(instance, open_steps, deadline)
+    for t in open_steps:
+        if t not in answers:
+            decisions.undecided_steps.add(t)
+        elif answers[t]:
+            decisions.superfluous_steps.add(t)

@@ -104,10 +104,10 @@ def test_door_as_published_reports_open_and_close_superfluous() -> None:
     assert explanation.superfluous_steps == (0, 2)
     result = run_cli("explain", str(folder))
     assert result.returncode == 0
-    warnings = [line for line in result.stderr.splitlines() if "superfluous" in line]
-    assert len(warnings) == 2
-    assert "step 0 (AskHumanToOpenLabDoor)" in warnings[0]
-    assert "step 2 (AskHumanToCloseLabDoor)" in warnings[1]
+    assert result.stderr == (
+        "aspexplain: warning: 2 superfluous step(s), each left out by some valid subsequence of "
+        "the plan, so their links may not read as intended: 0 (AskHumanToOpenLabDoor), "
+        "2 (AskHumanToCloseLabDoor)\n")
 
 
 def test_causal_links_of_coke_are_the_standard_approach() -> None:

@@ -7,7 +7,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from aspexplain import solver
-from aspexplain.decisions import decide_all
+from aspexplain.decisions import Decisions, decide_all
 from aspexplain.explanation import (
     GOAL,
     INIT,
@@ -41,20 +41,25 @@ def explain_task(
     lexicon: Lexicon | None = None,
     timeout: float | None = None,
     progress: Callable[[int, int], None] = lambda done, total: None,
+    causal_only: bool = False,
 ) -> Explanation:
     """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
     `shortcuts=False` turns off every sound shortcut: the ASP search decides every question.
     With `timeout` (seconds), questions not decided in time are listed as undecided.
+    `causal_only` computes the causal links alone (the standard approach), no demanders.
     """
     instance = instance_facts(task)
-    decided = decide_all(task, instance, shortcuts, Deadline(timeout), progress)
+    decided = Decisions() if causal_only else decide_all(task, instance, shortcuts,
+                                                          Deadline(timeout), progress)
     grouped = solver.links(task, instance, decided.demanders)
     links = [
         Link(kind, _producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
         for kind, name in (("E", "e_link"), ("D", "d_link"))
         for raw in grouped[name]
-        if kind == "D" or (raw.fact, raw.consumer) not in decided.undecided
+        if not causal_only
+        and (kind == "D" or ((raw.fact, raw.consumer) not in decided.undecided
+                             and raw.consumer not in decided.unexamined_steps))
     ]
     causal = [
         CausalLink(_producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
@@ -70,6 +75,8 @@ def explain_task(
         superfluous_steps=tuple(sorted(decided.superfluous_steps)),
         undecided=tuple(sorted(undecided, key=Demander.sort_key)),
         undecided_steps=tuple(sorted(decided.undecided_steps)),
+        unexamined_steps=tuple(sorted(decided.unexamined_steps)),
+        causal_only=causal_only,
     )
     words = lexicon or Lexicon()
     return replace(

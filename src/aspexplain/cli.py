@@ -10,9 +10,16 @@ from typing import NoReturn
 
 from aspexplain import __version__
 from aspexplain.api import explain_task, find_lexicon
-from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, AspexplainError
+from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, EXIT_TIMEOUT, AspexplainError
 from aspexplain.instance import instance_facts
-from aspexplain.render import superfluous_warnings, to_json, to_plan_explainer, to_text
+from aspexplain.progress import ProgressBar
+from aspexplain.render import (
+    superfluous_warnings,
+    to_json,
+    to_plan_explainer,
+    to_text,
+    undecided_text,
+)
 from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, folder_triple, load
 from aspexplain.validate import validate
 
@@ -49,6 +56,9 @@ def build_parser() -> argparse.ArgumentParser:
                          help="word the E- and D-links (default), or the causal links as the "
                          "standard approach reads them, for contrast")
     explain.add_argument("--step", type=int, metavar="N", help="explain only step N (from 0)")
+    explain.add_argument("--timeout", type=float, metavar="SECONDS",
+                         help="stop deciding demanders after this long; what is left undecided "
+                         f"is listed, and the exit code is {EXIT_TIMEOUT}")
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
@@ -87,8 +97,12 @@ def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if arguments.step is not None and not 0 <= arguments.step < steps:
         parser.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                      if steps else f"--step {arguments.step}: the plan has no steps")
+    if arguments.timeout is not None and arguments.timeout <= 0:
+        parser.error(f"--timeout {arguments.timeout:g}: give a positive number of seconds")
     lexicon = find_lexicon(loaded, arguments.lexicon)
-    explanation = explain_task(loaded.task, lexicon=lexicon)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress, causal_only=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
         print(f"aspexplain: {warning}", file=sys.stderr)
     entries = (explanation.causal_explanations if arguments.links == "causal"
@@ -100,8 +114,12 @@ def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)
     else:
-        output = to_text(entries)
+        output = to_text(entries) + undecided_text(explanation)
     sys.stdout.write(output)
+    if not explanation.complete:
+        print(f"aspexplain: the time limit of {arguments.timeout:g} s was reached; "
+              "what was not decided is listed as undecided", file=sys.stderr)
+        return EXIT_TIMEOUT
     return EXIT_OK
 
 

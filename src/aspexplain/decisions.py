@@ -17,6 +17,10 @@ question goes through sound tests that settle almost all of them in bulk:
   goal fact whose last producer is earlier refutes l at once.
 - Witness. The greedy run executes the later steps in order, skipping any that is not
   applicable; if it reaches the goal, it is a subsequence that does.
+- Necessity (superfluous steps). A step is in every valid subsequence if it is the only step
+  that can give a literal to a consumer that is itself in every valid subsequence (the goal,
+  or such a step): the only achiever before the consumer, or after the last necessary step
+  that makes the literal false. Such a step is never superfluous.
 
 Literals are integers here: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x.
 """
@@ -39,6 +43,7 @@ class Decisions:
     superfluous_steps: set[int] = field(default_factory=set)
     undecided: set[tuple[Fact, int]] = field(default_factory=set)
     undecided_steps: set[int] = field(default_factory=set)
+    unexamined_steps: set[int] = field(default_factory=set)
     searched: int = 0
     candidates: int = 0
 
@@ -171,6 +176,10 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     consumed = set(lits.goal)
     for t, state in lits.states_backwards():
         decisions.candidates += len(state)
+        if deadline.passed():
+            decisions.unexamined_steps.add(t)
+            consumed.update(lits.pre[t])
+            continue
         if not shortcuts:
             open_questions.append((None, t))
             open_questions += [(lits.fact_of[e], t) for e in sorted(state)]
@@ -198,8 +207,16 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         else:
             droppable[t] = False
         consumed.update(lits.pre[t])
-        progress(lits.n - t, lits.n)
-    answers = solver.decide(instance, open_questions, deadline)
+        progress(lits.n - t, 2 * lits.n)
+    steps_to_search = max(len({t for _, t in open_questions}), 1)
+    finished = 0
+
+    def solved() -> None:
+        nonlocal finished
+        finished += 1
+        progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
+
+    answers = solver.decide(instance, open_questions, deadline, solved)
     later: list[Question] = []
     for question in open_questions:
         fact, t = question
@@ -251,13 +268,49 @@ def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: lis
     return questions
 
 
+def _necessary_steps(lits: _Literals) -> set[int]:
+    """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint."""
+    achievers: dict[int, list[int]] = {}
+    readers: dict[int, list[int]] = {}
+    for j in range(lits.n):
+        for literal in lits.eff[j]:
+            achievers.setdefault(literal, []).append(j)
+        for literal in lits.pre[j]:
+            readers.setdefault(literal, []).append(j)
+    for literal in lits.goal:
+        readers.setdefault(literal, []).append(lits.n)
+    necessary: set[int] = set()
+    queue = [lits.n]
+    while queue:
+        consumer = queue.pop()
+        for literal in lits.goal if consumer == lits.n else lits.pre[consumer]:
+            after = max((k for k in achievers.get(literal ^ 1, ())
+                         if k < consumer and k in necessary), default=-1)
+            if after < 0 and literal in lits.init:
+                continue
+            options = [j for j in achievers.get(literal, ()) if after < j < consumer]
+            if len(options) != 1 or options[0] in necessary:
+                continue
+            step = options[0]
+            necessary.add(step)
+            queue.append(step)
+            # what the new step makes false may now need an achiever after it
+            for effect in lits.eff[step]:
+                queue += [c for c in readers.get(effect ^ 1, ())
+                          if c > step and (c == lits.n or c in necessary)]
+    return necessary
+
+
 def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
                  decisions: Decisions, deadline: Deadline) -> None:
     """Steps some valid subsequence of the whole plan leaves out."""
     open_steps: list[int] = []
+    necessary = _necessary_steps(lits) if shortcuts else set()
     for t in range(lits.n):
         if not shortcuts:
             open_steps.append(t)
+        elif t in necessary:
+            continue
         elif droppable.get(t):
             decisions.superfluous_steps.add(t)
         elif not lits.reaches_goal(lits.relaxed_final(lits.init, 0, skip=t)):

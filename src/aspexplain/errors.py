@@ -11,6 +11,7 @@ from dataclasses import dataclass
 EXIT_OK = 0
 EXIT_INVALID_PLAN = 1
 EXIT_BAD_INPUT = 2
+EXIT_TIMEOUT = 3
 
 
 @dataclass(frozen=True)

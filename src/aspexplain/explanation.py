@@ -88,11 +88,11 @@ class StepExplanation:
 class Explanation:
     """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON.
 
-    `undecided` holds the (fact, step) questions a time limit left open: such a fact is neither
-    in `demanders` nor behind an E-link. `undecided_steps` are steps not known to be
-    superfluous or not.
+    When a time limit cut the search short, `undecided` holds the (fact, step) questions left
+    open (such a fact is neither in `demanders` nor behind an E-link), `unexamined_steps` the
+    steps none of whose facts were decided, and `undecided_steps` the steps not known to be
+    superfluous or not. With `causal_only`, only the causal links were computed.
     """
-
 
     plan: tuple[str, ...]
     links: tuple[Link, ...]
@@ -101,13 +101,15 @@ class Explanation:
     superfluous_steps: tuple[int, ...]
     undecided: tuple[Demander, ...] = ()
     undecided_steps: tuple[int, ...] = ()
+    unexamined_steps: tuple[int, ...] = ()
+    causal_only: bool = False
     explanations: tuple[StepExplanation, ...] = ()
     causal_explanations: tuple[StepExplanation, ...] = ()
 
     @property
     def complete(self) -> bool:
         """Whether every question was decided (no time limit cut the search short)."""
-        return not self.undecided and not self.undecided_steps
+        return not (self.undecided or self.undecided_steps or self.unexamined_steps)
 
     @property
     def e_links(self) -> tuple[Link, ...]:
@@ -118,13 +120,18 @@ class Explanation:
         return tuple(link for link in self.links if link.kind == "D")
 
     def to_json(self) -> dict[str, Any]:
-        return {
-            "plan": list(self.plan),
-            "links": [link.to_json() for link in self.links],
-            "causal_links": [link.to_json() for link in self.causal_links],
-            "demanders": [demander.to_json() for demander in self.demanders],
-            "superfluous_steps": list(self.superfluous_steps),
-            **({"undecided": [d.to_json() for d in self.undecided],
-                "undecided_steps": list(self.undecided_steps)} if not self.complete else {}),
-            "explanations": [entry.to_json() for entry in self.explanations],
-        }
+        data: dict[str, Any] = {"plan": list(self.plan)}
+        if not self.causal_only:
+            data["links"] = [link.to_json() for link in self.links]
+        data["causal_links"] = [link.to_json() for link in self.causal_links]
+        if not self.causal_only:
+            data["demanders"] = [demander.to_json() for demander in self.demanders]
+            data["superfluous_steps"] = list(self.superfluous_steps)
+        if not self.complete:
+            data["undecided"] = {
+                "facts": [demander.to_json() for demander in self.undecided],
+                "steps": list(self.unexamined_steps),
+                "superfluous": list(self.undecided_steps),
+            }
+        data["explanations"] = [entry.to_json() for entry in self.explanations]
+        return data

@@ -18,6 +18,20 @@ def to_text(entries: Sequence[StepExplanation]) -> str:
     return "\n".join(paragraphs)
 
 
+def undecided_text(explanation: Explanation) -> str:
+    """What a time limit left open, after the explanations."""
+    if explanation.complete:
+        return ""
+    lines = ["", "Undecided (the time limit was reached):"]
+    lines += [f"  does {d.fact} demand step {d.step} {explanation.plan[d.step]}?"
+              for d in explanation.undecided]
+    lines += [f"  every fact before step {t} {explanation.plan[t]}"
+              for t in explanation.unexamined_steps]
+    lines += [f"  is step {t} {explanation.plan[t]} superfluous?"
+              for t in explanation.undecided_steps]
+    return "\n".join(lines) + "\n"
+
+
 def _dump(data: dict[str, Any]) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
@@ -51,8 +65,10 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
 
 
 def superfluous_warnings(explanation: Explanation) -> list[str]:
-    return [
-        f"warning: step {step} {explanation.plan[step]} is superfluous: a valid subsequence of "
-        "the plan leaves it out, so its links may not read as intended"
-        for step in explanation.superfluous_steps
-    ]
+    """One warning line naming the superfluous steps, if there are any."""
+    steps = explanation.superfluous_steps
+    if not steps:
+        return []
+    named = ", ".join(f"{step} {explanation.plan[step]}" for step in steps)
+    return [f"warning: {len(steps)} superfluous step(s), each left out by some valid subsequence "
+            f"of the plan, so their links may not read as intended: {named}"]

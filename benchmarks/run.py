@@ -1,0 +1,148 @@
+"""Benchmark aspexplain end to end: the IPC corpus, the doors-k family against the paper tool's
+algorithm, and the appendix's 3SAT reduction.
+
+    python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat] [--baseline-limit 300]
+
+Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
+and once with `--links causal`. The wall time and the child's peak memory are per run; the
+summary gives the median, the p90 (nearest rank) and the maximum, and the median ratio of full
+to causal time. Figures are from one run: the machine is noisy, so read ratios and medians.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from families import OutOfTime, doors, dpll, paper_demanders, random_3cnf, sat_reduction
+
+from aspexplain.decisions import decide_all
+from aspexplain.instance import instance_facts
+from aspexplain.sources import load
+from aspexplain.task import Atom, Fact
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def run_cli(*args: str) -> tuple[float, int, subprocess.CompletedProcess[str] | None, str]:
+    """Run `python -m aspexplain ARGS`; return wall seconds, peak memory (MB), exit code, stdout."""
+    started = time.perf_counter()
+    process = subprocess.Popen([sys.executable, "-m", "aspexplain", *args], text=True,
+                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    stdout = process.stdout.read() if process.stdout else ""
+    _, status, usage = os.wait4(process.pid, 0)
+    seconds = time.perf_counter() - started
+    process.returncode = os.waitstatus_to_exitcode(status)
+    return seconds, usage.ru_maxrss // 1024, process.returncode, stdout
+
+
+def p90(values: list[float]) -> float:
+    ordered = sorted(values)
+    return ordered[math.ceil(0.9 * len(ordered)) - 1]
+
+
+def corpus(folder: Path) -> None:
+    index = folder / "INDEX.tsv"
+    if not index.is_file():
+        print(f"no corpus at {folder}: skipped")
+        return
+    print(f"{'triple':16} {'steps':>5} {'candidates':>10} {'demanders':>9} {'full s':>7} "
+          f"{'MB':>5} {'causal s':>8} {'ratio':>6}")
+    times, memories, ratios = [], [], []
+    for line in index.read_text().splitlines()[1:]:
+        domain, problem, plan, steps, *_ = line.split("\t")
+        paths = [str(folder / domain / "domain.pddl"), str(folder / problem), str(folder / plan)]
+        task = load(*paths).task
+        candidates = len(task.atoms) * len(task.steps)
+        seconds, memory, code, stdout = run_cli("explain", *paths, "--format", "json")
+        demanders = len(json.loads(stdout)["demanders"]) if code == 0 else f"exit {code}"
+        causal, _, _, _ = run_cli("explain", *paths, "--format", "json", "--links", "causal")
+        times.append(seconds)
+        memories.append(memory)
+        ratios.append(seconds / causal)
+        print(f"{problem.removesuffix('.pddl'):16} {steps:>5} {candidates:>10} {demanders:>9} "
+              f"{seconds:7.2f} {memory:5d} {causal:8.2f} {seconds / causal:6.2f}", flush=True)
+    print(f"corpus: {len(times)} triples; wall s: median {statistics.median(times):.2f}, "
+          f"p90 {p90(times):.2f}, max {max(times):.2f}; peak MB max {max(memories)}; "
+          f"full/causal ratio median {statistics.median(ratios):.2f}")
+
+
+def doors_family(limit: float) -> None:
+    print(f"{'family':8} {'steps':>5} {'aspexplain s':>12} {'explain s':>9} {'baseline s':>10} "
+          f"{'ratio':>8}")
+    for k in range(1, 5):
+        problem = doors(k)
+        task = load(problem.domain, problem.problem, problem.plan).task
+        started = time.perf_counter()
+        ours = decide_all(task, instance_facts(task)).demanders
+        decided = time.perf_counter() - started
+        with tempfile.TemporaryDirectory() as folder:
+            for name, text in (("domain.pddl", problem.domain),
+                               ("problem.pddl", problem.problem), ("plan", problem.plan)):
+                Path(folder, name).write_text(text)
+            started = time.perf_counter()
+            from aspexplain import explain
+            explain(*(Path(folder, n) for n in ("domain.pddl", "problem.pddl", "plan")))
+            whole = time.perf_counter() - started
+        started = time.perf_counter()
+        try:
+            theirs = paper_demanders(task, limit)
+            baseline = time.perf_counter() - started
+            agree = "" if theirs == ours else "  DIFFERENT DEMANDERS"
+            shown, ratio = f"{baseline:10.2f}", f"{baseline / decided:8.0f}"
+        except OutOfTime:
+            shown, ratio, agree = f">{limit:9.0f}", f">{limit / decided:7.0f}", ""
+        print(f"{problem.name:8} {3 * k:5d} {decided:12.4f} {whole:9.4f} {shown} {ratio}{agree}",
+              flush=True)
+    print("aspexplain s: deciding every demander (shortcuts and ASP), the baseline's job; "
+          "explain s: the whole explain() call")
+
+
+def sat_family() -> None:
+    print(f"{'variables':>9} {'clauses':>7} {'steps':>5} {'wall s':>7} {'demands':>7} {'sat':>5}")
+    for variables in (10, 20, 40):
+        clauses = random_3cnf(variables, 4.26, seed=variables)
+        problem = sat_reduction(clauses, variables)
+        with tempfile.TemporaryDirectory() as folder:
+            for name, text in (("domain.pddl", problem.domain),
+                               ("problem.pddl", problem.problem), ("plan", problem.plan)):
+                Path(folder, name).write_text(text)
+            seconds, _, code, stdout = run_cli("explain", folder, "--format", "json")
+        demanders = json.loads(stdout)["demanders"] if code == 0 else []
+        demands = {"fact": str(Fact(Atom("p"))), "step": 0} in demanders
+        truth = dpll(clauses)
+        flag = "" if demands == truth else "  WRONG"
+        steps = 1 + 3 * variables + 3 * len(clauses)
+        print(f"{variables:9d} {len(clauses):7d} {steps:5d} {seconds:7.2f} {demands!s:>7} "
+              f"{truth!s:>5}{flag}", flush=True)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
+    parser.add_argument("--only", default="corpus,doors,sat",
+                        help="comma-separated parts to run (default: all)")
+    parser.add_argument("--baseline-limit", type=float, default=300.0,
+                        help="seconds the paper tool's algorithm may take per plan")
+    arguments = parser.parse_args()
+    parts = set(arguments.only.split(","))
+    if "corpus" in parts:
+        corpus(arguments.corpus)
+    if "doors" in parts:
+        doors_family(arguments.baseline_limit)
+    if "sat" in parts:
+        sat_family()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -22,7 +22,9 @@ question goes through sound tests that settle almost all of them in bulk:
   or such a step): the only achiever before the consumer, or after the last necessary step
   that makes the literal false. Such a step is never superfluous.
 
-Literals are integers here: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x.
+Literals are integers here: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The
+relaxed and greedy runs hold their literals as bits of one Python int, so that testing and
+applying a step are a few and/or operations.
 """
 
 from __future__ import annotations
@@ -48,6 +50,13 @@ class Decisions:
     candidates: int = 0
 
 
+def _bits(literals: Iterable[int]) -> int:
+    bits = 0
+    for literal in literals:
+        bits |= 1 << literal
+    return bits
+
+
 class _Literals:
     """The task with atoms numbered, so that states and runs are sets of small integers."""
 
@@ -71,6 +80,11 @@ class _Literals:
                 self.consumers[literal].append(j)
         true = {index[a] for a in task.init}
         self.init = {2 * i + (i not in true) for i in range(len(self.atoms))}
+        self.pre_bits = [_bits(pre) for pre in self.pre]
+        self.eff_bits = [_bits(eff) for eff in self.eff]
+        everything = (1 << 2 * len(self.atoms)) - 1
+        self.keep_bits = [everything ^ _bits(undone) for undone in self.undone]
+        self.goal_bits = _bits(self.goal)
 
     def states_backwards(self) -> Iterable[tuple[int, set[int]]]:
         """(t, s_t) for t = n-1 down to 0; the set is reused, so copy what you keep."""
@@ -95,23 +109,23 @@ class _Literals:
                 return j
         return self.n if literal in self.goal else self.n + 1
 
-    def relaxed_final(self, start: set[int], first: int, skip: int = -1) -> set[int]:
-        literals = set(start)
-        pre, eff = self.pre, self.eff
+    def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
+        """The literals (as bits) the relaxed run from `start` holds after the last step."""
+        literals = start
+        pre, eff = self.pre_bits, self.eff_bits
         for j in range(first, self.n):
-            if j != skip and literals.issuperset(pre[j]):
-                literals.update(eff[j])
+            if j != skip and pre[j] & literals == pre[j]:
+                literals |= eff[j]
         return literals
 
-    def greedy_reaches(self, start: set[int], first: int, skip: int = -1) -> bool:
-        """Whether the greedy run reaches the goal."""
-        literals = set(start)
-        pre, eff, undone = self.pre, self.eff, self.undone
+    def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
+        """Whether the greedy run from `start` (bits) reaches the goal."""
+        literals = start
+        pre, eff, keep = self.pre_bits, self.eff_bits, self.keep_bits
         for j in range(first, self.n):
-            if j != skip and literals.issuperset(pre[j]):
-                literals.difference_update(undone[j])
-                literals.update(eff[j])
-        return literals.issuperset(self.goal)
+            if j != skip and pre[j] & literals == pre[j]:
+                literals = (literals & keep[j]) | eff[j]
+        return self.reaches_goal(literals)
 
     def greedy_reads(self, start: set[int], first: int) -> tuple[bool, set[int]]:
         """As greedy_reaches, and the start literals the run read before anything overwrote
@@ -129,8 +143,8 @@ class _Literals:
         read.update(g for g in self.goal if g >> 1 not in written)
         return literals.issuperset(self.goal), read
 
-    def reaches_goal(self, final: set[int]) -> bool:
-        return final.issuperset(self.goal)
+    def reaches_goal(self, final: int) -> bool:
+        return final & self.goal_bits == self.goal_bits
 
 
 class _Step:
@@ -138,13 +152,15 @@ class _Step:
 
     def __init__(self, lits: _Literals, state: set[int], t: int) -> None:
         self.lits, self.state, self.t = lits, state, t
-        relaxed = lits.relaxed_final(state, t + 1)
+        self.bits = _bits(state)
+        relaxed = lits.relaxed_final(self.bits, t + 1)
         # goal facts the relaxed run without step t misses, earliest last producer first
-        self.missing = sorted((lits.last_producer[g], g) for g in lits.goal if g not in relaxed)
+        self.missing = sorted((lits.last_producer[g], g) for g in lits.goal
+                              if not relaxed >> g & 1)
         if self.missing:
             self.droppable: bool | None = False
         else:
-            self.droppable = True if lits.greedy_reaches(state, t + 1) else None
+            self.droppable = True if lits.greedy_reaches(self.bits, t + 1) else None
 
     def demands(self, negation: int) -> bool | None:
         """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
@@ -156,7 +172,7 @@ class _Step:
                 if last_producer < first:
                     return False
                 break
-        start = (self.state - {negation ^ 1}) | {negation}
+        start = (self.bits & ~(1 << (negation ^ 1))) | 1 << negation
         if not lits.reaches_goal(lits.relaxed_final(start, t + 1)):
             return False
         if lits.greedy_reaches(start, t + 1):
@@ -306,6 +322,7 @@ def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dic
     """Steps some valid subsequence of the whole plan leaves out."""
     open_steps: list[int] = []
     necessary = _necessary_steps(lits) if shortcuts else set()
+    init = _bits(lits.init)
     for t in range(lits.n):
         if not shortcuts:
             open_steps.append(t)
@@ -313,9 +330,9 @@ def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dic
             continue
         elif droppable.get(t):
             decisions.superfluous_steps.add(t)
-        elif not lits.reaches_goal(lits.relaxed_final(lits.init, 0, skip=t)):
+        elif not lits.reaches_goal(lits.relaxed_final(init, 0, skip=t)):
             continue
-        elif lits.greedy_reaches(lits.init, 0, skip=t):
+        elif lits.greedy_reaches(init, 0, skip=t):
             decisions.superfluous_steps.add(t)
         else:
             open_steps.append(t)

@@ -105,16 +105,18 @@ def explain(
     *,
     lexicon: Source | None = None,
     shortcuts: bool = True,
+    timeout: float | None = None,
 ) -> Explanation:
     """Explain `plan` for `problem` in `domain`; each is a path or the text itself.
 
     A plan string holding '(' is plan text: one step per line, or `(a x);(b y)`. The wording
     comes from `lexicon` (a TOML file), else from `lexicon.toml` beside the domain file.
+    With `timeout` (seconds), what is not decided in time is listed in `undecided`.
     Raises an `AspexplainError` subclass for unreadable input or an invalid plan.
     """
     loaded = load(domain, problem, plan)
     validate(loaded.task, loaded.plan_name)
-    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon))
+    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon), timeout)
 
 
 def validate_plan(domain: Source, problem: Source, plan: Source) -> None:

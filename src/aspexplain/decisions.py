@@ -46,8 +46,6 @@ class Decisions:
     undecided: set[tuple[Fact, int]] = field(default_factory=set)
     undecided_steps: set[int] = field(default_factory=set)
     unexamined_steps: set[int] = field(default_factory=set)
-    searched: int = 0
-    candidates: int = 0
 
 
 def _bits(literals: Iterable[int]) -> int:
@@ -191,7 +189,6 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     droppable: dict[int, bool] = {}
     consumed = set(lits.goal)
     for t, state in lits.states_backwards():
-        decisions.candidates += len(state)
         if deadline.passed():
             decisions.unexamined_steps.add(t)
             consumed.update(lits.pre[t])
@@ -259,7 +256,6 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.undecided.add((fact, t))
         elif answer:
             decisions.demanders.add((fact, t))
-    decisions.searched = len(open_questions) + len(later)
     _superfluous(lits, instance, shortcuts, droppable, decisions, deadline)
     return decisions
 

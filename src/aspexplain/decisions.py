@@ -320,7 +320,9 @@ def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dic
     necessary = _necessary_steps(lits) if shortcuts else set()
     init = _bits(lits.init)
     for t in range(lits.n):
-        if not shortcuts:
+        if deadline.passed():
+            decisions.undecided_steps.add(t)
+        elif not shortcuts:
             open_steps.append(t)
         elif t in necessary:
             continue

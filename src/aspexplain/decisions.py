@@ -84,8 +84,9 @@ class _Literals:
         self.keep_bits = [everything ^ _bits(undone) for undone in self.undone]
         self.goal_bits = _bits(self.goal)
 
-    def states_backwards(self) -> Iterable[tuple[int, set[int]]]:
-        """(t, s_t) for t = n-1 down to 0; the set is reused, so copy what you keep."""
+    def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
+        """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
+        keep."""
         state = set(self.init)
         changes: list[list[int]] = []
         for j in range(self.n):
@@ -94,11 +95,13 @@ class _Literals:
                 state.discard(literal ^ 1)
                 state.add(literal)
             changes.append(changed)
+        bits = _bits(state)
         for t in reversed(range(self.n)):
             for literal in changes[t]:
                 state.discard(literal)
                 state.add(literal ^ 1)
-            yield t, state
+                bits ^= 1 << literal | 1 << (literal ^ 1)
+            yield t, state, bits
 
     def first_consumer_after(self, literal: int, t: int) -> int:
         """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
@@ -148,9 +151,8 @@ class _Literals:
 class _Step:
     """What the tests need to know about one step t, computed once."""
 
-    def __init__(self, lits: _Literals, state: set[int], t: int) -> None:
-        self.lits, self.state, self.t = lits, state, t
-        self.bits = _bits(state)
+    def __init__(self, lits: _Literals, state: set[int], bits: int, t: int) -> None:
+        self.lits, self.state, self.bits, self.t = lits, state, bits, t
         relaxed = lits.relaxed_final(self.bits, t + 1)
         # goal facts the relaxed run without step t misses, earliest last producer first
         self.missing = sorted((lits.last_producer[g], g) for g in lits.goal
@@ -188,7 +190,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
     droppable: dict[int, bool] = {}
     consumed = set(lits.goal)
-    for t, state in lits.states_backwards():
+    for t, state, bits in lits.states_backwards():
         if deadline.passed():
             decisions.unexamined_steps.add(t)
             consumed.update(lits.pre[t])
@@ -198,7 +200,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             open_questions += [(lits.fact_of[e], t) for e in sorted(state)]
             consumed.update(lits.pre[t])
             continue
-        step = _Step(lits, set(state), t)
+        step = _Step(lits, state, bits, t)
         for negation in consumed:
             if negation not in state:
                 answer = step.demands(negation)
@@ -213,6 +215,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             only_if = [e for e in follow if e in consumed]
             if step.droppable is None:
                 open_questions.append((None, t))
+                step.state = set(state)  # kept past this iteration, which reuses the set
                 waiting[t] = (step, exact, only_if)
             else:
                 droppable[t] = True

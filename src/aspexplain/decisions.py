@@ -29,6 +29,7 @@ applying a step are a few and/or operations.
 
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right, insort
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
@@ -68,6 +69,7 @@ class _Literals:
         self.eff = [tuple(self.literal_of[f] for f in s.effects()) for s in task.steps]
         self.undone = [tuple(literal ^ 1 for literal in eff) for eff in self.eff]
         self.goal = tuple(self.literal_of[f] for f in task.goal)
+        self.goal_set = frozenset(self.goal)
         self.n = len(task.steps)
         self.last_producer = [-1] * (2 * len(self.atoms))
         self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
@@ -82,6 +84,9 @@ class _Literals:
         self.eff_bits = [_bits(eff) for eff in self.eff]
         everything = (1 << 2 * len(self.atoms)) - 1
         self.keep_bits = [everything ^ _bits(undone) for undone in self.undone]
+        # both literals of every atom a step writes: what a run can no longer read from start
+        self.touched_bits = [_bits(e for literal in eff for e in (literal, literal ^ 1))
+                             for eff in self.eff]
         self.goal_bits = _bits(self.goal)
 
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
@@ -105,10 +110,11 @@ class _Literals:
 
     def first_consumer_after(self, literal: int, t: int) -> int:
         """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
-        for j in self.consumers[literal]:
-            if j > t:
-                return j
-        return self.n if literal in self.goal else self.n + 1
+        consumers = self.consumers[literal]  # sorted, as built in plan order
+        i = bisect_right(consumers, t)
+        if i < len(consumers):
+            return consumers[i]
+        return self.n if literal in self.goal_set else self.n + 1
 
     def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
         """The literals (as bits) the relaxed run from `start` holds after the last step."""
@@ -128,21 +134,18 @@ class _Literals:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
 
-    def greedy_reads(self, start: set[int], first: int) -> tuple[bool, set[int]]:
-        """As greedy_reaches, and the start literals the run read before anything overwrote
-        them."""
-        literals = set(start)
-        written: set[int] = set()
-        read: set[int] = set()
+    def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
+        """As greedy_reaches, and the start literals (as bits) the run read before anything
+        overwrote them."""
+        literals, written, read = start, 0, 0
+        pre, eff, keep, touched = self.pre_bits, self.eff_bits, self.keep_bits, self.touched_bits
         for j in range(first, self.n):
-            if not literals.issuperset(self.pre[j]):
-                continue
-            read.update(p for p in self.pre[j] if p >> 1 not in written)
-            literals.difference_update(self.undone[j])
-            literals.update(self.eff[j])
-            written.update(literal >> 1 for literal in self.eff[j])
-        read.update(g for g in self.goal if g >> 1 not in written)
-        return literals.issuperset(self.goal), read
+            if pre[j] & literals == pre[j]:
+                read |= pre[j] & ~written
+                literals = (literals & keep[j]) | eff[j]
+                written |= touched[j]
+        read |= self.goal_bits & ~written
+        return self.reaches_goal(literals), read
 
     def reaches_goal(self, final: int) -> bool:
         return final & self.goal_bits == self.goal_bits
@@ -151,8 +154,8 @@ class _Literals:
 class _Step:
     """What the tests need to know about one step t, computed once."""
 
-    def __init__(self, lits: _Literals, state: set[int], bits: int, t: int) -> None:
-        self.lits, self.state, self.bits, self.t = lits, state, bits, t
+    def __init__(self, lits: _Literals, bits: int, t: int) -> None:
+        self.lits, self.bits, self.t = lits, bits, t
         relaxed = lits.relaxed_final(self.bits, t + 1)
         # goal facts the relaxed run without step t misses, earliest last producer first
         self.missing = sorted((lits.last_producer[g], g) for g in lits.goal
@@ -200,7 +203,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             open_questions += [(lits.fact_of[e], t) for e in sorted(state)]
             consumed.update(lits.pre[t])
             continue
-        step = _Step(lits, state, bits, t)
+        step = _Step(lits, bits, t)
         for negation in consumed:
             if negation not in state:
                 answer = step.demands(negation)
@@ -215,7 +218,6 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             only_if = [e for e in follow if e in consumed]
             if step.droppable is None:
                 open_questions.append((None, t))
-                step.state = set(state)  # kept past this iteration, which reuses the set
                 waiting[t] = (step, exact, only_if)
             else:
                 droppable[t] = True
@@ -268,10 +270,10 @@ def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: lis
     """Settle the facts relevance ties to a droppable step; return what needs search."""
     t = step.t
     decisions.demanders.update((lits.fact_of[e], t) for e in exact)
-    reached, read = lits.greedy_reads(step.state, t + 1)
+    reached, read = lits.greedy_reads(step.bits, t + 1)
     questions: list[Question] = []
     for e in only_if:
-        if reached and e not in read:
+        if reached and not read >> e & 1:
             # the greedy witness never reads e, so it works with e negated too
             decisions.demanders.add((lits.fact_of[e], t))
             continue
@@ -283,36 +285,58 @@ def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: lis
     return questions
 
 
-def _necessary_steps(lits: _Literals) -> set[int]:
-    """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint."""
-    achievers: dict[int, list[int]] = {}
-    readers: dict[int, list[int]] = {}
+def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
+    """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint.
+
+    The queue holds (consumer, literal) pairs. For each literal, its achievers and its
+    necessary achievers are sorted lists, so that the last necessary step before a consumer
+    that makes the literal false, and the achievers after it, are two bisections. When a step
+    becomes necessary, only the readers between it and the next necessary step with the same
+    effect see a new "last step that makes it false", so only they are asked again. Every
+    step added is necessary whatever is added later, so a deadline may stop the fixpoint
+    early and leave a smaller, still sound, set.
+    """
+    literals = 2 * len(lits.atoms)
+    achievers: list[list[int]] = [[] for _ in range(literals)]
+    readers: list[list[int]] = [[] for _ in range(literals)]
     for j in range(lits.n):
         for literal in lits.eff[j]:
-            achievers.setdefault(literal, []).append(j)
+            achievers[literal].append(j)
         for literal in lits.pre[j]:
-            readers.setdefault(literal, []).append(j)
+            readers[literal].append(j)
     for literal in lits.goal:
-        readers.setdefault(literal, []).append(lits.n)
+        readers[literal].append(lits.n)
+    necessary_achievers: list[list[int]] = [[] for _ in range(literals)]
     necessary: set[int] = set()
-    queue = [lits.n]
+    queue = [(lits.n, literal) for literal in lits.goal]
+    polls = 0
     while queue:
-        consumer = queue.pop()
-        for literal in lits.goal if consumer == lits.n else lits.pre[consumer]:
-            after = max((k for k in achievers.get(literal ^ 1, ())
-                         if k < consumer and k in necessary), default=-1)
-            if after < 0 and literal in lits.init:
-                continue
-            options = [j for j in achievers.get(literal, ()) if after < j < consumer]
-            if len(options) != 1 or options[0] in necessary:
-                continue
-            step = options[0]
-            necessary.add(step)
-            queue.append(step)
+        polls += 1
+        if polls % 1024 == 0 and deadline.passed():
+            break
+        consumer, literal = queue.pop()
+        falsifiers = necessary_achievers[literal ^ 1]
+        i = bisect_left(falsifiers, consumer)
+        after = falsifiers[i - 1] if i else -1
+        if after < 0 and literal in lits.init:
+            continue
+        options = achievers[literal]
+        first, last = bisect_right(options, after), bisect_left(options, consumer)
+        if last - first != 1 or options[first] in necessary:
+            continue
+        step = options[first]
+        necessary.add(step)
+        queue += [(step, p) for p in lits.pre[step]]
+        for effect in lits.eff[step]:
+            mine = necessary_achievers[effect]
+            insort(mine, step)
+            k = bisect_right(mine, step)
+            until = mine[k] if k < len(mine) else lits.n
             # what the new step makes false may now need an achiever after it
-            for effect in lits.eff[step]:
-                queue += [c for c in readers.get(effect ^ 1, ())
-                          if c > step and (c == lits.n or c in necessary)]
+            affected = readers[effect ^ 1]
+            lo, hi = bisect_right(affected, step), bisect_right(affected, until)
+            queue += [(c, effect ^ 1) for c in affected[lo:hi]
+                      if c == lits.n or c in necessary]
     return necessary
 
 
@@ -320,17 +344,18 @@ def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dic
                  decisions: Decisions, deadline: Deadline) -> None:
     """Steps some valid subsequence of the whole plan leaves out."""
     open_steps: list[int] = []
-    necessary = _necessary_steps(lits) if shortcuts else set()
+    necessary = _necessary_steps(lits, deadline) if shortcuts else set()
     init = _bits(lits.init)
     for t in range(lits.n):
-        if deadline.passed():
+        # what is settled without work is settled even after the deadline
+        if t in necessary:
+            continue
+        if shortcuts and droppable.get(t):
+            decisions.superfluous_steps.add(t)
+        elif deadline.passed():
             decisions.undecided_steps.add(t)
         elif not shortcuts:
             open_steps.append(t)
-        elif t in necessary:
-            continue
-        elif droppable.get(t):
-            decisions.superfluous_steps.add(t)
         elif not lits.reaches_goal(lits.relaxed_final(init, 0, skip=t)):
             continue
         elif lits.greedy_reaches(init, 0, skip=t):

@@ -4,9 +4,11 @@ Shows: e_link(P,F,T), d_link(P,F,T), causal_link(P,F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
-#include "lib/producers.lp".
-#include "lib/causal_links.lp".
 #include "lib/enablers.lp".
+#include "lib/producers.lp".
+#include "lib/producer_list.lp".
+#include "lib/causal_links.lp".
+#include "lib/links.lp".
 #defined demander/2.
 #show.
 #show e_link/3.

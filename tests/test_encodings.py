@@ -54,6 +54,7 @@ def test_encodings_ground_without_messages(name: str, domain: Path, problem: Pat
                        for f in task.goal[:1]) if task.steps else ""
     assert _messages("decide.lp", instance + questions) == []
     assert _messages("links.lp", instance + demander) == []
+    assert _messages("link_windows.lp", instance + demander) == []
     assert _messages("superfluous.lp", instance) == []
     if len(task.steps) <= DENSE_MAX_STEPS:
         assert _messages("demanders.lp", instance) == []

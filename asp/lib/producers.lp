@@ -1,13 +1,16 @@
-%*! PRODUCER (design 3), for the facts whose producers are asked for.
+%*! PRODUCER (design 3) as windows, for the facts whose producers are asked for.
 Reads:   need/2, makes/2, complement/2, init/1, atom/1.
-Defines: producer(P,F,T)  P (a step, or init) produced F for consumer time T, and no step
-                          between P and T made F false. Re-producing a true fact adds a
-                          producer (overdetermination), so a fact can have several.
-         initially(F)     F holds in s_0.
+Defines: initially(F)      F holds in s_0.
+         window(F,T,L)     the producers of F for consumer time T are the steps J with
+                           makes(F,J) and L < J < T: L is the last step before T that makes F
+                           false (#inf: none does).
+         from_init(F,T)    init is a producer of F for T too: F held in s_0, and no step
+                           before T made it false.
+One atom per (fact, consumer), however many steps re-produce the fact: a fact re-produced by
+n steps for n consumers has n windows, not n*n producers (lib/producer_list.lp lists those).
 *%
 initially(pos(A)) :- init(A).
 initially(neg(A)) :- atom(A), not init(A).
 falsified(F,J) :- makes(G,J), complement(F,G).
-last_false(F,T,L) :- need(F,T), L = #max { J : falsified(F,J), J < T }.
-producer(J,F,T) :- need(F,T), last_false(F,T,L), makes(F,J), L < J, J < T.
-producer(init,F,T) :- need(F,T), last_false(F,T,#inf), initially(F).
+window(F,T,L) :- need(F,T), L = #max { J : falsified(F,J), J < T }.
+from_init(F,T) :- window(F,T,#inf), initially(F).

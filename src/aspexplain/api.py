@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -15,14 +16,15 @@ from aspexplain.explanation import (
     Consumer,
     Demander,
     Explanation,
-    Link,
+    LinkGroup,
     Producer,
+    StepSpan,
 )
 from aspexplain.instance import instance_facts
 from aspexplain.lexicon import LEXICON_NAME, Lexicon, load_lexicon
 from aspexplain.solver import Deadline
 from aspexplain.sources import Loaded, Source, load
-from aspexplain.task import Task
+from aspexplain.task import Fact, Task
 from aspexplain.validate import validate
 from aspexplain.verbalize import causal_explanations, explanations
 
@@ -33,6 +35,28 @@ def _producer(raw: int) -> Producer:
 
 def _consumer(raw: int, task: Task) -> Consumer:
     return GOAL if raw == len(task.steps) else raw
+
+
+def _link_groups(task: Task, windows: solver.Windows, decided: Decisions) -> list[LinkGroup]:
+    """The windows as groups of producers: the steps of a window are one slice of the
+    fact's achievers, shared, so a fact re-produced n times for n consumers stays linear."""
+    achievers: dict[Fact, list[int]] = {}
+    for step in task.steps:
+        for fact in step.effects():
+            achievers.setdefault(fact, []).append(step.index)
+    shared = {fact: tuple(steps) for fact, steps in achievers.items()}
+    groups = []
+    for kind, table in (("E", windows.e), ("D", windows.d)):
+        for (fact, consumer), last_false in table.items():
+            if kind == "E" and ((fact, consumer) in decided.undecided
+                                or consumer in decided.unexamined_steps):
+                continue  # not known to be an enabler rather than a demander
+            steps = shared.get(fact, ())
+            start = 0 if last_false is None else bisect_right(steps, last_false)
+            span = StepSpan(steps, start, bisect_left(steps, consumer, lo=start))
+            groups.append(LinkGroup(kind, str(fact), _consumer(consumer, task),
+                                    (fact, consumer) in windows.from_init, span))
+    return groups
 
 
 def explain_task(
@@ -52,24 +76,17 @@ def explain_task(
     instance = instance_facts(task)
     decided = Decisions() if causal_only else decide_all(task, instance, shortcuts,
                                                           Deadline(timeout), progress)
-    grouped = solver.links(task, instance, decided.demanders)
-    links = [
-        Link(kind, _producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
-        for kind, name in (("E", "e_link"), ("D", "d_link"))
-        for raw in grouped[name]
-        if not causal_only
-        and (kind == "D" or ((raw.fact, raw.consumer) not in decided.undecided
-                             and raw.consumer not in decided.unexamined_steps))
-    ]
+    windows = solver.link_windows(task, instance, decided.demanders)
+    groups = [] if causal_only else _link_groups(task, windows, decided)
     causal = [
         CausalLink(_producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
-        for raw in grouped["causal_link"]
+        for raw in windows.causal
     ]
     demanders = [Demander(str(fact), step) for fact, step in decided.demanders]
     undecided = [Demander(str(fact), step) for fact, step in decided.undecided]
     computed = Explanation(
         plan=tuple(str(step) for step in task.steps),
-        links=tuple(sorted(links, key=Link.sort_key)),
+        link_groups=tuple(sorted(groups, key=LinkGroup.sort_key)),
         causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
         demanders=tuple(sorted(demanders, key=Demander.sort_key)),
         superfluous_steps=tuple(sorted(decided.superfluous_steps)),

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any, Literal
+from functools import cached_property
+from typing import Any, Literal, overload
 
 INIT: Literal["init"] = "init"
 GOAL: Literal["goal"] = "goal"
@@ -38,6 +40,77 @@ class Link:
     def to_json(self) -> dict[str, Any]:
         return {"type": self.kind, "producer": self.producer, "fact": self.fact,
                 "consumer": self.consumer}
+
+
+class StepSpan(Sequence[int]):
+    """Steps in plan order, as the slice `steps[start:stop]` of a tuple that is not copied.
+
+    One fact's achievers are shared by all the consumers of that fact, so a group of
+    producers costs the same whether one step or thousands re-produced the fact.
+    """
+
+    __slots__ = ("_start", "_steps", "_stop")
+
+    def __init__(self, steps: tuple[int, ...], start: int = 0, stop: int | None = None) -> None:
+        self._steps = steps
+        self._start = start
+        self._stop = len(steps) if stop is None else stop
+
+    def __len__(self) -> int:
+        return max(self._stop - self._start, 0)
+
+    @overload
+    def __getitem__(self, index: int) -> int: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[int, ...]: ...
+    def __getitem__(self, index: int | slice) -> int | tuple[int, ...]:
+        if isinstance(index, slice):
+            return tuple(self)[index]
+        if index < 0:
+            index += len(self)
+        if not 0 <= index < len(self):
+            raise IndexError("step span index out of range")
+        return self._steps[self._start + index]
+
+    def __iter__(self) -> Iterator[int]:
+        for i in range(self._start, self._stop):
+            yield self._steps[i]
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Sequence):
+            return NotImplemented
+        return len(self) == len(other) and all(a == b for a, b in zip(self, other, strict=True))
+
+    def __hash__(self) -> int:
+        return hash(tuple(self))
+
+    def __repr__(self) -> str:
+        return f"StepSpan({tuple(self)!r})"
+
+
+@dataclass(frozen=True)
+class LinkGroup:
+    """Every link of one kind that carries `fact` to `consumer`: one from Init when `init`,
+    and one from each of `steps` (in plan order). A fact re-produced by many steps is one
+    group per consumer, which keeps explanations linear in the plan; `links()` spells it out.
+    """
+
+    kind: Literal["E", "D"]
+    fact: str
+    consumer: Consumer
+    init: bool
+    steps: Sequence[int]
+
+    @property
+    def producers(self) -> tuple[Producer, ...]:
+        return ((INIT,) if self.init else ()) + tuple(self.steps)
+
+    def links(self) -> Iterator[Link]:
+        for producer in self.producers:
+            yield Link(self.kind, producer, self.fact, self.consumer)
+
+    def sort_key(self) -> tuple[Any, ...]:
+        return (_consumer_key(self.consumer), self.fact, self.kind)
 
 
 @dataclass(frozen=True)
@@ -95,7 +168,7 @@ class Explanation:
     """
 
     plan: tuple[str, ...]
-    links: tuple[Link, ...]
+    link_groups: tuple[LinkGroup, ...]
     causal_links: tuple[CausalLink, ...]
     demanders: tuple[Demander, ...]
     superfluous_steps: tuple[int, ...]
@@ -110,6 +183,20 @@ class Explanation:
     def complete(self) -> bool:
         """Whether every question was decided (no time limit cut the search short)."""
         return not (self.undecided or self.undecided_steps or self.unexamined_steps)
+
+    @cached_property
+    def links(self) -> tuple[Link, ...]:
+        """Every E-link and D-link, one per producer, sorted by consumer, producer and fact.
+
+        Spelled out from `link_groups` on first use: a plan that re-produces one fact many
+        times can have producers times consumers links.
+        """
+        by_consumer: dict[Consumer, list[Link]] = {}
+        for group in self.link_groups:
+            by_consumer.setdefault(group.consumer, []).extend(group.links())
+        ordered = sorted(by_consumer, key=_consumer_key)
+        return tuple(link for consumer in ordered
+                     for link in sorted(by_consumer[consumer], key=Link.sort_key))
 
     @property
     def e_links(self) -> tuple[Link, ...]:

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from aspexplain.explanation import GOAL, INIT, Explanation, Link, StepExplanation
+from aspexplain.verbalize import DASH
 
 
 def to_text(entries: Sequence[StepExplanation]) -> str:
@@ -65,10 +66,22 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
 
 
 def superfluous_warnings(explanation: Explanation) -> list[str]:
-    """One warning line naming the superfluous steps, if there are any."""
+    """One warning line naming the superfluous steps, if there are any.
+
+    Consecutive steps of one action are one range ("0-1998 (toggle)", with an en dash), so
+    the line stays short when a plan repeats a step many times.
+    """
     steps = explanation.superfluous_steps
     if not steps:
         return []
-    named = ", ".join(f"{step} {explanation.plan[step]}" for step in steps)
+    runs: list[tuple[int, int]] = []
+    for step in steps:
+        if runs and step == runs[-1][1] + 1 and explanation.plan[step] == explanation.plan[
+                runs[-1][1]]:
+            runs[-1] = (runs[-1][0], step)
+        else:
+            runs.append((step, step))
+    named = ", ".join(f"{a} {explanation.plan[a]}" if a == b else f"{a}{DASH}{b} "
+                      f"{explanation.plan[a]}" for a, b in runs)
     return [f"warning: {len(steps)} superfluous step(s), each left out by some valid subsequence "
             f"of the plan, so their links may not read as intended: {named}"]

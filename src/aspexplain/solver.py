@@ -162,16 +162,42 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     return symbols
 
 
-def links(task: Task, instance: str,
-          demanders: Iterable[tuple[Fact, int]]) -> dict[str, frozenset[RawLink]]:
-    """E-links, D-links and causal links, given the demanders."""
+@dataclass(frozen=True)
+class Windows:
+    """The links as the encodings give them (link_windows.lp).
+
+    `e` and `d` map (fact, consumer) to the last step before the consumer that made the fact
+    false (None: no step did); the producers are the steps after it that make the fact, and
+    init when (fact, consumer) is in `from_init`.
+    """
+
+    e: dict[tuple[Fact, int], int | None]
+    d: dict[tuple[Fact, int], int | None]
+    from_init: frozenset[tuple[Fact, int]]
+    causal: frozenset[RawLink]
+
+
+def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]]) -> Windows:
+    """E-links, D-links (as producer windows) and causal links, given the demanders."""
     reader = _Reader(task)
     demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(demanders))
-    control = _control([], encoding("links.lp"), instance + demander_facts)
-    grouped: dict[str, set[RawLink]] = {"e_link": set(), "d_link": set(), "causal_link": set()}
+    control = _control([], encoding("link_windows.lp"), instance + demander_facts)
+    windows: dict[str, dict[tuple[Fact, int], int | None]] = {"e_window": {}, "d_window": {}}
+    from_init: set[tuple[Fact, int]] = set()
+    causal: set[RawLink] = set()
     for symbol in _single_model(control):
-        grouped[symbol.name].add(reader.link(symbol))
-    return {name: frozenset(values) for name, values in grouped.items()}
+        if symbol.name == "causal_link":
+            causal.add(reader.link(symbol))
+            continue
+        fact, consumer = reader.fact(symbol.arguments[0]), symbol.arguments[1].number
+        if symbol.name == "from_init":
+            from_init.add((fact, consumer))
+        else:
+            bound = symbol.arguments[2]
+            last = None if bound.type == clingo.SymbolType.Infimum else bound.number
+            windows[symbol.name][fact, consumer] = last
+    return Windows(windows["e_window"], windows["d_window"], frozenset(from_init),
+                   frozenset(causal))
 
 
 def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:

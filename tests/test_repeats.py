@@ -1,0 +1,72 @@
+"""Plans that repeat a step: links grouped per fact and consumer, text linear in the plan.
+
+A fact that n steps re-produce for n consumers has n*n links. They are computed as windows
+(asp/link_windows.lp) and worded one sentence per (fact, consumer), so the words stay short.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import aspexplain
+from aspexplain.verbalize import steps_phrase
+from conftest import run_cli
+
+DOMAIN = """(define (domain toggle) (:requirements :strips)
+  (:predicates (on) (done))
+  (:action toggle :effect (on))
+  (:action finish :precondition (on) :effect (done)))"""
+PROBLEM = "(define (problem t) (:domain toggle) (:init) (:goal (done)))"
+
+
+def toggles(n: int) -> str:
+    return "(toggle)\n" * n + "(finish)\n"
+
+
+def _write(folder: Path, n: int) -> Path:
+    (folder / "domain.pddl").write_text(DOMAIN)
+    (folder / "problem.pddl").write_text(PROBLEM)
+    (folder / "plan").write_text(toggles(n))
+    return folder
+
+
+def test_every_producer_is_a_link_but_one_sentence_per_fact_and_consumer() -> None:
+    explanation = aspexplain.explain(DOMAIN, PROBLEM, toggles(6))
+    # on demands toggle t (t = 1..4: toggle 5 is the last before finish) from each earlier one
+    d_on = {(link.producer, link.consumer) for link in explanation.d_links
+            if link.fact == "(on)"}
+    assert d_on == {(j, t) for t in range(1, 5) for j in range(t)}
+    e_on = {link.producer for link in explanation.e_links if link.fact == "(on)"}
+    assert e_on == set(range(6))
+    step5 = explanation.explanations[4].text
+    assert step5 == ("Not done holds initially and requires toggle. Toggle (steps 0–3) results "
+                     "in on, which requires toggle (step 4). Toggle results in on, which "
+                     "enables finish.")
+
+
+def test_no_sentence_repeats_within_a_paragraph() -> None:
+    for entry in aspexplain.explain(DOMAIN, PROBLEM, toggles(30)).explanations:
+        sentences = [s for s in entry.text.split(". ") if s]
+        assert len(sentences) == len(set(sentences)), entry.text
+
+
+def test_text_grows_linearly_with_the_plan(tmp_path: Path) -> None:
+    sizes = {}
+    for n in (100, 400):
+        result = run_cli("explain", str(_write(tmp_path, n)))
+        assert result.returncode == 0, result.stderr
+        sizes[n] = len(result.stdout)
+    assert sizes[400] < 4.5 * sizes[100]  # quadratic text would be 16 times as long
+
+
+def test_superfluous_warning_compresses_ranges(tmp_path: Path) -> None:
+    result = run_cli("explain", str(_write(tmp_path, 50)))
+    assert result.stderr == ("aspexplain: warning: 50 superfluous step(s), each left out by some "
+                             "valid subsequence of the plan, so their links may not read as "
+                             "intended: 0–49 (toggle)\n")
+
+
+def test_steps_phrase() -> None:
+    assert steps_phrase([4]) == "step 4"
+    assert steps_phrase([0, 1, 2]) == "steps 0–2"
+    assert steps_phrase([0, 1, 2, 3, 5, 7, 8, 9]) == "steps 0–3, 5 and 7–9"

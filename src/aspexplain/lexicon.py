@@ -17,6 +17,7 @@ a lexicon leaves out gets the default wording. Names match the domain case-insen
 
 from __future__ import annotations
 
+import codecs
 import re
 import string
 import tomllib
@@ -121,15 +122,37 @@ def _check_template(template: object, arity: int, what: str) -> str:
     return template
 
 
+def _read_text(path: Path) -> str:
+    """The lexicon's text, with the PDDL reader's one-line messages for a file that is not text.
+
+    A UTF-8 byte order mark is skipped, as editors on Windows write one and the PDDL reader
+    accepts it; positions in messages then count from after it, as an editor shows them.
+    """
+    file = str(path)
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise LexiconError("no such file", Location(file)) from None
+    except OSError as error:
+        if isinstance(error, IsADirectoryError) or path.is_dir():
+            raise LexiconError("is a directory, expected a file", Location(file)) from None
+        raise LexiconError(f"cannot be read: {error.strerror or error}", Location(file)) from None
+    if b"\0" in data:
+        raise LexiconError("is a binary file, expected text", Location(file))
+    data = data.removeprefix(codecs.BOM_UTF8)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        before = data[: error.start]
+        line = before.count(b"\n") + 1
+        column = error.start - (before.rfind(b"\n") + 1) + 1
+        raise LexiconError("is not UTF-8 text", Location(file, line, column)) from None
+
+
 def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon:
     """Read and check a lexicon against the domain and the problem's objects (lower -> name)."""
     file = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise LexiconError("no such file", Location(file)) from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise LexiconError(f"cannot be read ({error})", Location(file)) from None
+    text = _read_text(path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -138,6 +161,8 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
         location = (Location(file, int(match.group(1)), int(match.group(2))) if match
                     else Location(file))
         raise LexiconError(f"not valid TOML: {message}", location) from None
+    except RecursionError:  # tomllib recurses once per nested array or inline table
+        raise LexiconError("not valid TOML: nested too deeply", Location(file)) from None
     lexicon = Lexicon()
     for section, entries in data.items():
         if section not in SECTIONS:

@@ -9,6 +9,7 @@ import codecs
 from pathlib import Path
 
 import aspexplain
+from aspexplain.lexicon import fill
 from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"
@@ -31,3 +32,42 @@ def test_a_symlink_loop_is_one_line_without_errno(tmp_path: Path) -> None:
     result = run_cli("explain", str(COKE), "--lexicon", str(loop))
     assert result.returncode == 2
     assert result.stderr == f"aspexplain: {loop}: cannot be read: Too many levels of symbolic links\n"
+
+
+def test_slots_are_filled_by_hand_not_by_str_format() -> None:
+    assert fill("{{0}} and {0} {1}", ["a {1} b", "c"]) == "{0} and a {1} b c"
+    assert fill("{{{0}}}", ["x"]) == "{x}"
+    # A phrase that bypassed the checks (a Lexicon built in Python) is left as written.
+    assert fill("serving {0:x} {0!r} {5}", ["coke"]) == "serving {0:x} {0!r} {5}"
+
+
+def test_braces_in_phrases_and_object_words(tmp_path: Path) -> None:
+    lexicon = tmp_path / "words.toml"
+    lexicon.write_text('[objects]\ncoke = "the {{cola}}"\n'
+                       '[actions]\nServe = "serving {0} {{as is}}"\n')
+    text = _coke(lexicon).explanations[0].text
+    assert "requires serving the {cola} {as is}." in text
+
+
+def test_a_slot_of_thousands_of_digits_is_out_of_range(tmp_path: Path) -> None:
+    lexicon = tmp_path / "words.toml"
+    lexicon.write_text('[actions]\nServe = "serving {' + "9" * 5000 + '}"\n')
+    result = run_cli("explain", str(COKE), "--lexicon", str(lexicon))
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"aspexplain: {lexicon}:2:1: action 'Serve' uses slot "
+                                    "{999")
+    assert result.stderr.endswith("...}, but it has 1 argument(s) (slots: {0})\n")
+    assert len(result.stderr) - len(str(lexicon)) < 200
+
+
+def test_the_entry_is_located_in_dotted_keys_and_subtables(tmp_path: Path) -> None:
+    lexicon = tmp_path / "words.toml"
+    for text, where in [
+        ('actions.Serve = "x"\nactions . "RefillFridge" = "{0:x}"\n', "2:1"),
+        ('[predicates.inFridge]\ntrue = "in"\n  false = "{}"\n', "3:3"),
+        ('[objects]\n\'coke\' = ""\n', "2:1"),
+    ]:
+        lexicon.write_text(text)
+        result = run_cli("explain", str(COKE), "--lexicon", str(lexicon))
+        assert result.returncode == 2
+        assert result.stderr.startswith(f"aspexplain: {lexicon}:{where}: "), result.stderr

@@ -101,7 +101,7 @@ def _with_lexicon(tmp_path: Path, text: str) -> tuple[int, str]:
         ('[predicates]\ninFridge = { true = "in {1}" }\n',
          r"words.toml:2:1: predicate 'inFridge' (true) uses slot {1}, but it has 1 argument(s)"),
         ('[actions]\nServe = "serving {drink}"\n',
-         "words.toml:2:1: action 'Serve' has slot {drink}; slots are argument numbers"),
+         "words.toml:2:1: action 'Serve' has slot {drink}; slots are plain argument numbers"),
         ('[predicate]\n', "words.toml:1:1: unknown section 'predicate'"),
         ('[predicates]\nfull = { true = "full" }\n', "words.toml:2:1: unknown predicate 'full'"),
         ('[predicates]\nserved = { yes = "served" }\n',

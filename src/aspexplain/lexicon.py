@@ -11,15 +11,17 @@ A lexicon (`lexicon.toml` next to the domain, or `--lexicon FILE`) looks like th
     [actions]
     Serve = "serving {0}"
 
-`{0}`, `{1}` .. are the arguments in order, worded by `[objects]`. Every entry is optional; what
-a lexicon leaves out gets the default wording. Names match the domain case-insensitively.
+`{0}`, `{1}` .. are the arguments in order, worded by `[objects]`; `{{` and `}}` write braces.
+Nothing else may stand in braces: the slots are filled here, not by `str.format`, whose format
+specs and field access let a lexicon crash a run or pad a phrase to hundreds of MB. Every entry
+is optional; what a lexicon leaves out gets the default wording. Names match the domain
+case-insensitively, so two keys of a section that differ only in case are an error.
 """
 
 from __future__ import annotations
 
 import codecs
 import re
-import string
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +32,7 @@ from aspexplain.task import Atom, Fact, Step
 
 LEXICON_NAME = "lexicon.toml"
 SECTIONS = ("objects", "predicates", "actions")
+KINDS = {"objects": "object", "predicates": "predicate", "actions": "action"}
 
 
 class LexiconError(AspexplainError):
@@ -61,16 +64,16 @@ class Lexicon:
         phrases = self.true_phrases if fact.positive else self.false_phrases
         template = phrases.get(atom.predicate.lower())
         if template is not None:
-            return template.format(*args)
+            return fill(template, args)
         positive = self.true_phrases.get(atom.predicate.lower())
-        wording = positive.format(*args) if positive is not None else _default_atom(atom, args)
+        wording = fill(positive, args) if positive is not None else _default_atom(atom, args)
         return wording if fact.positive else f"not {wording}"
 
     def action(self, step: Step) -> str:
         args = [self.object(a) for a in step.args]
         template = self.actions.get(step.action.lower())
         if template is not None:
-            return template.format(*args)
+            return fill(template, args)
         return " ".join([words_of(step.action), *args])
 
 
@@ -81,45 +84,142 @@ def _default_atom(atom: Atom, args: list[str]) -> str:
     return " ".join([args[0], words_of(atom.predicate), *args[1:]])
 
 
-def _key_location(text: str, file: str, section: str, key: str) -> Location:
-    """Where a key stands in the TOML text, for messages (tomllib keeps no positions)."""
-    lines = text.splitlines()
-    key_pattern = re.compile(rf'^\s*(?:"{re.escape(key)}"|{re.escape(key)})\s*[=.]')
-    in_section = False
-    for number, line in enumerate(lines, start=1):
-        header = re.match(r"^\s*\[([^\]]+)\]", line)
-        if header:
-            parts = [p.strip().strip('"') for p in header.group(1).split(".")]
-            in_section = parts[0] == section
-            if in_section and len(parts) > 1 and parts[1] == key:
-                return Location(file, number, 1)
-            if parts == [key] and not section:
-                return Location(file, number, 1)
+# What a phrase may hold besides text: `{{`, `}}` and plain argument slots `{N}`.
+_PIECE = re.compile(r"\{\{|\}\}|\{([0-9]+)\}")
+# The same, and a lone brace, which starts or ends something else (a bad slot).
+_BRACE = re.compile(r"\{\{|\}\}|\{([0-9]+)\}|[{}]")
+# Longer slot numbers are out of range for any action; int() would refuse thousands of digits.
+_MAX_DIGITS = 9
+
+
+def _slot_index(digits: str) -> int:
+    return int(digits) if len(digits) <= _MAX_DIGITS else 10**_MAX_DIGITS
+
+
+def fill(template: str, args: list[str]) -> str:
+    """Put the arguments into a phrase's `{N}` slots and unescape `{{`, `}}`.
+
+    Done by hand rather than by `str.format`, so no format spec, conversion or field access is
+    reachable from a lexicon: they used to crash the run or pad a phrase to hundreds of MB. A
+    checked phrase has no slot beyond `args`; any other is left as written.
+    """
+
+    def piece(match: re.Match[str]) -> str:
+        if match.group(1) is None:
+            return match.group(0)[0]
+        index = _slot_index(match.group(1))
+        return args[index] if index < len(args) else match.group(0)
+
+    return _PIECE.sub(piece, template)
+
+
+def _shown(text: str, limit: int = 60) -> str:
+    """Text for a one-line message: control characters escaped, long text cut."""
+    if len(text) > limit:
+        text = text[: limit - 3] + "..."
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+def _shown_slot(slot: str) -> str:
+    """A slot for a message, braces kept when it is cut: `{99999...}`."""
+    return "{" + _shown(slot[1:-1]) + "}"
+
+
+def _closing(text: str, start: int) -> int | None:
+    """The end of the braced span opened at `start`, counting nested braces; None if unclosed."""
+    depth = 0
+    for index in range(start, len(text)):
+        if text[index] == "{":
+            depth += 1
+        elif text[index] == "}":
+            depth -= 1
+            if depth == 0:
+                return index + 1
+    return None
+
+
+class _EntryError(Exception):
+    """A bad entry; `where` is the part of it (a predicate's `true`/`false`) to point at."""
+
+    def __init__(self, message: str, *where: str) -> None:
+        super().__init__(message)
+        self.message = message
+        self.where = where
+
+
+def _check_phrase(value: object, arity: int, what: str, *where: str) -> str:
+    """A phrase with text and plain `{0}` .. `{arity-1}` slots only, else an `_EntryError`."""
+    if not isinstance(value, str):
+        raise _EntryError(f"{what} must be a string", *where)
+    if not value.strip():
+        raise _EntryError(f"{what} is empty; give a phrase or leave the entry out", *where)
+    for match in _BRACE.finditer(value):
+        token = match.group(0)
+        if token in ("{{", "}}"):
             continue
-        if (in_section or not section) and key_pattern.match(line):
-            return Location(file, number, line.index(key.strip('"')) + 1)
-    return Location(file)
+        if match.group(1) is not None:
+            if _slot_index(match.group(1)) >= arity:
+                allowed = ", ".join(f"{{{i}}}" for i in range(arity)) or "none"
+                raise _EntryError(f"{what} uses slot {_shown_slot(token)}, but it has {arity} "
+                                  f"argument(s) (slots: {allowed})", *where)
+            continue
+        if token == "}":
+            raise _EntryError(f"{what} has a '}}' without its '{{' (write }}}} for a brace)",
+                              *where)
+        end = _closing(value, match.start())
+        if end is None:
+            raise _EntryError(f"{what} has a '{{' without its '}}' (write {{{{ for a brace)",
+                              *where)
+        slot = _shown_slot(value[match.start():end])
+        raise _EntryError(f"{what} has slot {slot}; slots are plain argument numbers "
+                          "{0}, {1} .. (write {{ and }} for literal braces)",
+                          *where)
+    return value
 
 
-def _slots(template: str, what: str) -> list[str]:
+_KEY = r"""(?:[A-Za-z0-9_-]+|"(?:[^"\\\n]|\\.)*"|'[^'\n]*')"""
+_DOTTED = rf"{_KEY}(?:[ \t]*\.[ \t]*{_KEY})*"
+_HEADER = re.compile(rf"[ \t]*\[\[?[ \t]*({_DOTTED})[ \t]*\]")
+_ASSIGN = re.compile(rf"[ \t]*({_DOTTED})[ \t]*=")
+
+
+def _key_path(dotted: str) -> tuple[str, ...]:
+    """`a."b c".d` -> ('a', 'b c', 'd'), with TOML's own quoting and escapes."""
     try:
-        return [name for _, name, _, _ in string.Formatter().parse(template) if name is not None]
-    except ValueError as error:
-        raise ValueError(f"{what} has a bad slot ({error})") from None
+        table: object = tomllib.loads(f"{dotted} = 0")
+    except tomllib.TOMLDecodeError:
+        return ()
+    path = []
+    while isinstance(table, dict) and len(table) == 1:
+        ((key, table),) = table.items()
+        path.append(key)
+    return tuple(path)
 
 
-def _check_template(template: object, arity: int, what: str) -> str:
-    if not isinstance(template, str):
-        raise ValueError(f"{what} must be a string")
-    for slot in _slots(template, what):
-        if not slot.isdigit():
-            raise ValueError(f"{what} has slot {{{slot}}}; slots are argument numbers "
-                             "{0}, {1} ..")
-        if int(slot) >= arity:
-            allowed = ", ".join(f"{{{i}}}" for i in range(arity)) or "none"
-            raise ValueError(f"{what} uses slot {{{slot}}}, but it has {arity} argument(s) "
-                             f"(slots: {allowed})")
-    return template
+def _locate(text: str, file: str, path: tuple[str, ...]) -> Location:
+    """Where the entry at `path` (section, key, ..) stands, for messages: tomllib keeps no
+    positions. The first header or key line naming all of `path` wins, else the one naming the
+    most of it (an inline table's line for its `true` key). Lines inside multi-line strings can
+    mislead this, which costs only the position.
+    """
+    table: tuple[str, ...] = ()
+    best, best_depth = Location(file), 0
+    for number, line in enumerate(text.splitlines(), start=1):
+        header = _HEADER.match(line)
+        if header:
+            table = found = _key_path(header.group(1))
+            column = line.index("[") + 1
+        else:
+            assign = _ASSIGN.match(line)
+            if assign is None:
+                continue
+            found = table + _key_path(assign.group(1))
+            column = assign.start(1) + 1
+        if found == path:
+            return Location(file, number, column)
+        if best_depth < len(found) < len(path) and path[: len(found)] == found:
+            best, best_depth = Location(file, number, column), len(found)
+    return best
 
 
 def _read_text(path: Path) -> str:
@@ -166,41 +266,47 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
     lexicon = Lexicon()
     for section, entries in data.items():
         if section not in SECTIONS:
-            raise LexiconError(f"unknown section '{section}' (expected one of: "
-                               f"{', '.join(SECTIONS)})", _key_location(text, file, "", section))
+            raise LexiconError(f"unknown section '{_shown(section)}' (expected one of: "
+                               f"{', '.join(SECTIONS)})", _locate(text, file, (section,)))
         if not isinstance(entries, dict):
-            raise LexiconError(f"'{section}' must be a table",
-                               _key_location(text, file, "", section))
+            raise LexiconError(f"'{section}' must be a table", _locate(text, file, (section,)))
+        seen: dict[str, str] = {}
         for key, value in entries.items():
-            where = _key_location(text, file, section, key)
             try:
+                first = seen.setdefault(key.lower(), key)
+                if first != key:
+                    raise _EntryError(f"{KINDS[section]} '{_shown(key)}' is also given as "
+                                      f"'{_shown(first)}' (names match case-insensitively)")
                 _add_entry(lexicon, section, key, value, domain, objects)
-            except ValueError as error:
-                raise LexiconError(str(error), where) from None
+            except _EntryError as error:
+                raise LexiconError(error.message,
+                                   _locate(text, file, (section, key, *error.where))) from None
     return lexicon
 
 
 def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: Domain,
                objects: dict[str, str]) -> None:
-    name = key.lower()
+    name, shown = key.lower(), _shown(key)
     if section == "objects":
         if name not in objects:
-            raise ValueError(f"unknown object '{key}'")
-        lexicon.objects[name] = _check_template(value, 0, f"object '{key}'")
+            raise _EntryError(f"unknown object '{shown}'")
+        # Objects have no slots; filling unescapes `{{` and `}}` once, here.
+        lexicon.objects[name] = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
     elif section == "actions":
         if name not in domain.actions:
-            raise ValueError(f"unknown action '{key}'")
+            raise _EntryError(f"unknown action '{shown}'")
         arity = len(domain.actions[name].parameters)
-        lexicon.actions[name] = _check_template(value, arity, f"action '{key}'")
+        lexicon.actions[name] = _check_phrase(value, arity, f"action '{shown}'")
     else:
         if name not in domain.predicates:
-            raise ValueError(f"unknown predicate '{key}'")
+            raise _EntryError(f"unknown predicate '{shown}'")
         arity = len(domain.predicates[name].parameters)
         if not isinstance(value, dict):
-            raise ValueError(f"predicate '{key}' needs {{ true = \"..\", false = \"..\" }}")
+            raise _EntryError(f"predicate '{shown}' needs {{ true = \"..\", false = \"..\" }}")
         for polarity, template in value.items():
             if polarity not in ("true", "false"):
-                raise ValueError(f"predicate '{key}' has unknown key '{polarity}' "
-                                 "(expected true, false)")
+                raise _EntryError(f"predicate '{shown}' has unknown key '{_shown(polarity)}' "
+                                  "(expected true, false)", polarity)
             phrases = lexicon.true_phrases if polarity == "true" else lexicon.false_phrases
-            phrases[name] = _check_template(template, arity, f"predicate '{key}' ({polarity})")
+            phrases[name] = _check_phrase(template, arity, f"predicate '{shown}' ({polarity})",
+                                          polarity)

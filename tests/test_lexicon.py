@@ -71,3 +71,40 @@ def test_the_entry_is_located_in_dotted_keys_and_subtables(tmp_path: Path) -> No
         result = run_cli("explain", str(COKE), "--lexicon", str(lexicon))
         assert result.returncode == 2
         assert result.stderr.startswith(f"aspexplain: {lexicon}:{where}: "), result.stderr
+
+
+def _two_problems(folder: Path) -> None:
+    """The coke domain with a problem per drink and one lexicon beside it naming both."""
+    folder.mkdir()
+    (folder / "domain.pddl").write_text((COKE / "domain.pddl").read_text())
+    for drink in ("coke", "pepsi"):
+        (folder / f"{drink}.pddl").write_text(
+            f"(define (problem serve-{drink}) (:domain coke) (:objects {drink} - drink)\n"
+            f"  (:init (inFridge {drink})) (:goal (and (served {drink}) (inFridge {drink}))))\n")
+        (folder / f"{drink}.plan").write_text(f"(Serve {drink})\n(RefillFridge {drink})\n")
+    (folder / "lexicon.toml").write_text('[objects]\ncoke = "the cola"\nPepsi = "the pepsi"\n'
+                                         '[actions]\nServe = "handing over {0}"\n')
+
+
+def test_objects_of_other_problems_are_ignored(tmp_path: Path) -> None:
+    folder = tmp_path / "drinks"
+    _two_problems(folder)
+    for drink, words in (("coke", "the cola"), ("pepsi", "the pepsi")):
+        result = run_cli("explain", str(folder / "domain.pddl"), str(folder / f"{drink}.pddl"),
+                         str(folder / f"{drink}.plan"))
+        assert result.returncode == 0, result.stderr
+        assert result.stderr == ""
+        assert f"requires handing over {words}." in result.stdout
+        other = "the pepsi" if drink == "coke" else "the cola"
+        assert other not in result.stdout
+
+
+def test_predicates_and_actions_are_still_checked_against_the_domain(tmp_path: Path) -> None:
+    folder = tmp_path / "drinks"
+    _two_problems(folder)
+    lexicon = folder / "lexicon.toml"
+    lexicon.write_text(lexicon.read_text() + 'Pour = "pouring {0}"\n')
+    result = run_cli("explain", str(folder / "domain.pddl"), str(folder / "coke.pddl"),
+                     str(folder / "coke.plan"))
+    assert result.returncode == 2
+    assert result.stderr == f"aspexplain: {lexicon}:6:1: unknown action 'Pour'\n"

@@ -106,7 +106,7 @@ def _with_lexicon(tmp_path: Path, text: str) -> tuple[int, str]:
         ('[predicates]\nfull = { true = "full" }\n', "words.toml:2:1: unknown predicate 'full'"),
         ('[predicates]\nserved = { yes = "served" }\n',
          "words.toml:2:1: predicate 'served' has unknown key 'yes'"),
-        ('[objects]\npepsi = "pepsi"\n', "words.toml:2:1: unknown object 'pepsi'"),
+        ('[objects]\npepsi = ""\n', "words.toml:2:1: object 'pepsi' is empty"),
         ('[actions]\nServe = "serving {0"\n', "words.toml:2:1: action 'Serve'"),
         ('[actions\n', "words.toml:1:9: not valid TOML"),
     ],

@@ -15,7 +15,9 @@ A lexicon (`lexicon.toml` next to the domain, or `--lexicon FILE`) looks like th
 Nothing else may stand in braces: the slots are filled here, not by `str.format`, whose format
 specs and field access let a lexicon crash a run or pad a phrase to hundreds of MB. Every entry
 is optional; what a lexicon leaves out gets the default wording. Names match the domain
-case-insensitively, so two keys of a section that differ only in case are an error.
+case-insensitively, so two keys of a section that differ only in case are an error. Predicates
+and actions must be the domain's; objects the problem lacks are ignored, since one lexicon
+beside a domain serves all of its problems.
 """
 
 from __future__ import annotations
@@ -250,7 +252,8 @@ def _read_text(path: Path) -> str:
 
 
 def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon:
-    """Read and check a lexicon against the domain and the problem's objects (lower -> name)."""
+    """Read and check a lexicon against the domain; `objects` (lower -> name) are the problem's
+    objects and the domain's constants, the only ones whose entries are kept."""
     file = str(path)
     text = _read_text(path)
     try:
@@ -288,10 +291,12 @@ def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: 
                objects: dict[str, str]) -> None:
     name, shown = key.lower(), _shown(key)
     if section == "objects":
-        if name not in objects:
-            raise _EntryError(f"unknown object '{shown}'")
-        # Objects have no slots; filling unescapes `{{` and `}}` once, here.
-        lexicon.objects[name] = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
+        # Objects have no slots; filling unescapes `{{` and `}}` once, here. The phrase is
+        # checked even for an object this problem lacks: the lexicon beside a domain serves all
+        # of its problems, so such an object is ignored, not an error, but a bad phrase still is.
+        phrase = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
+        if name in objects:
+            lexicon.objects[name] = phrase
     elif section == "actions":
         if name not in domain.actions:
             raise _EntryError(f"unknown action '{shown}'")

@@ -4,6 +4,9 @@
   with every door closed (3k steps).
 - sat_reduction(clauses, variables): the paper's appendix reduction from 3SAT. The fact (p)
   before step 0 demands step 0 exactly when the formula is satisfiable.
+- toggles(n): n repeated (toggle) steps that each make (on) true, then (finish), which needs
+  it. Every toggle produces (on) for every later consumer: n*n links, and every toggle is
+  superfluous.
 - paper_demanders(task): the algorithm of the paper's own tool (existenzquantor/
   plan-explainer): negate the fact, then recursively try deleting each remaining step in turn,
   without memoisation.
@@ -55,6 +58,16 @@ def doors(k: int) -> Problem:
         plan += [f"(open-door {door})", f"(move {rooms[i]} {rooms[i + 1]} {door})",
                  f"(close-door {door})"]
     return Problem(f"doors-{k}", domain, problem, "\n".join(plan) + "\n")
+
+
+def toggles(n: int) -> Problem:
+    domain = """(define (domain toggle) (:requirements :strips)
+  (:predicates (on) (done))
+  (:action toggle :effect (on))
+  (:action finish :precondition (on) :effect (done)))
+"""
+    problem = "(define (problem toggles) (:domain toggle) (:init) (:goal (done)))\n"
+    return Problem(f"toggles-{n}", domain, problem, "(toggle)\n" * n + "(finish)\n")
 
 
 Clause = tuple[int, int, int]  # literals: +i is x_i, -i is not x_i (i from 1)

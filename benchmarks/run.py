@@ -1,12 +1,17 @@
 """Benchmark aspexplain end to end: the IPC corpus, the doors-k family against the paper tool's
-algorithm, and the appendix's 3SAT reduction.
+algorithm, the appendix's 3SAT reduction, a plan that repeats one step, and --timeout.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat] [--baseline-limit 300]
+    python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat,repeats,timeout]
+                             [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
 and once with `--links causal`. The wall time and the child's peak memory are per run; the
 summary gives the median, the p90 (nearest rank) and the maximum, and the median ratio of full
-to causal time. Figures are from one run: the machine is noisy, so read ratios and medians.
+to causal time. `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
+(wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
+the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
+reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
+Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
 from __future__ import annotations
@@ -23,10 +28,21 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from families import OutOfTime, doors, dpll, paper_demanders, random_3cnf, sat_reduction
+from families import (
+    OutOfTime,
+    Problem,
+    doors,
+    dpll,
+    paper_demanders,
+    random_3cnf,
+    sat_reduction,
+    toggles,
+)
 
+from aspexplain.api import explain_task
 from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
+from aspexplain.render import to_text
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact
 
@@ -126,10 +142,51 @@ def sat_family() -> None:
               f"{truth!s:>5}{flag}", flush=True)
 
 
+def _folder(problem: Problem, folder: str) -> str:
+    for name, text in (("domain.pddl", problem.domain), ("problem.pddl", problem.problem),
+                       ("plan", problem.plan)):
+        Path(folder, name).write_text(text)
+    return folder
+
+
+def repeats() -> None:
+    """The plan that repeats one step: n*n links, worded in text linear in the plan."""
+    print(f"{'plan':12} {'steps':>5} {'wall s':>7} {'CPU s':>6} {'MB':>5} {'text KB':>7} "
+          f"{'exit':>4}")
+    for n in (1000, 2000):
+        with tempfile.TemporaryDirectory() as folder:
+            started = _children_cpu()
+            seconds, memory, code, stdout = run_cli("explain", _folder(toggles(n), folder))
+            cpu = _children_cpu() - started
+        print(f"{'toggles-' + str(n):12} {n + 1:5d} {seconds:7.2f} {cpu:6.2f} {memory:5d} "
+              f"{len(stdout.encode()) // 1024:7d} {code:4d}", flush=True)
+
+
+def _children_cpu() -> float:
+    """CPU seconds of all finished children so far (user + system)."""
+    usage = os.times()
+    return usage.children_user + usage.children_system
+
+
+def overshoot() -> None:
+    """--timeout T: seconds from the end of reading the input to the text, minus T."""
+    print(f"{'plan':12} {'steps':>5} {'timeout':>7} {'after reading s':>15} {'overshoot s':>11} "
+          f"{'complete':>8}")
+    cases = [(sat_reduction(random_3cnf(120, 4.26, seed=120), 120), 0.5), (toggles(1000), 1.0)]
+    for problem, limit in cases:
+        task = load(problem.domain, problem.problem, problem.plan).task
+        started = time.perf_counter()
+        explanation = explain_task(task, timeout=limit)
+        to_text(explanation.explanations)
+        after = time.perf_counter() - started
+        print(f"{problem.name:12} {len(task.steps):5d} {limit:7.1f} {after:15.2f} "
+              f"{after - limit:11.2f} {explanation.complete!s:>8}", flush=True)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
-    parser.add_argument("--only", default="corpus,doors,sat",
+    parser.add_argument("--only", default="corpus,doors,sat,repeats,timeout",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -141,6 +198,10 @@ def main() -> int:
         doors_family(arguments.baseline_limit)
     if "sat" in parts:
         sat_family()
+    if "repeats" in parts:
+        repeats()
+    if "timeout" in parts:
+        overshoot()
     return 0
 
 

@@ -6,21 +6,22 @@ A fact that n steps re-produce for n consumers has n*n links. They are computed 
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import aspexplain
 from aspexplain.verbalize import steps_phrase
-from conftest import run_cli
+from conftest import REPO, run_cli
 
-DOMAIN = """(define (domain toggle) (:requirements :strips)
-  (:predicates (on) (done))
-  (:action toggle :effect (on))
-  (:action finish :precondition (on) :effect (done)))"""
-PROBLEM = "(define (problem t) (:domain toggle) (:init) (:goal (done)))"
+sys.path.insert(0, str(REPO / "benchmarks"))
+import families
 
 
 def toggles(n: int) -> str:
-    return "(toggle)\n" * n + "(finish)\n"
+    return families.toggles(n).plan
+
+
+DOMAIN, PROBLEM = families.toggles(0).domain, families.toggles(0).problem
 
 
 def _write(folder: Path, n: int) -> Path:

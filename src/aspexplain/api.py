@@ -8,6 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from aspexplain import solver
+from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.decisions import Decisions, decide_all
 from aspexplain.explanation import (
     GOAL,
@@ -22,7 +23,6 @@ from aspexplain.explanation import (
 )
 from aspexplain.instance import instance_facts
 from aspexplain.lexicon import LEXICON_NAME, Lexicon, load_lexicon
-from aspexplain.solver import Deadline
 from aspexplain.sources import Loaded, Source, load
 from aspexplain.task import Fact, Task
 from aspexplain.validate import validate
@@ -74,8 +74,11 @@ def explain_task(
     `causal_only` computes the causal links alone (the standard approach), no demanders.
     """
     instance = instance_facts(task)
+    deadline = Deadline(timeout)
+    # leave room for the links and words, which come after the search and must be done
+    room = min(grounding_estimate(instance), (timeout or 0) / 2)
     decided = Decisions() if causal_only else decide_all(task, instance, shortcuts,
-                                                          Deadline(timeout), progress)
+                                                          deadline.earlier(room), progress)
     windows = solver.link_windows(task, instance, decided.demanders)
     groups = [] if causal_only else _link_groups(task, windows, decided)
     causal = [

@@ -34,7 +34,8 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from aspexplain import solver
-from aspexplain.solver import Deadline, Question
+from aspexplain.deadline import Deadline
+from aspexplain.solver import Question
 from aspexplain.task import Fact, Task
 
 

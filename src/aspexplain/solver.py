@@ -7,13 +7,13 @@ leaves it.
 from __future__ import annotations
 
 import logging
-import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import clingo
 
+from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
 from aspexplain.task import Atom, Fact, Task
@@ -68,20 +68,6 @@ def _question_term(question: Question) -> str:
     return f"{'none' if fact is None else fact_term(fact)},{step}"
 
 
-class Deadline:
-    """A wall-clock limit shared by the solve calls of one explanation (None: no limit)."""
-
-    def __init__(self, seconds: float | None) -> None:
-        self.end = None if seconds is None else time.monotonic() + seconds
-
-    def left(self) -> float | None:
-        return None if self.end is None else self.end - time.monotonic()
-
-    def passed(self) -> bool:
-        left = self.left()
-        return left is not None and left <= 0
-
-
 def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
            deadline: Deadline) -> bool | None:
     """Satisfiable under the assumption; None when the deadline passed first."""
@@ -109,6 +95,8 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     if not questions:
         return {}
     facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
+    if not deadline.affords(grounding_estimate(instance + facts)):
+        return {}
     control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
                        instance + facts)
     by_step: dict[int, list[Question]] = {}
@@ -202,7 +190,7 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
 
 def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:
     """For each step: does some valid subsequence of the plan leave it out?"""
-    if not steps:
+    if not steps or not deadline.affords(grounding_estimate(instance)):
         return {}
     control = _control([], encoding("superfluous.lp"), instance)
     answers: dict[int, bool] = {}

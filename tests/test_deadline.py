@@ -1,0 +1,68 @@
+"""--timeout bounds every phase: the fixpoints stop at the deadline, what is decided without
+work stays decided, and nothing uninterruptible starts when it cannot fit.
+
+No test here is timed: each uses a deadline that has already passed, and checks what the run
+did and did not do.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import pytest
+
+from aspexplain import deadline as deadline_module
+from aspexplain import solver
+from aspexplain.api import explain_task
+from aspexplain.deadline import Deadline
+from aspexplain.decisions import _Literals, _necessary_steps
+from aspexplain.instance import instance_facts
+from aspexplain.sources import load
+from aspexplain.task import Task
+from conftest import EXAMPLES, REPO
+
+sys.path.insert(0, str(REPO / "benchmarks"))
+from families import random_3cnf, sat_reduction
+
+
+def _passed() -> Deadline:
+    return Deadline(-1.0)
+
+
+def _sat_task(variables: int) -> Task:
+    problem = sat_reduction(random_3cnf(variables, 4.26, seed=variables), variables)
+    return load(problem.domain, problem.problem, problem.plan).task
+
+
+def test_necessity_fixpoint_stops_at_the_deadline_with_a_sound_part() -> None:
+    lits = _Literals(_sat_task(40))
+    full = _necessary_steps(lits, Deadline(None))
+    cut = _necessary_steps(lits, _passed())
+    assert cut < full  # stopped early, and what it found is necessary
+
+
+def test_necessary_steps_stay_decided_after_the_deadline() -> None:
+    door = EXAMPLES / "door"
+    task = load(door / "domain.pddl", door / "problem.pddl", door / "plan").task
+    explanation = explain_task(task, timeout=1e-9)
+    assert not explanation.complete
+    # every step of the door plan is necessary: the fixpoint settles them without search
+    assert explanation.undecided_steps == ()
+    assert explanation.superfluous_steps == ()
+
+
+def test_no_grounding_starts_when_it_cannot_fit(monkeypatch: pytest.MonkeyPatch) -> None:
+    task = _sat_task(10)
+    instance = instance_facts(task)
+    monkeypatch.setattr(deadline_module, "SECONDS_PER_INSTANCE_LINE", 1.0)
+    grounded: list[str] = []
+    monkeypatch.setattr(solver, "_control", lambda *args: grounded.append(args[1]))
+    assert solver.decide(instance, [(None, 0)], Deadline(1.0)) == {}
+    assert solver.omittable(instance, [0], Deadline(1.0)) == {}
+    assert grounded == []
+
+
+def test_a_deadline_leaves_room_for_the_links() -> None:
+    assert Deadline(10.0).earlier(4.0).left() < 6.0
+    assert Deadline(None).earlier(4.0).left() is None
+    assert Deadline(None).affords(1e9)

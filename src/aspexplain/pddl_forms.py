@@ -1,0 +1,189 @@
+"""Readers of the PDDL forms domains and problems share: the define frame, sections, typed
+lists, atoms, conditions and effects.
+"""
+
+from __future__ import annotations
+
+from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.pddl_model import (
+    ROOT_TYPE,
+    TOTAL_COST,
+    AtomTemplate,
+    LiteralTemplate,
+    Name,
+    TypedName,
+)
+from aspexplain.requirements import refuse_construct
+from aspexplain.sexpr import SExpr, SList, Token, parse
+
+
+def expect_list(node: SExpr, what: str) -> SList:
+    if not isinstance(node, SList):
+        raise PDDLSyntaxError(f"expected {what}, found '{node.text}'", node.location)
+    return node
+
+
+def expect_name(node: SExpr, what: str) -> Token:
+    if not isinstance(node, Token):
+        raise PDDLSyntaxError(f"expected {what}, found a list", node.location)
+    if node.text.startswith(("?", ":")) or node.text == "-":
+        raise PDDLSyntaxError(f"expected {what}, found '{node.text}'", node.location)
+    return node
+
+
+def read_define(text: str, file: str, kind: str) -> tuple[Token, list[SExpr], Location]:
+    """Check the `(define (KIND name) ...)` frame; return the name token and the sections."""
+    top = parse(text, file)
+    if not top:
+        raise PDDLSyntaxError(f"empty file: expected (define ({kind} ...) ...)",
+                              Location(file, 1, 1))
+    if len(top) > 1:
+        raise PDDLSyntaxError("unexpected text after the closing ')' of define", top[1].location)
+    define = expect_list(top[0], "(define ...)")
+    if define.head() != "define":
+        raise PDDLSyntaxError(f"expected (define ({kind} ...) ...)", define.location)
+    if len(define.items) < 2:
+        raise PDDLSyntaxError(f"expected ({kind} NAME) after define", define.location)
+    header = expect_list(define.items[1], f"({kind} NAME)")
+    if header.head() != kind or len(header.items) != 2:
+        other = "problem" if kind == "domain" else "domain"
+        if header.head() == other:
+            raise PDDLSyntaxError(f"this is a {other} file, expected a {kind}", header.location)
+        raise PDDLSyntaxError(f"expected ({kind} NAME)", header.location)
+    name = expect_name(header.items[1], f"a {kind} name")
+    return name, list(define.items[2:]), define.location
+
+
+def read_section(node: SExpr) -> tuple[str, SList]:
+    section = expect_list(node, "a section such as (:predicates ...)")
+    head = section.head()
+    if not head.startswith(":"):
+        raise PDDLSyntaxError("expected a section keyword such as ':action'", section.location)
+    return head, section
+
+
+def typed_list(items: tuple[SExpr, ...], what: str, variables: bool) -> list[TypedName]:
+    """Read `a b - t c - (either u v) d` into names with their types (default `object`)."""
+    result: list[TypedName] = []
+    pending: list[Token] = []
+    i = 0
+    while i < len(items):
+        item = items[i]
+        if isinstance(item, Token) and item.text == "-":
+            if not pending:
+                raise PDDLSyntaxError(f"'-' without a {what} before it", item.location)
+            if i + 1 >= len(items):
+                raise PDDLSyntaxError("expected a type after '-'", item.location)
+            types = type_spec(items[i + 1])
+            result.extend(TypedName(Name(t.text, t.location), types) for t in pending)
+            pending = []
+            i += 2
+            continue
+        if not isinstance(item, Token):
+            raise PDDLSyntaxError(f"expected a {what}, found a list", item.location)
+        if variables != item.text.startswith("?") or item.text.startswith(":"):
+            raise PDDLSyntaxError(f"expected a {what}, found '{item.text}'", item.location)
+        pending.append(item)
+        i += 1
+    result.extend(TypedName(Name(t.text, t.location), (ROOT_TYPE,)) for t in pending)
+    return result
+
+
+def type_spec(node: SExpr) -> tuple[str, ...]:
+    if isinstance(node, Token):
+        return (expect_name(node, "a type name").lower,)
+    if node.head() != "either" or len(node.items) < 2:
+        raise PDDLSyntaxError("expected a type name or (either TYPE ...)", node.location)
+    return tuple(expect_name(t, "a type name").lower for t in node.items[1:])
+
+
+
+def declare(table: dict[str, TypedName], entries: list[TypedName], what: str) -> None:
+    for entry in entries:
+        key = entry.name.text.lower()
+        if key in table:
+            first = table[key].name.location
+            raise PDDLSemanticError(
+                f"{what} '{entry.name.text}' is declared twice (first at {first})",
+                entry.name.location,
+            )
+        table[key] = entry
+
+
+def read_atom(node: SList, variables: bool) -> AtomTemplate:
+    if not node.items:
+        raise PDDLSyntaxError("expected an atom such as (on ?x ?y), found ()", node.location)
+    head = node.items[0]
+    if not isinstance(head, Token):
+        raise PDDLSyntaxError("expected a predicate name, found a list", head.location)
+    terms: list[str] = []
+    for term in node.items[1:]:
+        if not isinstance(term, Token):
+            raise PDDLSyntaxError(
+                f"expected a name as argument of '{head.text}', found a list", term.location
+            )
+        if term.text.startswith("?") and not variables:
+            raise PDDLSyntaxError(f"variable '{term.text}' in a ground atom", term.location)
+        terms.append(term.lower)
+    return AtomTemplate(head.lower, tuple(terms), node.location)
+
+
+
+def read_condition(node: SExpr, variables: bool) -> list[LiteralTemplate]:
+    """Read a conjunction of literals (preconditions and goals)."""
+    literals: list[LiteralTemplate] = []
+    todo = [node]
+    while todo:
+        current = expect_list(todo.pop(), "a condition in parentheses")
+        head = current.head()
+        if not current.items:
+            continue
+        if head == "and":
+            todo.extend(reversed(current.items[1:]))
+            continue
+        refuse_construct(current)
+        if head == "not":
+            if len(current.items) != 2:
+                raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
+            inner = expect_list(current.items[1], "an atom after not")
+            refuse_construct(inner)
+            if inner.head() in ("not", "and"):
+                raise UnsupportedError(
+                    f"negated '{inner.head()}' is not supported: negate single atoms",
+                    inner.location,
+                )
+            literals.append(LiteralTemplate(read_atom(inner, variables), False))
+        else:
+            literals.append(LiteralTemplate(read_atom(current, variables), True))
+    return literals
+
+
+def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
+    add: list[AtomTemplate] = []
+    delete: list[AtomTemplate] = []
+    todo = [node]
+    while todo:
+        current = expect_list(todo.pop(), "an effect in parentheses")
+        head = current.head()
+        if not current.items:
+            continue
+        if head == "and":
+            todo.extend(reversed(current.items[1:]))
+            continue
+        if head in ("increase", "decrease"):
+            target = current.items[1] if len(current.items) == 3 else None
+            if isinstance(target, SList) and target.head() == TOTAL_COST:
+                continue  # :action-costs: the cost fluent plays no part in the explanation
+            raise UnsupportedError(
+                f"numeric effects ('{head}') are not supported", current.location
+            )
+        refuse_construct(current)
+        if head == "not":
+            if len(current.items) != 2:
+                raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
+            inner = expect_list(current.items[1], "an atom after not")
+            refuse_construct(inner)
+            delete.append(read_atom(inner, True))
+        else:
+            add.append(read_atom(current, True))
+    return add, delete

@@ -1,0 +1,110 @@
+"""What the PDDL reader produces: domains and problems as templates, names lower-cased as keys.
+
+Kept apart from the reader so that grounding, lexicons and the reader's modules share one model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from aspexplain.errors import Location
+
+ROOT_TYPE = "object"
+TOTAL_COST = "total-cost"
+
+
+@dataclass(frozen=True)
+class Name:
+    """A declared name: canonical spelling and where it was declared."""
+
+    text: str
+    location: Location
+
+
+@dataclass(frozen=True)
+class TypedName:
+    """A parameter, constant or object with the types it may have (`either` gives several)."""
+
+    name: Name
+    types: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class AtomTemplate:
+    """`(pred t1 .. tk)` where each term is a `?variable` or a constant name, lower-cased."""
+
+    predicate: str
+    terms: tuple[str, ...]
+    location: Location
+
+
+@dataclass(frozen=True)
+class LiteralTemplate:
+    """An atom template or its negation; predicate '=' is equality."""
+
+    atom: AtomTemplate
+    positive: bool
+
+
+@dataclass(frozen=True)
+class Predicate:
+    name: Name
+    parameters: tuple[TypedName, ...]
+
+
+@dataclass(frozen=True)
+class Action:
+    name: Name
+    parameters: tuple[TypedName, ...]
+    precondition: tuple[LiteralTemplate, ...]
+    add: tuple[AtomTemplate, ...]
+    delete: tuple[AtomTemplate, ...]
+
+
+@dataclass(frozen=True)
+class Domain:
+    name: str
+    file: str
+    requirements: frozenset[str]
+    types: dict[str, tuple[str, ...]]
+    type_names: dict[str, str]
+    constants: dict[str, TypedName]
+    predicates: dict[str, Predicate]
+    actions: dict[str, Action]
+    # names the actions use as constants without declaring them: a liberty some files take,
+    # settled when the problem declares them as objects (see parse_problem)
+    undeclared_constants: dict[str, Location]
+
+    def is_subtype(self, sub: str, sup: str) -> bool:
+        """Whether type `sub` is `sup` or below it (lower-case names)."""
+        seen: set[str] = set()
+        todo = [sub]
+        while todo:
+            current = todo.pop()
+            if current == sup or sup == ROOT_TYPE:
+                return True
+            if current in seen:
+                continue
+            seen.add(current)
+            todo.extend(self.types.get(current, ()))
+        return False
+
+
+@dataclass(frozen=True)
+class GroundLiteral:
+    """A ground literal of the problem (init or goal), names lower-cased."""
+
+    predicate: str
+    args: tuple[str, ...]
+    positive: bool
+    location: Location
+
+
+@dataclass(frozen=True)
+class Problem:
+    name: str
+    file: str
+    domain_name: str
+    objects: dict[str, TypedName]
+    init: tuple[GroundLiteral, ...]
+    goal: tuple[GroundLiteral, ...]

@@ -149,6 +149,17 @@ def test_bad_domains(domain: str, error: type[Exception], message: str) -> None:
              "")
 
 
+@pytest.mark.parametrize(
+    ("text", "found"),
+    [("hello world", "'hello'"), ("(problem p) (x)", r"'\(problem ...\)'"), ("(())", "a list")],
+)
+def test_a_file_without_define_says_what_it_found(text: str, found: str) -> None:
+    # not "unexpected text after the closing ')' of define": there is no define
+    with pytest.raises(PDDLSyntaxError, match=rf"^<problem>:1:1: expected \(define \(problem NAME\) "
+                                              rf"\.\.\.\), found {found}$"):
+        load(COKE_DOMAIN, text + " ()", "")
+
+
 def test_bad_problem_object_is_named() -> None:
     problem = COKE_PROBLEM.replace("(:init (inFridge coke))", "(:init (inFridge pepsi))")
     with pytest.raises(PDDLSemanticError, match=r"<problem>:5:10: undefined object 'pepsi'"):

@@ -17,6 +17,18 @@ from aspexplain.requirements import refuse_construct
 from aspexplain.sexpr import SExpr, SList, Token, parse
 
 
+def describe(node: SExpr) -> str:
+    """How a message shows what was found: a name, or the start of a list."""
+    if isinstance(node, Token):
+        return f"'{node.text}'"
+    if not node.items:
+        return "'()'"
+    if isinstance(node.items[0], Token):
+        more = " ..." if len(node.items) > 1 else ""
+        return f"'({node.items[0].text}{more})'"
+    return "a list"
+
+
 def expect_list(node: SExpr, what: str) -> SList:
     if not isinstance(node, SList):
         raise PDDLSyntaxError(f"expected {what}, found '{node.text}'", node.location)
@@ -37,11 +49,14 @@ def read_define(text: str, file: str, kind: str) -> tuple[Token, list[SExpr], Lo
     if not top:
         raise PDDLSyntaxError(f"empty file: expected (define ({kind} ...) ...)",
                               Location(file, 1, 1))
+    define = top[0]
+    # checked before the text after it, so that a file without define does not get a message
+    # about "the closing ')' of define"
+    if not isinstance(define, SList) or define.head() != "define":
+        raise PDDLSyntaxError(f"expected (define ({kind} NAME) ...), found {describe(define)}",
+                              define.location)
     if len(top) > 1:
         raise PDDLSyntaxError("unexpected text after the closing ')' of define", top[1].location)
-    define = expect_list(top[0], "(define ...)")
-    if define.head() != "define":
-        raise PDDLSyntaxError(f"expected (define ({kind} ...) ...)", define.location)
     if len(define.items) < 2:
         raise PDDLSyntaxError(f"expected ({kind} NAME) after define", define.location)
     header = expect_list(define.items[1], f"({kind} NAME)")

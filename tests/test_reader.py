@@ -85,6 +85,25 @@ def test_ipc_plan_file_format() -> None:
     assert parse_compact("") == []
 
 
+@pytest.mark.parametrize("newline", ["\r", "\r\n", "\n"])
+def test_every_line_ending_reads_alike(newline: str, tmp_path) -> None:
+    # a CR-only file that starts with a comment was once read as one comment line: "empty"
+    paths = []
+    for name in ("domain.pddl", "problem.pddl", "plan"):
+        paths.append(tmp_path / name)
+        paths[-1].write_bytes((COKE / name).read_bytes().replace(b"\n", newline.encode()))
+    assert load(*paths).task == load(COKE_DOMAIN, COKE_PROBLEM, COKE / "plan").task
+
+
+def test_line_numbers_count_cr_crlf_and_lf_only() -> None:
+    domain = "; a\r(define (domain d) ; b\r\n(:predicates (p))\n\f\x85(:action a :effect (q)))"
+    with pytest.raises(PDDLSemanticError, match=r"^<domain>:4:22: action 'a': undefined predicate"):
+        load(domain, "(define (problem p) (:domain d) (:goal (and)))", "")
+    # a form feed is no line break in the plan either (str.splitlines would count one)
+    with pytest.raises(PlanError, match=r"^plan:3:1: expected a step"):
+        parse_plan_file("; x\r(serve coke)\f\r\nserve coke\n", "plan")
+
+
 def test_plan_line_that_is_not_a_step() -> None:
     with pytest.raises(PlanError, match=r"^plan:2:1: expected a step such as \(action arg ...\)"):
         parse_plan_file("(a)\nserve coke\n", "plan")

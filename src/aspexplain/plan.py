@@ -10,6 +10,7 @@ import re
 from dataclasses import dataclass
 
 from aspexplain.errors import Location, PlanError
+from aspexplain.sexpr import LINE_BREAK
 
 _STEP = re.compile(
     r"^(?P<prefix>\s*(?:\d+(?:\.\d*)?\s*:)?\s*)\((?P<body>[^()]*)\)\s*(?:\[[^\[\]]*\])?\s*$"
@@ -38,9 +39,9 @@ def _step(text: str, location: Location) -> PlanStep:
 
 
 def parse_plan_file(text: str, file: str) -> list[PlanStep]:
-    """Read an IPC plan file."""
+    """Read an IPC plan file; lines end where the PDDL reader's do, so line numbers agree."""
     steps: list[PlanStep] = []
-    for number, line in enumerate(text.splitlines(), start=1):
+    for number, line in enumerate(LINE_BREAK.split(text), start=1):
         content = line.split(";", 1)[0]
         if content.strip():
             steps.append(_step(content, Location(file, number, 1)))

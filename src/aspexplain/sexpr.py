@@ -43,7 +43,10 @@ class SList:
 
 SExpr = Token | SList
 
-_TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
+# A line ends at \r\n, \r (old Mac files) or \n, and nowhere else: a comment stops there, and
+# line numbers count exactly these, as editors do (str.splitlines would also break at \f, \x85..).
+LINE_BREAK = re.compile(r"\r\n|\r|\n")
+_TOKEN = re.compile(r"\s+|;[^\r\n]*|\(|\)|[^\s();]+")
 
 
 def parse(text: str, file: str) -> list[SExpr]:
@@ -55,10 +58,9 @@ def parse(text: str, file: str) -> list[SExpr]:
         piece = match.group()
         start = match.start()
         if piece[0].isspace():
-            newlines = piece.count("\n")
-            if newlines:
-                line += newlines
-                line_start = start + piece.rindex("\n") + 1
+            if "\n" in piece or "\r" in piece:
+                line += piece.count("\n") + piece.count("\r") - piece.count("\r\n")
+                line_start = start + max(piece.rfind("\n"), piece.rfind("\r")) + 1
             continue
         if piece[0] == ";":
             continue

@@ -153,9 +153,13 @@ def test_unmet_goal_names_the_facts() -> None:
         ("(define (domain d) (:predicates (p)) (:action a :parameters ()) (:action A :parameters ()))",
          PDDLSemanticError, r"action 'A' is declared twice \(first at <domain>:1:47\)"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p))))",
-         UnsupportedError, r"disjunctive preconditions \('or'\) is not supported"),
+         UnsupportedError, r"disjunctions \('or'\) are not supported in preconditions$"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (not (> 1 0))))",
+         UnsupportedError, r"numeric comparisons \('>'\) are not supported in preconditions$"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (p))))",
-         UnsupportedError, r"conditional effects \('when'\)"),
+         UnsupportedError, r"conditional effects \('when'\) are not supported$"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (forall (?x) (p))))",
+         UnsupportedError, r"universal quantifiers \('forall'\) are not supported in effects$"),
         ("(define (domain d) (:durative-action a))", UnsupportedError, "durative actions"),
         ("(define (problem p) (:domain d))", PDDLSyntaxError, "this is a problem file, expected a domain"),
         ("", PDDLSyntaxError, "empty file"),
@@ -177,6 +181,20 @@ def test_a_file_without_define_says_what_it_found(text: str, found: str) -> None
     with pytest.raises(PDDLSyntaxError, match=rf"^<problem>:1:1: expected \(define \(problem NAME\) "
                                               rf"\.\.\.\), found {found}$"):
         load(COKE_DOMAIN, text + " ()", "")
+
+
+@pytest.mark.parametrize(
+    ("goal", "message"),
+    [
+        ("(or (inFridge coke) (served coke))", r"disjunctions \('or'\) are not supported in goals$"),
+        ("(not (exists (?d - drink) (served ?d)))",
+         r"existential quantifiers \('exists'\) are not supported in goals$"),
+    ],
+)
+def test_unsupported_goals_say_they_are_goals(goal: str, message: str) -> None:
+    problem = COKE_PROBLEM.replace("(:goal (and (served coke) (inFridge coke)))", f"(:goal {goal})")
+    with pytest.raises(UnsupportedError, match=message):
+        load(COKE_DOMAIN, problem, "")
 
 
 def test_bad_problem_object_is_named() -> None:

@@ -157,7 +157,7 @@ def _action(
             parameters = typed_list(params.items, "variable", variables=True)
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
         elif key == ":precondition":
-            precondition = read_condition(value, variables=True)
+            precondition = read_condition(value, variables=True, where="preconditions")
         elif key == ":effect":
             add, delete = read_effect(value)
         elif key in (":duration", ":condition"):
@@ -250,7 +250,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                         continue
                     raise UnsupportedError("equalities in :init are not supported",
                                            fact.location)
-                refuse_construct(fact)
+                refuse_construct(fact, ":init")
                 if fact.head() == "not":
                     continue  # closed world: a negative initial fact says nothing new
                 atom = read_atom(fact, variables=False)
@@ -259,7 +259,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
             seen_goal = True
-            for literal in read_condition(section.items[1], variables=False):
+            for literal in read_condition(section.items[1], variables=False,
+                                          where="goals"):
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":

@@ -144,8 +144,8 @@ def read_atom(node: SList, variables: bool) -> AtomTemplate:
 
 
 
-def read_condition(node: SExpr, variables: bool) -> list[LiteralTemplate]:
-    """Read a conjunction of literals (preconditions and goals)."""
+def read_condition(node: SExpr, variables: bool, where: str) -> list[LiteralTemplate]:
+    """Read a conjunction of literals; `where` ("preconditions", "goals") is for messages."""
     literals: list[LiteralTemplate] = []
     todo = [node]
     while todo:
@@ -156,12 +156,12 @@ def read_condition(node: SExpr, variables: bool) -> list[LiteralTemplate]:
         if head == "and":
             todo.extend(reversed(current.items[1:]))
             continue
-        refuse_construct(current)
+        refuse_construct(current, where)
         if head == "not":
             if len(current.items) != 2:
                 raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
             inner = expect_list(current.items[1], "an atom after not")
-            refuse_construct(inner)
+            refuse_construct(inner, where)
             if inner.head() in ("not", "and"):
                 raise UnsupportedError(
                     f"negated '{inner.head()}' is not supported: negate single atoms",
@@ -174,6 +174,7 @@ def read_condition(node: SExpr, variables: bool) -> list[LiteralTemplate]:
 
 
 def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
+    """Read a conjunction of effects into add and delete lists."""
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
     todo = [node]
@@ -192,12 +193,12 @@ def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
             raise UnsupportedError(
                 f"numeric effects ('{head}') are not supported", current.location
             )
-        refuse_construct(current)
+        refuse_construct(current, "effects")
         if head == "not":
             if len(current.items) != 2:
                 raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
             inner = expect_list(current.items[1], "an atom after not")
-            refuse_construct(inner)
+            refuse_construct(inner, "effects")
             delete.append(read_atom(inner, True))
         else:
             add.append(read_atom(current, True))

@@ -35,11 +35,12 @@ UNSUPPORTED_REQUIREMENTS = {
     ":preferences": "preferences",
     ":constraints": "state trajectory constraints",
 }
+# What each refused construct is called, in the plural ("... are not supported").
 UNSUPPORTED_CONSTRUCTS = {
-    "or": "disjunctive preconditions ('or')",
+    "or": "disjunctions ('or')",
     "imply": "implications ('imply')",
-    "exists": "existential preconditions ('exists')",
-    "forall": "universal quantification ('forall')",
+    "exists": "existential quantifiers ('exists')",
+    "forall": "universal quantifiers ('forall')",
     "when": "conditional effects ('when')",
     "assign": "numeric effects ('assign')",
     "scale-up": "numeric effects ('scale-up')",
@@ -50,6 +51,8 @@ UNSUPPORTED_CONSTRUCTS = {
     ">=": "numeric comparisons ('>=')",
     "preference": "preferences ('preference')",
 }
+# Constructs that only effects have: a message about one in an effect need not say where it is.
+EFFECT_CONSTRUCTS = frozenset({"when", "assign", "scale-up", "scale-down"})
 UNSUPPORTED_SECTIONS = {
     ":durative-action": "durative actions",
     ":derived": "derived predicates",
@@ -78,9 +81,12 @@ def read_requirements(section: SList) -> frozenset[str]:
     return frozenset(names)
 
 
-
-def refuse_construct(node: SList) -> None:
+def refuse_construct(node: SList, where: str) -> None:
+    """Refuse an unsupported construct and say where it stands (`where`: "preconditions",
+    "goals", "effects" or ":init"), since one construct can occur in both files."""
     head = node.head()
-    if head in UNSUPPORTED_CONSTRUCTS:
-        raise UnsupportedError(f"{UNSUPPORTED_CONSTRUCTS[head]} is not supported", node.location)
-
+    if head not in UNSUPPORTED_CONSTRUCTS:
+        return
+    place = "" if head in EFFECT_CONSTRUCTS and where == "effects" else f" in {where}"
+    raise UnsupportedError(f"{UNSUPPORTED_CONSTRUCTS[head]} are not supported{place}",
+                           node.location)

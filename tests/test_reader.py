@@ -245,3 +245,43 @@ def test_liberties_of_plan_explainer_files_are_warnings() -> None:
     assert loaded.task.init == frozenset()
     with pytest.raises(PDDLSemanticError, match="undefined constant 'robot'"):
         load(domain, problem.replace("robot office", "office"), "")
+
+
+def _domain_with(types: str) -> str:
+    return f"(define (domain d) (:requirements :typing) (:types {types}) (:predicates (p)))"
+
+
+@pytest.mark.parametrize(
+    ("types", "message"),
+    [
+        ("a - a", r"<domain>:1:52: type cycle a - a:"),
+        ("a - b B - A", r"<domain>:1:52: type cycle a - B - a:"),
+        ("top a - object b - (either a c) c - d d - b", r"<domain>:1:67: type cycle b - c - d - b:"),
+    ],
+)
+def test_type_cycles_are_refused(types: str, message: str) -> None:
+    with pytest.raises(PDDLSemanticError, match=message):
+        load(_domain_with(types), "(define (problem p) (:domain d) (:goal (and)))", "")
+
+
+def test_a_type_below_two_others_is_no_cycle() -> None:
+    domain = load(_domain_with("a b - object c - (either a b) d - c"),
+                  "(define (problem p) (:domain d) (:goal (and)))", "").domain
+    assert domain.is_subtype("d", "b") and not domain.is_subtype("a", "d")
+
+
+def test_a_parameter_named_twice_in_a_predicate_is_a_warning() -> None:
+    # IPC 1998 logistics declares (in ?obj ?obj): read it, but say so
+    domain = "(define (domain d) (:requirements :strips) (:predicates (in ?obj ?OBJ)))"
+    loaded = load(domain, "(define (problem p) (:domain d) (:init) (:goal (and)))", "")
+    assert loaded.warnings == ("<domain>:1:66: predicate 'in' names parameter '?OBJ' twice "
+                               "(first at <domain>:1:61); only positions count in a declaration, "
+                               "so it is read as it is",)
+
+
+@pytest.mark.parametrize("key", [":parameters ()", ":precondition (p)", ":effect (p)"])
+def test_an_action_key_given_twice_is_refused(key: str) -> None:
+    domain = f"(define (domain d) (:predicates (p)) (:action a {key} {key}))"
+    with pytest.raises(PDDLSyntaxError, match=rf"action 'a': '{key.split()[0]}' is given twice "
+                                              r"\(first at <domain>:1:49\)"):
+        load(domain, "(define (problem q) (:domain d) (:goal (and)))", "")

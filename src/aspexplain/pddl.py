@@ -61,6 +61,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     requirements: frozenset[str] | None = None
     types: dict[str, tuple[str, ...]] = {}
     type_names: dict[str, str] = {ROOT_TYPE: ROOT_TYPE}
+    type_locations: dict[str, Location] = {}
     constants: dict[str, TypedName] = {}
     predicates: dict[str, Predicate] = {}
     raw_actions: list[tuple[SList, Token]] = []
@@ -74,8 +75,9 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 key = entry.name.text.lower()
                 if key == ROOT_TYPE:
                     continue  # some domains (tidybot) declare the root type itself
-                types[key] = tuple(t for t in entry.types if t != key)
+                types[key] = entry.types
                 type_names[key] = entry.name.text
+                type_locations[key] = entry.name.location
                 type_uses.extend((t, entry.name.location) for t in entry.types)
         elif head == ":constants":
             entries = typed_list(section.items[1:], "constant", variables=False)
@@ -88,6 +90,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                     raise PDDLSyntaxError("expected (name ?x ...)", declaration.location)
                 pname = expect_name(declaration.items[0], "a predicate name")
                 params = typed_list(declaration.items[1:], "variable", variables=True)
+                warnings.extend(_repeated_parameters(pname, params))
                 if pname.lower in predicates:
                     first = predicates[pname.lower].name.location
                     raise PDDLSemanticError(
@@ -126,9 +129,56 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     for type_name, location in type_uses:
         if type_name != ROOT_TYPE and type_name not in types:
             raise PDDLSemanticError(f"undefined type '{type_name}'", location)
+    _refuse_type_cycles(types, type_names, type_locations)
     domain = Domain(name.text, file, requirements, types, type_names, constants, predicates,
                     actions, undeclared)
     return domain, warnings
+
+
+def _repeated_parameters(predicate: Token, params: list[TypedName]) -> list[str]:
+    """`(in ?obj ?obj)` (IPC 1998 logistics has it): in a declaration only each position's type
+    counts, so the file is read as it is, with a warning; in an action it is an error."""
+    first: dict[str, Location] = {}
+    for param in params:
+        key = param.name.text.lower()
+        if key in first:
+            return [f"{param.name.location}: predicate '{predicate.text}' names parameter "
+                    f"'{param.name.text}' twice (first at {first[key]}); only positions count "
+                    "in a declaration, so it is read as it is"]
+        first[key] = param.name.location
+    return []
+
+
+def _refuse_type_cycles(
+    types: dict[str, tuple[str, ...]], names: dict[str, str], locations: dict[str, Location]
+) -> None:
+    """Refuse `a - b b - a` and `a - a`: a type below itself has no meaning, and checking
+    subtypes would otherwise answer whatever order the search happens to take."""
+    done: set[str] = set()
+    for start in types:
+        if start in done:
+            continue
+        path: list[str] = []
+        on_path: set[str] = set()
+        todo: list[tuple[str, int]] = [(start, 0)]  # depth-first, without recursion
+        while todo:
+            current, depth = todo.pop()
+            del path[depth:]
+            on_path.intersection_update(path)
+            if current in on_path:
+                cycle = [*path[path.index(current):], current]
+                shown = " - ".join(names[t] for t in cycle)
+                raise PDDLSemanticError(
+                    f"type cycle {shown}: a type cannot be a subtype of itself",
+                    locations[cycle[0]],
+                )
+            if current in done:
+                continue  # entered before and off the path now, so explored to the end
+            done.add(current)
+            path.append(current)
+            on_path.add(current)
+            parents = [t for t in types[current] if t in types]
+            todo.extend((parent, depth + 1) for parent in reversed(parents))
 
 
 def _action(
@@ -144,6 +194,7 @@ def _action(
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
     items = section.items[2:]
+    seen: dict[str, Location] = {}
     if len(items) % 2:
         raise PDDLSyntaxError(f"action '{name.text}': expected ':key value' pairs",
                               items[-1].location)
@@ -152,9 +203,17 @@ def _action(
             raise PDDLSyntaxError(f"action '{name.text}': expected a key such as :parameters",
                                   key_node.location)
         key = key_node.lower
+        if key in seen:
+            # a second :effect would silently replace the first
+            raise PDDLSyntaxError(
+                f"action '{name.text}': '{key}' is given twice (first at {seen[key]})",
+                key_node.location,
+            )
+        seen[key] = key_node.location
         if key == ":parameters":
             params = expect_list(value, "a parameter list (?x - type ...)")
             parameters = typed_list(params.items, "variable", variables=True)
+            declare({}, parameters, f"action '{name.text}': parameter")
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
         elif key == ":precondition":
             precondition = read_condition(value, variables=True, where="preconditions")

@@ -279,6 +279,32 @@ def test_a_parameter_named_twice_in_a_predicate_is_a_warning() -> None:
                                "so it is read as it is",)
 
 
+def test_a_constant_declared_again_as_an_object_of_the_same_type_is_a_warning() -> None:
+    domain = COKE_DOMAIN.replace("(:types drink)", "(:types drink) (:constants coke - drink)")
+    loaded = load(domain, COKE_PROBLEM, COKE / "plan")
+    assert loaded.warnings == ("<problem>:4:13: 'coke' is a domain constant (at <domain>:5:30) "
+                               "and is declared again as an object; reading them as one",)
+    assert loaded.task == load(COKE_DOMAIN, COKE_PROBLEM, COKE / "plan").task
+
+
+@pytest.mark.parametrize(
+    "declares", ["(:functions (total-cost) - number)", "(:requirements :strips :action-costs)"]
+)
+def test_numeric_init_facts_are_ignored_where_the_domain_declares_functions(declares: str) -> None:
+    domain = f"(define (domain d) {declares} (:predicates (p)))"
+    problem = "(define (problem q) (:domain d) (:init (p) (= (total-cost) 0)) (:goal (p)))"
+    assert load(domain, problem, "").task.goal
+
+
+def test_a_numeric_init_fact_needs_functions() -> None:
+    domain = "(define (domain d) (:requirements :strips) (:predicates (p)))"
+    problem = "(define (problem q) (:domain d) (:init (p) (= (cost) 0)) (:goal (p)))"
+    with pytest.raises(PDDLSemanticError, match=r"^<problem>:1:44: '\(= \(cost\) \.\.\.\)' in "
+                                                r":init gives a function a value, but the domain "
+                                                r"declares neither :functions nor :action-costs$"):
+        load(domain, problem, "")
+
+
 @pytest.mark.parametrize("key", [":parameters ()", ":precondition (p)", ":effect (p)"])
 def test_an_action_key_given_twice_is_refused(key: str) -> None:
     domain = f"(define (domain d) (:predicates (p)) (:action a {key} {key}))"

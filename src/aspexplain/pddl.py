@@ -66,6 +66,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     predicates: dict[str, Predicate] = {}
     raw_actions: list[tuple[SList, Token]] = []
     type_uses: list[tuple[str, Location]] = []
+    declares_functions = False
     for node in sections:
         head, section = read_section(node)
         if head == ":requirements":
@@ -100,7 +101,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 predicates[pname.lower] = Predicate(Name(pname.text, pname.location), tuple(params))
                 type_uses.extend((t, p.name.location) for p in params for t in p.types)
         elif head == ":functions":
-            continue  # only total-cost is meaningful to us, and it is ignored
+            declares_functions = True  # only total-cost is meaningful to us, and it is ignored
         elif head == ":action":
             if len(section.items) < 2:
                 raise PDDLSyntaxError("expected an action name after :action", section.location)
@@ -131,7 +132,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
             raise PDDLSemanticError(f"undefined type '{type_name}'", location)
     _refuse_type_cycles(types, type_names, type_locations)
     domain = Domain(name.text, file, requirements, types, type_names, constants, predicates,
-                    actions, undeclared)
+                    actions, undeclared, declares_functions)
     return domain, warnings
 
 
@@ -299,6 +300,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                     if type_name != ROOT_TYPE and type_name not in domain.types:
                         raise PDDLSemanticError(f"undefined type '{type_name}'",
                                                 entry.name.location)
+                warnings.extend(_object_as_constant(entry, domain))
         elif head == ":init":
             seen_init = True
             for item in section.items[1:]:
@@ -306,6 +308,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                 if fact.head() == "=":
                     # (= (total-cost) 0) under :action-costs: the cost fluent is ignored
                     if len(fact.items) == 3 and isinstance(fact.items[1], SList):
+                        _check_numeric_fact(fact, fact.items[1], domain)
                         continue
                     raise UnsupportedError("equalities in :init are not supported",
                                            fact.location)
@@ -345,6 +348,41 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
         _check_ground(literal, domain, names)
     problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal))
     return problem, warnings
+
+
+def _object_as_constant(entry: TypedName, domain: Domain) -> list[str]:
+    """An object that is also a domain constant: with another type it is two declarations
+    that contradict each other (which one would a step's type check believe?); with the same
+    type it is merely said twice, so it is a warning."""
+    constant = domain.constants.get(entry.name.text.lower())
+    if constant is None:
+        return []
+    if set(constant.types) != set(entry.types):
+        raise PDDLSemanticError(
+            f"object '{entry.name.text}' is declared of type {_shown_types(entry, domain)}, "
+            f"but the domain declares it as a constant of type {_shown_types(constant, domain)} "
+            f"(at {constant.name.location})",
+            entry.name.location,
+        )
+    return [f"{entry.name.location}: '{entry.name.text}' is a domain constant (at "
+            f"{constant.name.location}) and is declared again as an object; reading them as one"]
+
+
+def _shown_types(entry: TypedName, domain: Domain) -> str:
+    return " or ".join(domain.type_names.get(t, t) for t in entry.types)
+
+
+def _check_numeric_fact(fact: SList, function: SList, domain: Domain) -> None:
+    """A numeric fact is ignored, but only where the domain gives it a meaning: without
+    :functions or :action-costs other tools refuse the file, so it is a mistake here too."""
+    if domain.declares_functions or ":action-costs" in domain.requirements:
+        return
+    shown = " ".join(item.text if isinstance(item, Token) else "(...)" for item in function.items)
+    raise PDDLSemanticError(
+        f"'(= ({shown}) ...)' in :init gives a function a value, but the domain declares "
+        "neither :functions nor :action-costs",
+        fact.location,
+    )
 
 
 def _check_ground(literal: GroundLiteral, domain: Domain, names: dict[str, TypedName]) -> None:

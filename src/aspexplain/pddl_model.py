@@ -74,6 +74,9 @@ class Domain:
     # names the actions use as constants without declaring them: a liberty some files take,
     # settled when the problem declares them as objects (see parse_problem)
     undeclared_constants: dict[str, Location]
+    # whether the domain has a :functions section: numeric facts in :init need one (or
+    # :action-costs) to mean anything
+    declares_functions: bool = False
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """Whether type `sub` is `sup` or below it (lower-case names)."""

@@ -15,7 +15,7 @@ from aspexplain.errors import (
 )
 from aspexplain.plan import parse_compact, parse_plan_file
 from aspexplain.sources import load
-from conftest import EXAMPLES
+from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"
 COKE_DOMAIN = (COKE / "domain.pddl").read_text()
@@ -311,3 +311,64 @@ def test_an_action_key_given_twice_is_refused(key: str) -> None:
     with pytest.raises(PDDLSyntaxError, match=rf"action 'a': '{key.split()[0]}' is given twice "
                                               r"\(first at <domain>:1:49\)"):
         load(domain, "(define (problem q) (:domain d) (:goal (and)))", "")
+
+
+def test_an_undeclared_feature_is_one_warning_line_on_the_cli(tmp_path) -> None:
+    domain = tmp_path / "domain.pddl"
+    domain.write_text(COKE_DOMAIN.replace(":strips :negative-preconditions :typing",
+                                          ":strips :typing"))
+    result = run_cli("explain", str(domain), str(COKE / "problem.pddl"), str(COKE / "plan"))
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == (
+        f"aspexplain: warning: {domain}:17:19: negative precondition ('not') without "
+        ":negative-preconditions in :requirements; aspexplain reads it, other tools refuse such "
+        "files\n"
+    )
+
+
+FEATURES_DOMAIN = """(define (domain d) (:requirements :strips)
+  (:types thing)
+  (:predicates (p ?x - thing) (q))
+  (:action a :parameters (?x ?y - thing) :precondition (and (q) (not (= ?x ?y))) :effect (q)))"""
+FEATURES_PROBLEM = """(define (problem p) (:domain d) (:objects t u - thing) (:init)
+  (:goal (and (q) (not (p t)))))"""
+
+
+@pytest.mark.parametrize(
+    ("requirements", "expected"),
+    [
+        (":strips", ["<domain>:2:3: typing (':types') without :typing",
+                     "<domain>:4:65: negative precondition ('not') without :negative-preconditions",
+                     "<domain>:4:70: equality ('=') without :equality"]),
+        (":typing :equality", ["<domain>:4:65: negative precondition ('not') without "
+                               ":negative-preconditions"]),
+        (":adl", []),  # :adl implies :typing, :negative-preconditions and :equality
+        (":strips :typing :negative-preconditions :equality", []),
+    ],
+)
+def test_features_used_but_not_declared_are_warned_once(requirements: str,
+                                                        expected: list[str]) -> None:
+    domain = FEATURES_DOMAIN.replace(":strips", requirements, 1)
+    warnings = load(domain, FEATURES_PROBLEM, "").warnings
+    assert [w.split(" in :requirements;")[0] for w in warnings] == expected
+    assert all(w.endswith("; aspexplain reads it, other tools refuse such files")
+               for w in warnings)
+
+
+def test_a_negative_goal_is_warned_in_the_problem_unless_it_declares_negation() -> None:
+    domain = FEATURES_DOMAIN.replace(":strips", ":typing :equality").replace(
+        "(and (q) (not (= ?x ?y)))", "(q)")
+    assert load(domain, FEATURES_PROBLEM, "").warnings == (
+        "<problem>:2:19: negative goal ('not') without :negative-preconditions in "
+        ":requirements; aspexplain reads it, other tools refuse such files",
+    )
+    problem = FEATURES_PROBLEM.replace("(:init)",
+                                       "(:requirements :negative-preconditions) (:init)")
+    assert load(domain, problem, "").warnings == ()
+
+
+def test_without_requirements_one_warning_covers_every_feature() -> None:
+    domain = FEATURES_DOMAIN.replace("(:requirements :strips)", "")
+    warnings = load(domain, FEATURES_PROBLEM, "").warnings
+    assert len(warnings) == 1
+    assert "has no :requirements" in warnings[0]

@@ -35,7 +35,12 @@ from aspexplain.pddl_model import (
     Problem,
     TypedName,
 )
-from aspexplain.requirements import UNSUPPORTED_SECTIONS, read_requirements, refuse_construct
+from aspexplain.requirements import (
+    UNSUPPORTED_SECTIONS,
+    FeatureUses,
+    read_requirements,
+    refuse_construct,
+)
 from aspexplain.sexpr import SList, Token
 
 __all__ = [
@@ -67,11 +72,13 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     raw_actions: list[tuple[SList, Token]] = []
     type_uses: list[tuple[str, Location]] = []
     declares_functions = False
+    uses = FeatureUses()
     for node in sections:
         head, section = read_section(node)
         if head == ":requirements":
             requirements = read_requirements(section)
         elif head == ":types":
+            uses.note("typing", "typing (':types')", section.location)
             for entry in typed_list(section.items[1:], "type name", variables=False):
                 key = entry.name.text.lower()
                 if key == ROOT_TYPE:
@@ -81,7 +88,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 type_locations[key] = entry.name.location
                 type_uses.extend((t, entry.name.location) for t in entry.types)
         elif head == ":constants":
-            entries = typed_list(section.items[1:], "constant", variables=False)
+            entries = typed_list(section.items[1:], "constant", variables=False, uses=uses)
             declare(constants, entries, "constant")
             type_uses.extend((t, e.name.location) for e in entries for t in e.types)
         elif head == ":predicates":
@@ -90,7 +97,8 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 if not declaration.items or not isinstance(declaration.items[0], Token):
                     raise PDDLSyntaxError("expected (name ?x ...)", declaration.location)
                 pname = expect_name(declaration.items[0], "a predicate name")
-                params = typed_list(declaration.items[1:], "variable", variables=True)
+                params = typed_list(declaration.items[1:], "variable", variables=True,
+                                    uses=uses)
                 warnings.extend(_repeated_parameters(pname, params))
                 if pname.lower in predicates:
                     first = predicates[pname.lower].name.location
@@ -112,14 +120,11 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
         else:
             raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'",
                                   section.location)
-    if requirements is None:
-        warnings.append(f"{name.location}: domain '{name.text}' has no :requirements; reading "
-                        "it with every supported feature (negation, typing, equality)")
-        requirements = frozenset()
     actions: dict[str, Action] = {}
     undeclared: dict[str, Location] = {}
     for section, action_name in raw_actions:
-        action = _action(section, action_name, predicates, constants, type_uses, undeclared)
+        action = _action(section, action_name, predicates, constants, type_uses, undeclared,
+                         uses)
         if action_name.lower in actions:
             first = actions[action_name.lower].name.location
             raise PDDLSemanticError(
@@ -131,8 +136,16 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
         if type_name != ROOT_TYPE and type_name not in types:
             raise PDDLSemanticError(f"undefined type '{type_name}'", location)
     _refuse_type_cycles(types, type_names, type_locations)
-    domain = Domain(name.text, file, requirements, types, type_names, constants, predicates,
-                    actions, undeclared, declares_functions)
+    warned: frozenset[str] = frozenset()
+    if requirements is None:
+        warnings.append(f"{name.location}: domain '{name.text}' has no :requirements; reading "
+                        "it with every supported feature (negation, typing, equality)")
+    else:
+        feature_warnings, warned = uses.warnings(requirements)
+        warnings.extend(feature_warnings)
+    domain = Domain(name.text, file, requirements or frozenset(), types, type_names, constants,
+                    predicates, actions, undeclared, declares_functions,
+                    requirements_given=requirements is not None, warned_features=warned)
     return domain, warnings
 
 
@@ -189,6 +202,7 @@ def _action(
     constants: dict[str, TypedName],
     type_uses: list[tuple[str, Location]],
     undeclared: dict[str, Location],
+    uses: FeatureUses,
 ) -> Action:
     parameters: list[TypedName] = []
     precondition: list[LiteralTemplate] = []
@@ -213,11 +227,12 @@ def _action(
         seen[key] = key_node.location
         if key == ":parameters":
             params = expect_list(value, "a parameter list (?x - type ...)")
-            parameters = typed_list(params.items, "variable", variables=True)
+            parameters = typed_list(params.items, "variable", variables=True, uses=uses)
             declare({}, parameters, f"action '{name.text}': parameter")
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
         elif key == ":precondition":
-            precondition = read_condition(value, variables=True, where="preconditions")
+            precondition = read_condition(value, variables=True, where="preconditions",
+                                          uses=uses)
         elif key == ":effect":
             add, delete = read_effect(value)
         elif key in (":duration", ":condition"):
@@ -278,6 +293,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
     seen_goal = seen_init = False
+    uses = FeatureUses()
+    requirements: set[str] = set(domain.requirements)
     for node in sections:
         head, section = read_section(node)
         if head == ":domain":
@@ -291,9 +308,9 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                     f"the domain file defines '{domain.name}'"
                 )
         elif head == ":requirements":
-            read_requirements(section)
+            requirements.update(read_requirements(section))
         elif head == ":objects":
-            entries = typed_list(section.items[1:], "object", variables=False)
+            entries = typed_list(section.items[1:], "object", variables=False, uses=uses)
             declare(objects, entries, "object")
             for entry in entries:
                 for type_name in entry.types:
@@ -321,8 +338,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
             seen_goal = True
-            for literal in read_condition(section.items[1], variables=False,
-                                          where="goals"):
+            for literal in read_condition(section.items[1], variables=False, where="goals",
+                                          uses=uses):
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
@@ -338,6 +355,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     if not seen_init:
         warnings.append(f"{define_location}: problem '{name.text}' has no :init section; "
                         "reading the initial state as empty")
+    if domain.requirements_given:
+        warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
     for constant, location in domain.undeclared_constants.items():
         if constant not in objects:
             raise PDDLSemanticError(f"undefined constant '{constant}'", location)

@@ -13,7 +13,7 @@ from aspexplain.pddl_model import (
     Name,
     TypedName,
 )
-from aspexplain.requirements import refuse_construct
+from aspexplain.requirements import FeatureUses, refuse_construct
 from aspexplain.sexpr import SExpr, SList, Token, parse
 
 
@@ -77,8 +77,11 @@ def read_section(node: SExpr) -> tuple[str, SList]:
     return head, section
 
 
-def typed_list(items: tuple[SExpr, ...], what: str, variables: bool) -> list[TypedName]:
-    """Read `a b - t c - (either u v) d` into names with their types (default `object`)."""
+def typed_list(
+    items: tuple[SExpr, ...], what: str, variables: bool, uses: FeatureUses | None = None
+) -> list[TypedName]:
+    """Read `a b - t c - (either u v) d` into names with their types (default `object`);
+    each `-` is a use of typing, noted in `uses`."""
     result: list[TypedName] = []
     pending: list[Token] = []
     i = 0
@@ -90,6 +93,8 @@ def typed_list(items: tuple[SExpr, ...], what: str, variables: bool) -> list[Typ
             if i + 1 >= len(items):
                 raise PDDLSyntaxError("expected a type after '-'", item.location)
             types = type_spec(items[i + 1])
+            if uses is not None:
+                uses.note("typing", "typing ('- TYPE')", item.location)
             result.extend(TypedName(Name(t.text, t.location), types) for t in pending)
             pending = []
             i += 2
@@ -110,7 +115,6 @@ def type_spec(node: SExpr) -> tuple[str, ...]:
     if node.head() != "either" or len(node.items) < 2:
         raise PDDLSyntaxError("expected a type name or (either TYPE ...)", node.location)
     return tuple(expect_name(t, "a type name").lower for t in node.items[1:])
-
 
 
 def declare(table: dict[str, TypedName], entries: list[TypedName], what: str) -> None:
@@ -143,9 +147,11 @@ def read_atom(node: SList, variables: bool) -> AtomTemplate:
     return AtomTemplate(head.lower, tuple(terms), node.location)
 
 
-
-def read_condition(node: SExpr, variables: bool, where: str) -> list[LiteralTemplate]:
-    """Read a conjunction of literals; `where` ("preconditions", "goals") is for messages."""
+def read_condition(
+    node: SExpr, variables: bool, where: str, uses: FeatureUses | None = None
+) -> list[LiteralTemplate]:
+    """Read a conjunction of literals; `where` ("preconditions", "goals") is for messages.
+    Negations and equalities are noted in `uses`."""
     literals: list[LiteralTemplate] = []
     todo = [node]
     while todo:
@@ -168,8 +174,13 @@ def read_condition(node: SExpr, variables: bool, where: str) -> list[LiteralTemp
                     inner.location,
                 )
             literals.append(LiteralTemplate(read_atom(inner, variables), False))
+            if uses is not None:
+                negative = "negative goal" if where == "goals" else "negative precondition"
+                uses.note("negation", f"{negative} ('not')", current.location)
         else:
             literals.append(LiteralTemplate(read_atom(current, variables), True))
+        if uses is not None and literals[-1].atom.predicate == "=":
+            uses.note("equality", "equality ('=')", literals[-1].atom.location)
     return literals
 
 

@@ -77,6 +77,10 @@ class Domain:
     # whether the domain has a :functions section: numeric facts in :init need one (or
     # :action-costs) to mean anything
     declares_functions: bool = False
+    # whether the domain has a :requirements section (without one, one warning covers every
+    # feature), and the undeclared features its warnings named, so the problem does not repeat
+    requirements_given: bool = True
+    warned_features: frozenset[str] = frozenset()
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """Whether type `sub` is `sup` or below it (lower-case names)."""

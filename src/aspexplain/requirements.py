@@ -6,7 +6,7 @@ nothing is dropped silently.
 
 from __future__ import annotations
 
-from aspexplain.errors import PDDLSyntaxError, UnsupportedError
+from aspexplain.errors import Location, PDDLSyntaxError, UnsupportedError
 from aspexplain.sexpr import SList, Token
 
 SUPPORTED_REQUIREMENTS = frozenset(
@@ -23,6 +23,14 @@ CONSTRUCT_REQUIREMENTS = frozenset(
         ":conditional-effects",
     }
 )
+# The features aspexplain reads whatever :requirements says, and the requirement that declares
+# each: other tools refuse a file that uses one undeclared, so such a use is warned of.
+FEATURE_REQUIREMENTS = {
+    "negation": ":negative-preconditions",
+    "typing": ":typing",
+    "equality": ":equality",
+}
+IMPLIED_REQUIREMENTS = {":adl": (":negative-preconditions", ":typing", ":equality")}
 UNSUPPORTED_REQUIREMENTS = {
     ":numeric-fluents": "numeric fluents",
     ":fluents": "numeric fluents",
@@ -90,3 +98,33 @@ def refuse_construct(node: SList, where: str) -> None:
     place = "" if head in EFFECT_CONSTRUCTS and where == "effects" else f" in {where}"
     raise UnsupportedError(f"{UNSUPPORTED_CONSTRUCTS[head]} are not supported{place}",
                            node.location)
+
+
+class FeatureUses:
+    """Where a file first uses each of the features in FEATURE_REQUIREMENTS, and how to call it.
+
+    The earliest place in the file counts, whatever order the reader visits the file in."""
+
+    def __init__(self) -> None:
+        self.first: dict[str, tuple[Location, str]] = {}
+
+    def note(self, feature: str, what: str, location: Location) -> None:
+        old = self.first.get(feature)
+        if old is None or (location.line, location.column) < (old[0].line, old[0].column):
+            self.first[feature] = (location, what)
+
+    def warnings(self, requirements: frozenset[str], skip: frozenset[str] = frozenset()
+                 ) -> tuple[list[str], frozenset[str]]:
+        """One line per feature used but not declared (and not in `skip`, already warned of);
+        return them and the features they name."""
+        declared = set(requirements)
+        for requirement in requirements:
+            declared.update(IMPLIED_REQUIREMENTS.get(requirement, ()))
+        named = [feature for feature, requirement in FEATURE_REQUIREMENTS.items()
+                 if feature in self.first and feature not in skip
+                 and requirement not in declared]
+        named.sort(key=lambda f: (self.first[f][0].line, self.first[f][0].column))
+        lines = [f"{self.first[f][0]}: {self.first[f][1]} without {FEATURE_REQUIREMENTS[f]} in "
+                 ":requirements; aspexplain reads it, other tools refuse such files"
+                 for f in named]
+        return lines, frozenset(named)

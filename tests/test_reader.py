@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 import aspexplain
@@ -15,7 +17,7 @@ from aspexplain.errors import (
 )
 from aspexplain.plan import parse_compact, parse_plan_file
 from aspexplain.sources import load
-from conftest import EXAMPLES, run_cli
+from conftest import DATA, EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"
 COKE_DOMAIN = (COKE / "domain.pddl").read_text()
@@ -148,8 +150,6 @@ def test_unmet_goal_names_the_facts() -> None:
          "undefined type 'thing'"),
         ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (p ?y)))",
          PDDLSemanticError, "undefined variable '\\?y'"),
-        ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (p c)))",
-         PDDLSemanticError, "undefined constant 'c'"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters ()) (:action A :parameters ()))",
          PDDLSemanticError, r"action 'A' is declared twice \(first at <domain>:1:47\)"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p))))",
@@ -197,10 +197,22 @@ def test_unsupported_goals_say_they_are_goals(goal: str, message: str) -> None:
         load(COKE_DOMAIN, problem, "")
 
 
-def test_bad_problem_object_is_named() -> None:
-    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", "(:init (inFridge pepsi))")
-    with pytest.raises(PDDLSemanticError, match=r"<problem>:5:10: undefined object 'pepsi'"):
-        load(COKE_DOMAIN, problem, "(Serve coke)")
+def test_a_name_declared_nowhere_is_an_untyped_object_with_one_warning() -> None:
+    # as plan-explainer reads it; once was "undefined object 'pepsi'"
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))",
+                                   "(:init (inFridge coke) (inFridge Pepsi))").replace(
+        "(served coke)", "(served coke) (not (served PEPSI))")
+    loaded = load(COKE_DOMAIN, problem, "(Serve coke);(RefillFridge coke)")
+    assert loaded.warnings == ("<problem>:5:36: 'Pepsi' is declared nowhere (neither a domain "
+                               "constant nor a problem object); reading it as an untyped object",)
+    assert loaded.problem.objects["pepsi"].types == ("object",)
+    assert "(inFridge Pepsi)" in {str(a) for a in loaded.task.init}
+    # a plan step still may not name an object that no file uses
+    with pytest.raises(PlanError, match=r"step 0 \(Serve sprite\): unknown object 'sprite'"):
+        load(COKE_DOMAIN, problem, "(Serve sprite)")
+    # nor give an untyped one where a type is wanted
+    with pytest.raises(PlanError, match=r"object 'Pepsi' is of type object, but parameter \?d"):
+        load(COKE_DOMAIN, problem, "(Serve pepsi)")
 
 
 def test_duplicate_object() -> None:
@@ -243,8 +255,11 @@ def test_liberties_of_plan_explainer_files_are_warnings() -> None:
     assert "has no :init section" in loaded.warnings[1]
     assert "uses 'robot' as a constant, but only the problem declares it" in loaded.warnings[2]
     assert loaded.task.init == frozenset()
-    with pytest.raises(PDDLSemanticError, match="undefined constant 'robot'"):
-        load(domain, problem.replace("robot office", "office"), "")
+    # declared nowhere: an untyped object, with one warning at the first use
+    loaded = load(domain, problem.replace("robot office", "office"), "")
+    assert loaded.warnings[2] == ("<domain>:4:32: 'robot' is declared nowhere (neither a domain "
+                                  "constant nor a problem object); reading it as an untyped object")
+    assert len(loaded.warnings) == 3
 
 
 def _domain_with(types: str) -> str:
@@ -372,3 +387,45 @@ def test_without_requirements_one_warning_covers_every_feature() -> None:
     warnings = load(domain, FEATURES_PROBLEM, "").warnings
     assert len(warnings) == 1
     assert "has no :requirements" in warnings[0]
+
+
+PROXEMICS = DATA / "proxemics-undeclared-goal"
+
+
+def test_plan_explainers_proxemics_example_gives_its_links() -> None:
+    # existenzquantor/plan-explainer's pddl/proxemics_*.pddl, rewritten: `goal` is declared
+    # nowhere; that tool gives exactly these links, and aspexplain once stopped at 'goal'
+    result = run_cli("explain", str(PROXEMICS), "--format", "json")
+    assert result.returncode == 0, result.stderr
+    links = {(link["type"], link["producer"], link["fact"], link["consumer"])
+             for link in json.loads(result.stdout)["links"]}
+    assert links == {
+        ("D", "init", "(not (at goal))", 0),
+        ("D", 0, "(not (noViolation))", 1),
+        ("E", 0, "(at goal)", "goal"),
+        ("E", 1, "(noViolation)", "goal"),
+    }
+    domain = PROXEMICS / "domain.pddl"
+    assert result.stderr.splitlines() == [
+        f"aspexplain: warning: {domain}:4:17: domain 'Proxemics' has no :requirements; reading "
+        "it with every supported feature (negation, typing, equality)",
+        f"aspexplain: warning: {domain}:10:22: 'goal' is declared nowhere (neither a domain "
+        "constant nor a problem object); reading it as an untyped object",
+    ]
+
+
+def test_plan_explainers_second_proxemics_example_gives_its_links() -> None:
+    # proxemics2: the violation is a fact of its own, and the goal negates it
+    domain = (PROXEMICS / "domain.pddl").read_text().replace("(noViolation)", "(violation)")
+    domain = domain.replace("(not (violation))", "(VIOLATION)").replace(
+        ":effect (violation)", ":effect (not (violation))")
+    problem = """(define (problem ProxemicsProblem) (:domain Proxemics) (:objects goal-destination)
+      (:goal (and (at goal) (not (violation)))))"""
+    explanation = aspexplain.explain(domain, problem, "(PassCloseBy);(SaySorry)")
+    assert {(link.kind, link.producer, link.fact, link.consumer)
+            for link in explanation.links} == {
+        ("D", aspexplain.INIT, "(not (at goal))", 0),
+        ("D", 0, "(violation)", 1),
+        ("E", 0, "(at goal)", aspexplain.GOAL),
+        ("E", 1, "(not (violation))", aspexplain.GOAL),
+    }

@@ -121,7 +121,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
             raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'",
                                   section.location)
     actions: dict[str, Action] = {}
-    undeclared: dict[str, Location] = {}
+    undeclared: dict[str, Name] = {}
     for section, action_name in raw_actions:
         action = _action(section, action_name, predicates, constants, type_uses, undeclared,
                          uses)
@@ -201,7 +201,7 @@ def _action(
     predicates: dict[str, Predicate],
     constants: dict[str, TypedName],
     type_uses: list[tuple[str, Location]],
-    undeclared: dict[str, Location],
+    undeclared: dict[str, Name],
     uses: FeatureUses,
 ) -> Action:
     parameters: list[TypedName] = []
@@ -258,7 +258,7 @@ def _check_atom(
     predicates: dict[str, Predicate],
     variables: set[str],
     constants: dict[str, TypedName],
-    undeclared: dict[str, Location],
+    undeclared: dict[str, Name],
     where: str,
 ) -> None:
     if atom.predicate == "=":
@@ -276,12 +276,12 @@ def _check_atom(
                 f"given {len(atom.terms)}",
                 atom.location,
             )
-    for term in atom.terms:
+    for term, written in zip(atom.terms, atom.written, strict=True):
         if term.startswith("?"):
             if term not in variables:
                 raise PDDLSemanticError(f"{where}: undefined variable '{term}'", atom.location)
         elif term not in constants:
-            undeclared.setdefault(term, atom.location)
+            undeclared.setdefault(term, written)
 
 
 def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[str]]:
@@ -293,6 +293,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
     seen_goal = seen_init = False
+    ground_atoms: list[AtomTemplate] = []  # init and goal, in file order
     uses = FeatureUses()
     requirements: set[str] = set(domain.requirements)
     for node in sections:
@@ -333,6 +334,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                 if fact.head() == "not":
                     continue  # closed world: a negative initial fact says nothing new
                 atom = read_atom(fact, variables=False)
+                ground_atoms.append(atom)
                 init.append(GroundLiteral(atom.predicate, atom.terms, True, atom.location))
         elif head == ":goal":
             if len(section.items) != 2:
@@ -340,6 +342,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
             seen_goal = True
             for literal in read_condition(section.items[1], variables=False, where="goals",
                                           uses=uses):
+                ground_atoms.append(literal.atom)
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
@@ -357,16 +360,39 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                         "reading the initial state as empty")
     if domain.requirements_given:
         warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
-    for constant, location in domain.undeclared_constants.items():
-        if constant not in objects:
-            raise PDDLSemanticError(f"undefined constant '{constant}'", location)
-        warnings.append(f"{location}: the domain uses '{objects[constant].name.text}' as a "
-                        "constant, but only the problem declares it (as an object)")
-    names = {**domain.constants, **objects}
     for literal in (*init, *goal):
-        _check_ground(literal, domain, names)
+        _check_ground(literal, domain)
+    warnings.extend(_declare_undeclared(domain, objects, ground_atoms))
     problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal))
     return problem, warnings
+
+
+def _declare_undeclared(
+    domain: Domain, objects: dict[str, TypedName], ground_atoms: list[AtomTemplate]
+) -> list[str]:
+    """Names that the domain's actions or the problem's init and goal use, but that neither
+    file declares, become untyped objects, with one warning each at their first use.
+
+    Files written for plan-explainer (Lindner & Olz's own tool) take this liberty: its
+    proxemics example has `(at goal)` in an effect and in the goal, and declares no `goal`.
+    That tool explains such files, so aspexplain reads them too, and says so. A plan step that
+    names an object used nowhere stays an error (grounding.py)."""
+    warnings: list[str] = []
+    undeclared = dict(domain.undeclared_constants)
+    for atom in ground_atoms:
+        for term, written in zip(atom.terms, atom.written, strict=True):
+            if term not in domain.constants and term not in objects:
+                undeclared.setdefault(term, written)
+    for key, first in undeclared.items():
+        if key in objects:
+            warnings.append(f"{first.location}: the domain uses '{objects[key].name.text}' as a "
+                            "constant, but only the problem declares it (as an object)")
+        else:
+            objects[key] = TypedName(first, (ROOT_TYPE,))
+            warnings.append(f"{first.location}: '{first.text}' is declared nowhere (neither a "
+                            "domain constant nor a problem object); reading it as an untyped "
+                            "object")
+    return warnings
 
 
 def _object_as_constant(entry: TypedName, domain: Domain) -> list[str]:
@@ -404,7 +430,7 @@ def _check_numeric_fact(fact: SList, function: SList, domain: Domain) -> None:
     )
 
 
-def _check_ground(literal: GroundLiteral, domain: Domain, names: dict[str, TypedName]) -> None:
+def _check_ground(literal: GroundLiteral, domain: Domain) -> None:
     if literal.predicate == "=":
         if len(literal.args) != 2:
             raise PDDLSemanticError("equality (= a b) takes two arguments", literal.location)
@@ -418,6 +444,3 @@ def _check_ground(literal: GroundLiteral, domain: Domain, names: dict[str, Typed
                 f"argument(s), given {len(literal.args)}",
                 literal.location,
             )
-    for arg in literal.args:
-        if arg not in names:
-            raise PDDLSemanticError(f"undefined object '{arg}'", literal.location)

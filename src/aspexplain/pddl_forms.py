@@ -136,6 +136,7 @@ def read_atom(node: SList, variables: bool) -> AtomTemplate:
     if not isinstance(head, Token):
         raise PDDLSyntaxError("expected a predicate name, found a list", head.location)
     terms: list[str] = []
+    written: list[Name] = []
     for term in node.items[1:]:
         if not isinstance(term, Token):
             raise PDDLSyntaxError(
@@ -144,7 +145,8 @@ def read_atom(node: SList, variables: bool) -> AtomTemplate:
         if term.text.startswith("?") and not variables:
             raise PDDLSyntaxError(f"variable '{term.text}' in a ground atom", term.location)
         terms.append(term.lower)
-    return AtomTemplate(head.lower, tuple(terms), node.location)
+        written.append(Name(term.text, term.location))
+    return AtomTemplate(head.lower, tuple(terms), node.location, tuple(written))
 
 
 def read_condition(

@@ -5,7 +5,7 @@ Kept apart from the reader so that grounding, lexicons and the reader's modules 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from aspexplain.errors import Location
 
@@ -36,6 +36,9 @@ class AtomTemplate:
     predicate: str
     terms: tuple[str, ...]
     location: Location
+    # each term as written and where: a name declared nowhere is reported, and then used,
+    # with the spelling and place of its first use
+    written: tuple[Name, ...] = field(default=(), compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -71,9 +74,9 @@ class Domain:
     constants: dict[str, TypedName]
     predicates: dict[str, Predicate]
     actions: dict[str, Action]
-    # names the actions use as constants without declaring them: a liberty some files take,
-    # settled when the problem declares them as objects (see parse_problem)
-    undeclared_constants: dict[str, Location]
+    # names the actions use as constants without declaring them, with their first use: a
+    # liberty some files take, settled by the problem (see parse_problem)
+    undeclared_constants: dict[str, Name]
     # whether the domain has a :functions section: numeric facts in :init need one (or
     # :action-costs) to mean anything
     declares_functions: bool = False

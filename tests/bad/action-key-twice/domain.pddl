@@ -10,7 +10,8 @@
   (:action Serve
     :parameters (?d - drink)
     :precondition (inFridge ?d)
-    :effect (and (not (inFridge ?d)) (served pepsi)))
+    :effect (not (inFridge ?d))
+    :effect (served ?d))
 
   (:action RefillFridge
     :parameters (?d - drink)

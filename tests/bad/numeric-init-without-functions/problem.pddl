@@ -2,5 +2,5 @@
 (define (problem serve-coke)
   (:domain coke)
   (:objects coke - drink)
-  (:init (inFridge pepsi))
+  (:init (inFridge coke) (= (total-cost) 0))
   (:goal (and (served coke) (inFridge coke))))

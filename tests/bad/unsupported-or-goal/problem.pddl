@@ -3,4 +3,4 @@
   (:domain coke)
   (:objects coke - drink)
   (:init (inFridge coke))
-  (:goal (and (served pepsi) (inFridge coke))))
+  (:goal (or (served coke) (inFridge coke))))

@@ -71,3 +71,33 @@ def test_steps_phrase() -> None:
     assert steps_phrase([4]) == "step 4"
     assert steps_phrase([0, 1, 2]) == "steps 0–2"
     assert steps_phrase([0, 1, 2, 3, 5, 7, 8, 9]) == "steps 0–3, 5 and 7–9"
+
+
+def test_links_lp_for_the_command_line_spells_out_the_same_links() -> None:
+    import clingo
+
+    from aspexplain.encodings import encoding
+    from aspexplain.instance import fact_term, instance_facts
+    from aspexplain.sources import load
+
+    loaded = load(DOMAIN, PROBLEM, toggles(5))
+    explanation = aspexplain.explain(DOMAIN, PROBLEM, toggles(5))
+    instance = instance_facts(loaded.task)
+    facts = {str(f): f for s in loaded.task.steps for f in s.effects()}
+    facts.update({str(f.negated()): f.negated() for f in facts.values()})
+    demanders = "".join(f"demander({fact_term(facts[d.fact])},{d.step}).\n"
+                        for d in explanation.demanders)
+    control = clingo.Control()
+    control.load(str(encoding("links.lp")))
+    control.add("base", [], instance + demanders)
+    control.ground([("base", [])])
+    shown: set[str] = set()
+    control.solve(on_model=lambda m: shown.update(str(s) for s in m.symbols(shown=True)))
+    goal = len(loaded.task.steps)
+    want = set()
+    for link in explanation.links:
+        fact = facts[link.fact]
+        consumer = goal if link.consumer == aspexplain.GOAL else link.consumer
+        want.add(f"{link.kind.lower()}_link({link.producer},{fact_term(fact)},{consumer})")
+    assert {s for s in shown if not s.startswith("causal")} == want
+    assert len(want) > 10

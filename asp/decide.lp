@@ -4,6 +4,7 @@ Shows: negate(F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/order.lp".
 #include "lib/run.lp".
 #include "lib/counterfactual.lp".
 #defined candidate/2.

@@ -4,6 +4,7 @@ Shows: demander(F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/order.lp".
 #include "lib/states.lp".
 #include "lib/candidates.lp".
 #include "lib/run.lp".

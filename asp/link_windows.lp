@@ -6,6 +6,7 @@ Shows: e_window(F,T,L), d_window(F,T,L), from_init(F,T), causal_link(P,F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/order.lp".
 #include "lib/enablers.lp".
 #include "lib/producers.lp".
 #include "lib/causal_links.lp".

@@ -4,6 +4,7 @@ Shows: e_link(P,F,T), d_link(P,F,T), causal_link(P,F,T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/order.lp".
 #include "lib/enablers.lp".
 #include "lib/producers.lp".
 #include "lib/producer_list.lp".

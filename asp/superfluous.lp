@@ -4,6 +4,7 @@ Shows: superfluous(T).
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
+#include "lib/order.lp".
 #include "lib/run.lp".
 #include "lib/subsequence.lp".
 #defined candidate/2.

@@ -1,27 +1,31 @@
 %*! A run of some of the plan's steps, with at most one fact negated before one step, read
 sparsely: an atom's value is followed only through the points that write it.
 Reads:   in/1 (the steps that run), negate/2 and candidate/2 (the negated fact, if any),
-         makes/2, init/1, pre/2, goal/1, length/1.
+         makes/2, init/1, pre/2, goal/1, length/1, and lib/order.lp's last_before/3.
 Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 2S is a
                         negation before step S.
          prev(A,K,P)    P is the point of A before K (#inf: none, A has its initial value).
          read(A,T,P)    consumer T (a step, or the goal at time N) sees A as point P left it.
          true(A,P)      A is true after point P in this run.
          run_holds(F,T) fact F holds for consumer T in this run.
-Only steps and points that touch an atom are visited, so the program grows with the plan's
-effects and preconditions, not with atoms times steps.
+Only steps and points that touch an atom are visited, and the point before another is found
+through lib/order.lp's tree, so the program grows with the plan's effects and preconditions
+(times a logarithm), not with atoms times steps, nor with the square of an atom's points.
 *%
 point(A,2*J+1) :- makes(pos(A),J).
 point(A,2*J+1) :- makes(neg(A),J).
 point(A,2*S) :- candidate(pos(A),S).
 point(A,2*S) :- candidate(neg(A),S).
-prev(A,K,P) :- point(A,K), P = #max { Q : point(A,Q), Q < K }.
+element(point(A),K) :- point(A,K).
+query(point(A),K) :- point(A,K).
+prev(A,K,P) :- point(A,K), last_before(point(A),K,P).
 
 reads(A,T) :- pre(pos(A),T).
 reads(A,T) :- pre(neg(A),T).
 reads(A,N) :- goal(pos(A)), length(N).
 reads(A,N) :- goal(neg(A)), length(N).
-read(A,T,P) :- reads(A,T), P = #max { Q : point(A,Q), Q < 2*T }.
+query(point(A),2*T) :- reads(A,T).
+read(A,T,P) :- reads(A,T), last_before(point(A),2*T,P).
 
 true(A,#inf) :- init(A).
 true(A,2*J+1) :- point(A,2*J+1), in(J), makes(pos(A),J).

@@ -95,3 +95,34 @@ def test_chair_folder_asks_for_the_problem() -> None:
     result = run_cli("explain", str(EXAMPLES / "chair"))
     assert result.returncode == 2
     assert "hallway.pddl, out-of-office.pddl" in result.stderr
+
+
+def _copy_coke(folder: Path, names: dict[str, str]) -> dict[str, Path]:
+    """examples/coke's domain, problem and plan under new names in `folder`."""
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = {}
+    for kind, name in names.items():
+        source = {"domain": "domain.pddl", "problem": "problem.pddl", "plan": "plan"}[kind]
+        paths[kind] = folder / name
+        shutil.copy(COKE / source, paths[kind])
+    return paths
+
+
+def test_a_path_holding_a_parenthesis_is_a_file(tmp_path: Path) -> None:
+    paths = _copy_coke(tmp_path / "p (2)", {"domain": "domain.pddl", "problem": "problem (1).pddl",
+                                            "plan": "plan (1).txt"})
+    result = run_cli("validate", str(paths["domain"]), str(paths["problem"]), str(paths["plan"]))
+    assert (result.returncode, result.stdout, result.stderr) == (0, "valid\n", "")
+    relative = run_cli("validate", "domain.pddl", "problem (1).pddl", "plan (1).txt",
+                       cwd=tmp_path / "p (2)")
+    assert (relative.returncode, relative.stdout) == (0, "valid\n")
+
+
+def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
+    for plan in ("sas_plan", "sas_plan.1", "sas_plan.3"):
+        folder = tmp_path / plan
+        _copy_coke(folder, {"domain": "domain.pddl", "problem": "problem.pddl", "plan": plan})
+        shutil.copy(COKE / "lexicon.toml", folder)
+        result = run_cli("explain", str(folder))
+        assert result.returncode == 0, result.stderr
+        assert result.stdout == (COKE / "expected.txt").read_text()

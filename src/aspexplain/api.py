@@ -109,7 +109,9 @@ def explain(
 ) -> Explanation:
     """Explain `plan` for `problem` in `domain`; each is a path or the text itself.
 
-    A plan string holding '(' is plan text: one step per line, or `(a x);(b y)`. The wording
+    A `pathlib.Path` is a file. A `str` is a file when one of that name exists; else it is the
+    text itself when it spans lines or starts with '(' (a plan: one step per line, or
+    `(a x);(b y)`; a blank plan is the empty plan); else it is a missing file. The wording
     comes from `lexicon` (a TOML file), else from `lexicon.toml` beside the domain file.
     With `timeout` (seconds), what is not decided in time is listed in `undecided`.
     Raises an `AspexplainError` subclass for unreadable input or an invalid plan.

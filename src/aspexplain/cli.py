@@ -45,8 +45,10 @@ def build_parser() -> argparse.ArgumentParser:
     limits.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
                         help=f"refuse input files larger than this (default: "
                         f"{DEFAULT_MAX_INPUT_MB})")
-    inputs_help = ("DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and a "
-                   "plan; PLAN may be a file or a string such as '(a x);(b y)'")
+    inputs_help = ("DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one "
+                   "plan (plan, plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that "
+                   "exists is a file. Otherwise PLAN may be the plan itself, such as "
+                   "'(a x);(b y)', and DOMAIN or PROBLEM the PDDL text.")
     explain = commands.add_parser("explain", help="explain each step of a valid plan",
                                   parents=[limits])
     explain.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
@@ -76,9 +78,8 @@ def _load(inputs: list[str], max_mb: float, parser: argparse.ArgumentParser) -> 
         domain, problem, plan = folder_triple(Path(inputs[0]))
         return load(domain, problem, plan, max_mb)
     if len(inputs) == 3:
-        plan = inputs[2]
-        is_text = "(" in plan or not plan.strip()
-        return load(Path(inputs[0]), Path(inputs[1]), plan if is_text else Path(plan), max_mb)
+        # strings, not paths: a name that exists is a file, whatever it holds (`plan (1).txt`)
+        return load(inputs[0], inputs[1], inputs[2], max_mb)
     parser.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
 
 

@@ -2,22 +2,35 @@
 
 Reading files is where most bad input shows up first: a missing file, a directory, a binary
 or non-UTF-8 file. Each becomes one `InputError` line naming the file.
+
+Which of path and text a `str` is: a name that exists is a file, whatever it holds (`plan (1).txt`
+is a common name); otherwise a string that spans lines or starts as text does (with '(', a ';'
+comment or a plan's `N:`) is the text itself; anything else is a file that is not there, so a
+mistyped `p (2)/domain.pddl` says "no such file". A `Path` is always a file.
 """
 
 from __future__ import annotations
 
+import errno
+import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
 from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
-from aspexplain.plan import parse_compact, parse_plan_file
+from aspexplain.plan import PlanStep, parse_compact, parse_plan_file
 from aspexplain.task import Task
 
 Source = str | Path
 
-PLAN_NAMES = ("plan", "plan.txt", "plan.ipc")
+# the names a FOLDER's plan may have: ours, and what Fast Downward writes (`sas_plan`, or
+# `sas_plan.1`, `sas_plan.2`, ... in anytime mode)
+PLAN_NAMES = ("plan", "plan.txt", "plan.ipc", "sas_plan")
+_NUMBERED_PLAN = re.compile(r"sas_plan\.\d+")
+# how text starts, as opposed to a file name: a '(', a ';' comment, or a plan's `N:` prefix
+_TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
 # Reading costs about 2 s and 70 MB of memory per MB of PDDL; real domains and problems are far
 # smaller (the largest IPC corpus problem has 159 KB), so larger files are refused up front.
 DEFAULT_MAX_INPUT_MB = 20
@@ -31,20 +44,7 @@ class Text:
     name: str
 
 
-def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
-    name = str(path)
-    if not path.exists():
-        raise InputError("no such file", Location(name))
-    if path.is_dir():
-        raise InputError("is a directory, expected a file", Location(name))
-    try:
-        size = path.stat().st_size
-        if size > max_mb * 2**20:
-            raise InputError(f"is {size / 2**20:.1f} MB, over the input limit of {max_mb:g} MB "
-                             "(--max-input-mb raises it)", Location(name))
-        data = path.read_bytes()
-    except OSError as error:
-        raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
+def _decode(data: bytes, name: str) -> Text:
     if b"\0" in data:
         raise InputError("is a binary file, expected text", Location(name))
     try:
@@ -57,10 +57,53 @@ def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
     return Text(text, name)
 
 
-def read_pddl(source: Source, kind: str, max_mb: float) -> Text:
-    """A domain or problem: a path, or PDDL text itself (anything holding a parenthesis)."""
-    if isinstance(source, str) and "(" in source:
+def _missing(path: Path) -> InputError:
+    """Why `path` cannot be opened although it may be named in its folder: say what it is."""
+    name = str(path)
+    if path.is_symlink():
+        try:
+            path.stat()
+        except OSError as error:
+            if error.errno == errno.ELOOP:
+                return InputError("is a symbolic link loop (the links point at each other), "
+                                  "not a file", Location(name))
+        return InputError(f"is a symbolic link to '{os.readlink(path)}', which does not exist",
+                          Location(name))
+    return InputError("no such file", Location(name))
+
+
+def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
+    name = str(path)
+    if not path.exists():
+        raise _missing(path)
+    if path.is_dir():
+        raise InputError("is a directory, expected a file", Location(name))
+    try:
+        size = path.stat().st_size
+        if size > max_mb * 2**20:
+            raise InputError(f"is {size / 2**20:.1f} MB, over the input limit of {max_mb:g} MB "
+                             "(--max-input-mb raises it)", Location(name))
+        data = path.read_bytes()
+    except OSError as error:
+        raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
+    return _decode(data, name)
+
+
+def _names_a_file(source: str) -> bool:
+    """Whether a `str` source is a path (see the module's docstring), not the text itself."""
+    if source and os.path.lexists(source):
+        return True  # a dangling link or a loop too: read_file says what it is
+    return not ("\n" in source.strip() or _TEXT_START.match(source))
+
+
+def read_pddl(source: Source | Text, kind: str, max_mb: float) -> Text:
+    """A domain or problem: a path, text already read, or PDDL text itself."""
+    if isinstance(source, Text):
+        return source
+    if isinstance(source, str) and not _names_a_file(source):
         return Text(source, f"<{kind}>")
+    if not str(source):
+        raise InputError("no such file", Location("''"))
     return read_file(Path(source), max_mb)
 
 
@@ -75,27 +118,37 @@ class Loaded:
     warnings: tuple[str, ...]
 
 
+def _plan_steps(plan: Source | Text, max_mb: float) -> tuple[list[PlanStep], str]:
+    if isinstance(plan, str) and not plan.strip():
+        return [], "<plan>"  # the empty plan
+    if isinstance(plan, str) and not _names_a_file(plan):
+        # plan text: one step per line as in a plan file, or the compact "(a x);(b y)"
+        if "\n" in plan.strip():
+            return parse_plan_file(plan, "<plan>"), "<plan>"
+        return parse_compact(plan), "<plan>"
+    text = plan if isinstance(plan, Text) else read_file(Path(plan), max_mb)
+    return parse_plan_file(text.text, text.name), text.name
+
+
 def load(
-    domain: Source, problem: Source, plan: Source, max_mb: float = DEFAULT_MAX_INPUT_MB
+    domain: Source | Text,
+    problem: Source | Text,
+    plan: Source | Text,
+    max_mb: float = DEFAULT_MAX_INPUT_MB,
 ) -> Loaded:
     """Parse domain, problem and plan, and ground the plan's steps.
 
-    A `str` holding a parenthesis is the text itself (for the plan, so is a blank string: the
-    empty plan); anything else is a path.
+    A `Path` is a file. A `str` is a file when it names one that exists; else it is the text
+    itself when it spans lines or starts with '(' (or ';', or a plan's `N:`; for the plan, a
+    blank string is the empty plan too); else it is a file that is missing. A `Text` was read
+    already.
     """
     domain_text = read_pddl(domain, "domain", max_mb)
     problem_text = read_pddl(problem, "problem", max_mb)
     parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
     parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
                                                      parsed_domain)
-    if isinstance(plan, str) and ("(" in plan or not plan.strip()):
-        # plan text: one step per line as in a plan file, or the compact "(a x);(b y)"
-        steps = parse_plan_file(plan, "<plan>") if "\n" in plan.strip() else parse_compact(plan)
-        plan_name = "<plan>"
-    else:
-        plan_text = read_file(Path(plan), max_mb)
-        steps = parse_plan_file(plan_text.text, plan_text.name)
-        plan_name = plan_text.name
+    steps, plan_name = _plan_steps(plan, max_mb)
     task = ground(parsed_domain, parsed_problem, steps)
     warnings = tuple(domain_warnings + problem_warnings)
     return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings)
@@ -121,11 +174,14 @@ def folder_triple(folder: Path) -> tuple[Path, Path, Path]:
             )
         problem = folder / others[0]
     plans = [folder / name for name in PLAN_NAMES if (folder / name).is_file()]
-    plans += sorted(folder.glob("*.plan"))
+    plans += sorted(p for p in folder.glob("sas_plan.*")
+                    if _NUMBERED_PLAN.fullmatch(p.name) and p.is_file())
+    plans += sorted(p for p in folder.glob("*.plan") if p.is_file())
     if len(plans) != 1:
+        found = ": " + ", ".join(p.name for p in plans) if plans else ""
         raise InputError(
-            f"needs exactly one plan file ({', '.join(PLAN_NAMES)} or *.plan), "
-            f"found {len(plans)}",
+            f"needs exactly one plan file ({', '.join(PLAN_NAMES)}, sas_plan.N or *.plan), "
+            f"found {len(plans)}{found}; give DOMAIN PROBLEM PLAN instead",
             Location(str(folder)),
         )
     return domain, problem, plans[0]

@@ -1,0 +1,50 @@
+"""The Python API's entry points: how inputs are read, what they return, what they refuse."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+import aspexplain
+from conftest import EXAMPLES
+
+COKE = EXAMPLES / "coke"
+FILES = tuple(COKE / name for name in ("domain.pddl", "problem.pddl", "plan"))
+
+
+@pytest.fixture()
+def parenthesised(tmp_path: Path) -> tuple[Path, Path, Path]:
+    folder = tmp_path / "p (2)"
+    folder.mkdir()
+    for source, name in zip(FILES, ("domain (1).pddl", "problem (1).pddl", "plan (1).txt"),
+                            strict=True):
+        shutil.copy(source, folder / name)
+    return folder / "domain (1).pddl", folder / "problem (1).pddl", folder / "plan (1).txt"
+
+
+def test_a_str_naming_an_existing_file_is_that_file(parenthesised: tuple[Path, ...]) -> None:
+    as_str = [str(path) for path in parenthesised]
+    aspexplain.validate_plan(*as_str)
+    aspexplain.validate_plan(*parenthesised)
+    explanation = aspexplain.explain(*as_str, lexicon=str(COKE / "lexicon.toml"))
+    assert explanation == aspexplain.explain(*FILES)
+
+
+def test_a_path_is_always_a_file(tmp_path: Path) -> None:
+    with pytest.raises(aspexplain.AspexplainError, match="no such file"):
+        aspexplain.validate_plan(Path("(define (domain d))"), FILES[1], FILES[2])
+
+
+def test_a_str_that_is_no_file_is_text_or_missing(tmp_path: Path) -> None:
+    texts = [path.read_text() for path in FILES]
+    aspexplain.validate_plan(*texts)
+    aspexplain.validate_plan(FILES[0], FILES[1], "(Serve coke);(RefillFridge coke)")
+    missing = str(tmp_path / "plan (1).txt")
+    with pytest.raises(aspexplain.AspexplainError) as error:
+        aspexplain.validate_plan(FILES[0], FILES[1], missing)
+    assert str(error.value) == f"{missing}: no such file"
+    with pytest.raises(aspexplain.AspexplainError) as error:
+        aspexplain.validate_plan(str(tmp_path / "domain.pddl"), FILES[1], FILES[2])
+    assert str(error.value) == f"{tmp_path / 'domain.pddl'}: no such file"

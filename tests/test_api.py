@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import math
 import shutil
 from pathlib import Path
 
@@ -26,8 +28,8 @@ def parenthesised(tmp_path: Path) -> tuple[Path, Path, Path]:
 
 def test_a_str_naming_an_existing_file_is_that_file(parenthesised: tuple[Path, ...]) -> None:
     as_str = [str(path) for path in parenthesised]
-    aspexplain.validate_plan(*as_str)
-    aspexplain.validate_plan(*parenthesised)
+    assert aspexplain.validate_plan(*as_str) == 2
+    assert aspexplain.validate_plan(*parenthesised) == 2
     explanation = aspexplain.explain(*as_str, lexicon=str(COKE / "lexicon.toml"))
     assert explanation == aspexplain.explain(*FILES)
 
@@ -39,8 +41,8 @@ def test_a_path_is_always_a_file(tmp_path: Path) -> None:
 
 def test_a_str_that_is_no_file_is_text_or_missing(tmp_path: Path) -> None:
     texts = [path.read_text() for path in FILES]
-    aspexplain.validate_plan(*texts)
-    aspexplain.validate_plan(FILES[0], FILES[1], "(Serve coke);(RefillFridge coke)")
+    assert aspexplain.validate_plan(*texts) == 2
+    assert aspexplain.validate_plan(FILES[0], FILES[1], "(Serve coke);(RefillFridge coke)") == 2
     missing = str(tmp_path / "plan (1).txt")
     with pytest.raises(aspexplain.AspexplainError) as error:
         aspexplain.validate_plan(FILES[0], FILES[1], missing)
@@ -48,3 +50,30 @@ def test_a_str_that_is_no_file_is_text_or_missing(tmp_path: Path) -> None:
     with pytest.raises(aspexplain.AspexplainError) as error:
         aspexplain.validate_plan(str(tmp_path / "domain.pddl"), FILES[1], FILES[2])
     assert str(error.value) == f"{tmp_path / 'domain.pddl'}: no such file"
+
+
+@pytest.mark.parametrize("timeout", [-1, 0, math.nan, math.inf, -math.inf, "5", True])
+def test_a_timeout_that_means_nothing_is_refused(timeout: object) -> None:
+    with pytest.raises(aspexplain.AspexplainError) as error:
+        aspexplain.explain(*FILES, timeout=timeout)  # type: ignore[arg-type]
+    assert error.value.exit_code == 2
+    assert "\n" not in str(error.value)
+    assert str(error.value).startswith(f"timeout={timeout!r}: ")
+
+
+def test_a_positive_timeout_is_taken() -> None:
+    assert aspexplain.explain(*FILES, timeout=60).complete
+    assert aspexplain.explain(*FILES, timeout=1e300).complete
+
+
+def test_validate_plan_returns_the_number_of_steps_or_raises() -> None:
+    assert aspexplain.validate_plan(*FILES) == 2
+    with pytest.raises(aspexplain.InvalidPlanError):
+        aspexplain.validate_plan(FILES[0], FILES[1], "(Serve coke)")
+
+
+def test_to_json_is_a_dict_that_dumps_to_the_cli_json() -> None:
+    data = aspexplain.explain(*FILES).to_json()
+    assert isinstance(data, dict)
+    assert json.loads((COKE / "expected.json").read_text()) == data
+    assert "dict" in (aspexplain.Explanation.to_json.__doc__ or "")

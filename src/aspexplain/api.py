@@ -8,6 +8,7 @@ from pathlib import Path
 
 from aspexplain import solver
 from aspexplain.decisions import Decisions, decide_all
+from aspexplain.errors import positive_limit
 from aspexplain.explanation import (
     GOAL,
     INIT,
@@ -98,6 +99,12 @@ def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:
                         {key: entry.name.text for key, entry in objects.items()})
 
 
+def _time_limit(timeout: float | None) -> float | None:
+    """None, or a finite number of seconds above 0: nan would silently mean "no limit"."""
+    return None if timeout is None else positive_limit(timeout, "timeout", "seconds",
+                                                      " (None: no limit)")
+
+
 def explain(
     domain: Source,
     problem: Source,
@@ -113,18 +120,23 @@ def explain(
     text itself when it spans lines or starts with '(' (a plan: one step per line, or
     `(a x);(b y)`; a blank plan is the empty plan); else it is a missing file. The wording
     comes from `lexicon` (a TOML file), else from `lexicon.toml` beside the domain file.
-    With `timeout` (seconds), what is not decided in time is listed in `undecided`.
-    Raises an `AspexplainError` subclass for unreadable input or an invalid plan.
+    With `timeout` (seconds, a finite number above 0; None: no limit), what is not decided in
+    time is listed in `undecided`. Raises an `AspexplainError` subclass, whose `str()` is one
+    line, for a bad argument, unreadable input or an invalid plan.
     """
+    limit = _time_limit(timeout)  # before reading anything, as the command line does
     loaded = load(domain, problem, plan)
     validate(loaded.task, loaded.plan_name)
-    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon), timeout)
+    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon), limit)
 
 
-def validate_plan(domain: Source, problem: Source, plan: Source) -> None:
-    """Raise `InvalidPlanError` naming the first failing step or the unmet goal facts."""
+def validate_plan(domain: Source, problem: Source, plan: Source) -> int:
+    """The number of steps of a valid plan (0 for the empty plan, which is valid when the goal
+    holds initially); an invalid one raises `InvalidPlanError` naming the first failing step
+    or the unmet goal facts. Inputs are read as by `explain`."""
     loaded = load(domain, problem, plan)
     validate(loaded.task, loaded.plan_name)
+    return len(loaded.task.steps)
 
 
 def facts(domain: Source, problem: Source, plan: Source) -> str:

@@ -6,6 +6,7 @@ exits with `error.exit_code`. Anything else escaping is a bug of ours.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 EXIT_OK = 0
@@ -70,3 +71,24 @@ class InvalidPlanError(AspexplainError):
     """A plan that is not applicable, or does not reach the goal."""
 
     exit_code = EXIT_INVALID_PLAN
+
+
+class UsageError(AspexplainError):
+    """An argument that cannot mean anything, such as a time limit that is not above 0."""
+
+
+def positive_limit(value: object, name: str, unit: str, hint: str = "") -> float:
+    """`value` as a float when it is a finite number above 0, else a one-line `UsageError`.
+
+    A limit of nan would compare false with everything and so silently mean "no limit"; 0, a
+    negative or an infinite one means nothing useful either (to have no limit, give none).
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise UsageError(f"{name}={value!r}: give a number of {unit} above 0{hint}")
+    try:
+        number = float(value)
+    except OverflowError:  # an int beyond float's range
+        number = math.inf
+    if not (math.isfinite(number) and number > 0):
+        raise UsageError(f"{name}={value!r}: give a finite number of {unit} above 0{hint}")
+    return number

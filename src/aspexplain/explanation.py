@@ -120,6 +120,9 @@ class Explanation:
         return tuple(link for link in self.links if link.kind == "D")
 
     def to_json(self) -> dict[str, Any]:
+        """The JSON form as a dict, not a string: `json.dumps(explanation.to_json())` gives what
+        `--format json` prints (without `--step`); it holds only lists, dicts, strings and
+        ints. A dict, so that callers can pick parts or add to it before dumping it."""
         data: dict[str, Any] = {"plan": list(self.plan)}
         if not self.causal_only:
             data["links"] = [link.to_json() for link in self.links]

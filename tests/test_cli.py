@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from conftest import EXAMPLES, run_cli
+from test_bad_input import documented_exit_codes
 
 COKE = EXAMPLES / "coke"
 
@@ -126,3 +127,45 @@ def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
         result = run_cli("explain", str(folder))
         assert result.returncode == 0, result.stderr
         assert result.stdout == (COKE / "expected.txt").read_text()
+
+
+def test_each_input_may_come_from_standard_input() -> None:
+    files = [str(COKE / name) for name in ("domain.pddl", "problem.pddl", "plan")]
+    for index in range(3):
+        args = [*files]
+        args[index] = "-"
+        result = subprocess.run([sys.executable, "-m", "aspexplain", "validate", *args],
+                                input=Path(files[index]).read_text(), capture_output=True,
+                                text=True, check=False)
+        assert (result.returncode, result.stdout, result.stderr) == (0, "valid\n", ""), index
+    bad = subprocess.run([sys.executable, "-m", "aspexplain", "validate", files[0], "-",
+                          files[2]], input="(define (problem p) (:domain coke)", capture_output=True,
+                         text=True, check=False)
+    assert bad.returncode == 2
+    assert bad.stderr.startswith("aspexplain: <stdin>:1:1: ")
+
+
+def test_each_command_help_has_a_description_examples_and_exit_codes() -> None:
+    documented = documented_exit_codes()
+    for command in ("explain", "validate", "facts"):
+        helped = run_cli(command, "--help")
+        assert helped.returncode == 0
+        text = helped.stdout
+        description = text.split("\n\n")[1]
+        assert not description.startswith(("positional", "options")), text
+        examples = text.split("examples:\n", 1)[1].split("\n\n", 1)[0].splitlines()
+        assert examples and all(e.startswith(f"  aspexplain {command} ") for e in examples)
+        codes = {int(line.split()[0]) for line in
+                 text.split("exit codes:\n", 1)[1].strip().splitlines()}
+        assert {0, 2, 70} <= codes <= documented, command
+        assert "'-'" in text and "standard input" in text
+
+
+def test_step_filters_only_the_explanations_in_json() -> None:
+    whole = json.loads(run_cli("explain", str(COKE), "--format", "json").stdout)
+    one = json.loads(run_cli("explain", str(COKE), "--format", "json", "--step", "1").stdout)
+    assert [e["step"] for e in one["explanations"]] == [1]
+    assert {k: v for k, v in one.items() if k != "explanations"} == \
+        {k: v for k, v in whole.items() if k != "explanations"}
+    assert "only the explanations are filtered" in " ".join(run_cli("explain", "--help")
+                                                             .stdout.split())

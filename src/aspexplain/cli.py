@@ -1,16 +1,29 @@
-"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`."""
+"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
+
+The options are checked as argparse parses them, or right after, before any input is read:
+a bad `--timeout` should not wait for a large problem to be parsed first.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+import textwrap
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import NoReturn
 
 from aspexplain import __version__
 from aspexplain.api import explain_task, find_lexicon
-from aspexplain.errors import EXIT_BAD_INPUT, EXIT_OK, EXIT_TIMEOUT, AspexplainError
+from aspexplain.errors import (
+    EXIT_BAD_INPUT,
+    EXIT_INVALID_PLAN,
+    EXIT_OK,
+    EXIT_TIMEOUT,
+    AspexplainError,
+    UsageError,
+    positive_limit,
+)
 from aspexplain.instance import instance_facts
 from aspexplain.progress import ProgressBar
 from aspexplain.render import (
@@ -20,92 +33,205 @@ from aspexplain.render import (
     to_text,
     undecided_text,
 )
-from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, folder_triple, load
+from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, Text, folder_triple, load, read_stream
 from aspexplain.validate import validate
 
 EXIT_INTERNAL = 70
 
+STDIN = "-"
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:
-        """One line instead of argparse's usage block."""
-        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+# what each exit code means, for the subcommands' --help (README.md's table says the same)
+_EXIT_MEANINGS = {
+    EXIT_OK: "done: explained, valid, or facts written",
+    EXIT_INVALID_PLAN: "the plan is invalid: a step is not applicable, or the goal is not reached",
+    EXIT_BAD_INPUT: "unreadable or unsupported input, or bad usage",
+    EXIT_TIMEOUT: "--timeout was reached: the output lists what is undecided",
+    EXIT_INTERNAL: "an internal error of aspexplain (please report it)",
+}
+
+_INPUTS_HELP = (
+    "DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one plan (plan, "
+    "plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that exists is a file. "
+    "Otherwise PLAN may be the plan itself, such as '(a x);(b y)', and DOMAIN or PROBLEM the "
+    "PDDL text. Any one of DOMAIN, PROBLEM and PLAN (at most one) may be '-' for standard input."
+)
+
+_COMMANDS = {
+    "explain": (
+        "explain each step of a valid plan",
+        "Explain each step of a valid plan, one paragraph per step: first why the step is "
+        "required (the D-links it consumes), then what it makes possible (the E-links it "
+        "produces, and the E-links from Init it consumes).",
+        ["aspexplain explain examples/coke",
+         "aspexplain explain examples/door --step 2 --format json",
+         "aspexplain explain domain.pddl problem.pddl sas_plan --timeout 30"],
+        "explained",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
+    "validate": (
+        "check that a plan is valid",
+        "Check that the plan is applicable and reaches the goal, as VAL does: print 'valid', "
+        "or name the first step that is not applicable or the goal facts left unmet.",
+        ["aspexplain validate examples/coke",
+         "aspexplain validate domain.pddl problem.pddl - < sas_plan"],
+        "the plan is valid ('valid' is printed)",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
+    ),
+    "facts": (
+        "print the plan as ASP instance facts",
+        "Print a valid plan as the ASP instance the encodings in asp/ read (the format is in "
+        "asp/README.md), to run clingo on it by hand.",
+        ["aspexplain facts examples/coke > coke.lp"],
+        "the facts are written",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
+    ),
+}
+_ALWAYS = (EXIT_INTERNAL,)
+
+
+def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
+    lines = ["examples:", *(f"  {example}" for example in examples), "", "exit codes:",
+             f"  {EXIT_OK:<4} {done}"]
+    lines += [f"  {code:<4} {_EXIT_MEANINGS[code]}" for code in (*codes, *_ALWAYS)]
+    return "\n".join(lines)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(
+    class Parser(argparse.ArgumentParser):
+        def error(self, message: str) -> NoReturn:
+            """One line instead of argparse's usage block, pointing to this command's help
+            (`aspexplain explain --help` for an error in explain's options)."""
+            self.exit(EXIT_BAD_INPUT,
+                      f"aspexplain: error: {message} (see {self.prog} --help)\n")
+
+    parser = Parser(
         prog="aspexplain",
         description="Explain a task plan step by step: E-links (enables) and D-links (demands), "
         "computed with counterfactual reasoning in ASP.",
+        epilog="'aspexplain COMMAND --help' shows each command's inputs, examples and exit codes.",
     )
     parser.add_argument("--version", action="version", version=f"aspexplain {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
-                                     parser_class=_Parser)
-    limits = argparse.ArgumentParser(add_help=False)
-    limits.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                        help=f"refuse input files larger than this (default: "
-                        f"{DEFAULT_MAX_INPUT_MB})")
-    inputs_help = ("DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one "
-                   "plan (plan, plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that "
-                   "exists is a file. Otherwise PLAN may be the plan itself, such as "
-                   "'(a x);(b y)', and DOMAIN or PROBLEM the PDDL text.")
-    explain = commands.add_parser("explain", help="explain each step of a valid plan",
-                                  parents=[limits])
-    explain.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
+                                     parser_class=Parser)
+    subparsers = {}
+    for name, (summary, description, examples, done, codes) in _COMMANDS.items():
+        sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
+                                  epilog=_epilog(examples, done, codes),
+                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+        sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
+        sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
+                         default=DEFAULT_MAX_INPUT_MB, metavar="MB",
+                         help="refuse an input (a file or standard input) larger than this "
+                         f"(default: {DEFAULT_MAX_INPUT_MB})")
+        sub.set_defaults(command_parser=sub)
+        subparsers[name] = sub
+    explain = subparsers["explain"]
     explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
-                         help="text (default), json, or the JSON of the paper's plan-explainer")
+                         help="text (default), json, or the JSON of the paper's plan-explainer "
+                         "(not with --links causal: it holds D- and E-links)")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
                          "standard approach reads them, for contrast")
-    explain.add_argument("--step", type=int, metavar="N", help="explain only step N (from 0)")
-    explain.add_argument("--timeout", type=float, metavar="SECONDS",
+    explain.add_argument("--step", type=_step_number, metavar="N",
+                         help="explain only step N (from 0); with --format json or "
+                         "plan-explainer only the explanations are filtered, the links, "
+                         "demanders and superfluous steps are always those of the whole plan")
+    explain.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                          help="stop deciding demanders after this long; what is left undecided "
                          f"is listed, and the exit code is {EXIT_TIMEOUT}")
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
-    validate_cmd = commands.add_parser("validate", help="check that a plan is valid",
-                                       parents=[limits])
-    validate_cmd.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
-    facts = commands.add_parser("facts", help="print the plan as ASP instance facts",
-                                parents=[limits])
-    facts.add_argument("inputs", nargs="+", metavar="INPUT", help=inputs_help)
     return parser
 
 
-def _load(inputs: list[str], max_mb: float, parser: argparse.ArgumentParser) -> Loaded:
+def _limit(name: str, unit: str) -> Callable[[str], float]:
+    """An argparse type: a finite number above 0, refused while parsing (before any input)."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"'{text}' is not a number of {unit} above 0") from None
+        try:
+            return positive_limit(value, name, unit)
+        except UsageError:
+            raise argparse.ArgumentTypeError(
+                f"'{text}' is not a finite number of {unit} above 0") from None
+
+    return parse
+
+
+def _step_number(text: str) -> int:
+    """An argparse type: a step index, 0 or more (whether the plan has it is known later)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a step number (0, 1, ...)") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a step number: steps are counted "
+                                         "from 0")
+    return value
+
+
+def _check_usage(arguments: argparse.Namespace) -> None:
+    """Refuse what the options cannot mean together, before any input is read."""
+    command = arguments.command_parser
+    inputs = arguments.inputs
+    if len(inputs) not in (1, 3):
+        command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+    if inputs.count(STDIN) > 1:
+        command.error("at most one of DOMAIN, PROBLEM and PLAN can be '-' (standard input)")
+    if inputs == [STDIN]:
+        command.error("'-' (standard input) can be DOMAIN, PROBLEM or PLAN, not a FOLDER")
+    if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
+        command.error("--format plan-explainer holds D- and E-links, which --links causal does "
+                      "not compute: use --format json or text with --links causal")
+
+
+def _load(inputs: list[str], max_mb: float) -> Loaded:
     if len(inputs) == 1:
-        domain, problem, plan = folder_triple(Path(inputs[0]))
-        return load(domain, problem, plan, max_mb)
-    if len(inputs) == 3:
-        # strings, not paths: a name that exists is a file, whatever it holds (`plan (1).txt`)
-        return load(inputs[0], inputs[1], inputs[2], max_mb)
-    parser.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+        return load(*folder_triple(Path(inputs[0])), max_mb)
+    sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
+                                 for name in inputs]
+    return load(*sources, max_mb)
 
 
-def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    loaded = _load(arguments.inputs, arguments.max_input_mb, parser)
+def _write(text: str) -> None:
+    sys.stdout.write(text)
+
+
+def _say(message: str) -> None:
+    print(f"aspexplain: {message}", file=sys.stderr)
+
+
+def _run(arguments: argparse.Namespace) -> int:
+    command = arguments.command_parser
+    loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
-        print(f"aspexplain: warning: {warning}", file=sys.stderr)
+        _say(f"warning: {warning}")
+    steps = len(loaded.task.steps)
+    if getattr(arguments, "step", None) is not None and arguments.step >= steps:
+        command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
+                      if steps else f"--step {arguments.step}: the plan has no steps")
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
-        print("valid")
+        _write("valid\n")
         return EXIT_OK
     if arguments.command == "facts":
-        sys.stdout.write(instance_facts(loaded.task))
+        _write(instance_facts(loaded.task))
         return EXIT_OK
-    steps = len(loaded.task.steps)
-    if arguments.step is not None and not 0 <= arguments.step < steps:
-        parser.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
-                     if steps else f"--step {arguments.step}: the plan has no steps")
-    if arguments.timeout is not None and arguments.timeout <= 0:
-        parser.error(f"--timeout {arguments.timeout:g}: give a positive number of seconds")
+    return _explain(arguments, loaded)
+
+
+def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     lexicon = find_lexicon(loaded, arguments.lexicon)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
                                    progress=progress, causal_only=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
-        print(f"aspexplain: {warning}", file=sys.stderr)
+        _say(warning)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
     if arguments.step is not None:
@@ -116,25 +242,29 @@ def _run(arguments: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         output = to_plan_explainer(explanation, entries)
     else:
         output = to_text(entries) + undecided_text(explanation)
-    sys.stdout.write(output)
+    _write(output)
     if not explanation.complete:
-        print(f"aspexplain: the time limit of {arguments.timeout:g} s was reached; "
-              "what was not decided is listed as undecided", file=sys.stderr)
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided")
         return EXIT_TIMEOUT
     return EXIT_OK
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    arguments = parser.parse_args(argv)
     try:
-        return _run(arguments, parser)
+        try:
+            arguments = build_parser().parse_args(argv)
+            _check_usage(arguments)
+        except SystemExit as stop:  # --help, --version, or a usage error already printed
+            return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
+        return _run(arguments)
+    except SystemExit as stop:  # a usage error found once the input was read (--step)
+        return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
     except AspexplainError as error:
-        print(f"aspexplain: {error}", file=sys.stderr)
+        _say(str(error))
         return error.exit_code
     except KeyboardInterrupt:
         return 130
     except Exception as error:
-        print(f"aspexplain: internal error ({type(error).__name__}: {error}); please report it",
-              file=sys.stderr)
+        _say(f"internal error ({type(error).__name__}: {error}); please report it")
         return EXIT_INTERNAL

@@ -1,4 +1,4 @@
-"""Read the user's inputs, given as paths or as text, into a ground `Task`.
+"""Read the user's inputs, given as paths, as text or on standard input, into a ground `Task`.
 
 Reading files is where most bad input shows up first: a missing file, a directory, a binary
 or non-UTF-8 file. Each becomes one `InputError` line naming the file.
@@ -16,6 +16,7 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
@@ -31,6 +32,7 @@ PLAN_NAMES = ("plan", "plan.txt", "plan.ipc", "sas_plan")
 _NUMBERED_PLAN = re.compile(r"sas_plan\.\d+")
 # how text starts, as opposed to a file name: a '(', a ';' comment, or a plan's `N:` prefix
 _TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
+STDIN_NAME = "<stdin>"
 # Reading costs about 2 s and 70 MB of memory per MB of PDDL; real domains and problems are far
 # smaller (the largest IPC corpus problem has 159 KB), so larger files are refused up front.
 DEFAULT_MAX_INPUT_MB = 20
@@ -89,6 +91,22 @@ def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
     return _decode(data, name)
 
 
+def read_stream(stream: BinaryIO, max_mb: float = DEFAULT_MAX_INPUT_MB,
+                name: str = STDIN_NAME) -> Text:
+    """Standard input (`-` on the command line), bounded like a file. It has no size up front,
+    so it is read in chunks, and refused as soon as it holds more than the limit."""
+    limit = max_mb * 2**20
+    chunks: list[bytes] = []
+    size = 0
+    while chunk := stream.read(2**20):
+        chunks.append(chunk)
+        size += len(chunk)
+        if size > limit:
+            raise InputError(f"is over the input limit of {max_mb:g} MB (--max-input-mb raises "
+                             "it)", Location(name))
+    return _decode(b"".join(chunks), name)
+
+
 def _names_a_file(source: str) -> bool:
     """Whether a `str` source is a path (see the module's docstring), not the text itself."""
     if source and os.path.lexists(source):
@@ -141,7 +159,7 @@ def load(
     A `Path` is a file. A `str` is a file when it names one that exists; else it is the text
     itself when it spans lines or starts with '(' (or ';', or a plan's `N:`; for the plan, a
     blank string is the empty plan too); else it is a file that is missing. A `Text` was read
-    already.
+    already (standard input).
     """
     domain_text = read_pddl(domain, "domain", max_mb)
     problem_text = read_pddl(problem, "problem", max_mb)

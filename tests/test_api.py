@@ -5,11 +5,14 @@ from __future__ import annotations
 import json
 import math
 import shutil
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
 import aspexplain
+from aspexplain.explanation import Demander
+from aspexplain.render import to_plan_explainer
 from conftest import EXAMPLES
 
 COKE = EXAMPLES / "coke"
@@ -77,3 +80,14 @@ def test_to_json_is_a_dict_that_dumps_to_the_cli_json() -> None:
     assert isinstance(data, dict)
     assert json.loads((COKE / "expected.json").read_text()) == data
     assert "dict" in (aspexplain.Explanation.to_json.__doc__ or "")
+
+
+def test_plan_explainer_json_lists_what_is_undecided() -> None:
+    whole = aspexplain.explain(*FILES)
+    assert "UNDECIDED" not in json.loads(to_plan_explainer(whole, whole.explanations))
+    cut = replace(whole, undecided=(Demander("(not (served coke))", 0),), undecided_steps=(1,),
+                  unexamined_steps=(1,))
+    data = json.loads(to_plan_explainer(cut, cut.explanations))
+    assert list(data) == ["D-LINKS", "E-LINKS", "VERBALIZATION", "UNDECIDED"]
+    assert data["UNDECIDED"] == {"facts": [{"fact": "(not (served coke))", "step": 0}],
+                                 "steps": [1], "superfluous": [1]}

@@ -43,7 +43,12 @@ def to_json(explanation: Explanation, entries: Sequence[StepExplanation]) -> str
 
 
 def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanation]) -> str:
-    """The JSON of the paper's own tool (existenzquantor/plan-explainer), names in lower case."""
+    """The JSON of the paper's own tool (existenzquantor/plan-explainer), names in lower case.
+
+    That tool has no time limit, so its format cannot say that something was left open; when
+    `--timeout` cut the search short, an "UNDECIDED" key (as our JSON's "undecided") is added,
+    since otherwise the missing links would read as decided absences.
+    """
     goal_step = len(explanation.plan)
 
     def row(link: Link) -> list[Any]:
@@ -57,11 +62,18 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
             consumer = [link.consumer, explanation.plan[int(link.consumer)].lower()]
         return [*producer, link.fact.lower(), *consumer]
 
-    return _dump({
+    data: dict[str, Any] = {
         "D-LINKS": [row(link) for link in explanation.d_links],
         "E-LINKS": [row(link) for link in explanation.e_links],
         "VERBALIZATION": {f"ACTION{e.step}": e.text for e in entries if e.action != "goal"},
-    })
+    }
+    if not explanation.complete:
+        data["UNDECIDED"] = {
+            "facts": [{"fact": d.fact.lower(), "step": d.step} for d in explanation.undecided],
+            "steps": list(explanation.unexamined_steps),
+            "superfluous": list(explanation.undecided_steps),
+        }
+    return _dump(data)
 
 
 def superfluous_warnings(explanation: Explanation) -> list[str]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -145,6 +146,36 @@ def test_each_input_may_come_from_standard_input() -> None:
     assert bad.stderr.startswith("aspexplain: <stdin>:1:1: ")
 
 
+def test_a_full_disk_is_one_line_exit_74() -> None:
+    for args in (["explain", str(COKE)], ["facts", str(COKE)], ["validate", str(COKE)],
+                 ["explain", "--help"], ["--version"]):
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([sys.executable, "-m", "aspexplain", *args], stdout=full,
+                                    stderr=subprocess.PIPE, text=True, check=False)
+        assert result.returncode == 74, (args, result.stderr)
+        assert result.stderr == "aspexplain: cannot write the output: No space left on device\n"
+
+
+def test_a_closed_pipe_stops_quietly() -> None:
+    child = subprocess.Popen([sys.executable, "-m", "aspexplain", "facts", str(EXAMPLES / "door")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout is not None and child.stderr is not None
+    child.stdout.close()  # the reader is gone before anything is written, as `| head -0`
+    stderr = child.stderr.read()
+    assert (child.wait(), stderr) == (141, "")
+
+
+def test_output_the_encoding_cannot_hold_is_one_line_exit_74(tmp_path: Path) -> None:
+    lexicon = tmp_path / "lexicon.toml"
+    lexicon.write_text('[objects]\ncoke = "cöke"\n')
+    result = subprocess.run([sys.executable, "-m", "aspexplain", "explain", str(COKE),
+                             "--lexicon", str(lexicon)], capture_output=True, text=True,
+                            check=False, env={**os.environ, "PYTHONIOENCODING": "ascii"})
+    assert result.returncode == 74
+    assert result.stderr.count("\n") == 1
+    assert "PYTHONIOENCODING=utf-8" in result.stderr
+
+
 def test_each_command_help_has_a_description_examples_and_exit_codes() -> None:
     documented = documented_exit_codes()
     for command in ("explain", "validate", "facts"):
@@ -157,7 +188,7 @@ def test_each_command_help_has_a_description_examples_and_exit_codes() -> None:
         assert examples and all(e.startswith(f"  aspexplain {command} ") for e in examples)
         codes = {int(line.split()[0]) for line in
                  text.split("exit codes:\n", 1)[1].strip().splitlines()}
-        assert {0, 2, 70} <= codes <= documented, command
+        assert {0, 2, 70, 74, 130} <= codes <= documented, command
         assert "'-'" in text and "standard input" in text
 
 

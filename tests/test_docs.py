@@ -114,3 +114,18 @@ def test_readme_door_paragraph_is_what_explain_prints() -> None:
     shown = re.search(r"then what it makes possible:\n\n```\n(.*?)```", README, re.DOTALL)[1]
     result = run_cli("explain", "examples/door", "--step", "2")
     assert result.stdout == shown
+
+
+def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
+    from aspexplain import cli, exitcodes
+    from test_bad_input import documented_exit_codes
+
+    constants = {value for name, value in vars(exitcodes).items() if name.startswith("EXIT_")}
+    assert documented_exit_codes() == constants
+    assert set(cli._EXIT_MEANINGS) == constants  # what each command's --help lists
+    source = "\n".join((REPO / "src" / "aspexplain" / name).read_text()
+                       for name in ("cli.py", "__main__.py"))
+    assert not re.search(r"(return|exit\(|exit_code =)\s*\d", source), \
+        "exit codes are written as EXIT_* constants only"
+    errors = (REPO / "src" / "aspexplain" / "errors.py").read_text()
+    assert not re.search(r"exit_code = \d", errors)

@@ -1,7 +1,9 @@
 """The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
 
 The options are checked as argparse parses them, or right after, before any input is read:
-a bad `--timeout` should not wait for a large problem to be parsed first.
+a bad `--timeout` should not wait for a large problem to be parsed first. Output is flushed
+inside `main`, so a full disk or a closed pipe is seen there, as one line (or, for the pipe,
+quietly), not as a traceback or an "internal error".
 """
 
 from __future__ import annotations
@@ -15,14 +17,16 @@ from typing import NoReturn
 
 from aspexplain import __version__
 from aspexplain.api import explain_task, find_lexicon
-from aspexplain.errors import (
+from aspexplain.errors import AspexplainError, UsageError, positive_limit
+from aspexplain.exitcodes import (
     EXIT_BAD_INPUT,
+    EXIT_BROKEN_PIPE,
+    EXIT_INTERNAL,
+    EXIT_INTERRUPTED,
     EXIT_INVALID_PLAN,
+    EXIT_IO,
     EXIT_OK,
     EXIT_TIMEOUT,
-    AspexplainError,
-    UsageError,
-    positive_limit,
 )
 from aspexplain.instance import instance_facts
 from aspexplain.progress import ProgressBar
@@ -36,7 +40,7 @@ from aspexplain.render import (
 from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, Text, folder_triple, load, read_stream
 from aspexplain.validate import validate
 
-EXIT_INTERNAL = 70
+__all__ = ["EXIT_INTERNAL", "build_parser", "main"]
 
 STDIN = "-"
 
@@ -47,6 +51,9 @@ _EXIT_MEANINGS = {
     EXIT_BAD_INPUT: "unreadable or unsupported input, or bad usage",
     EXIT_TIMEOUT: "--timeout was reached: the output lists what is undecided",
     EXIT_INTERNAL: "an internal error of aspexplain (please report it)",
+    EXIT_IO: "the output cannot be written (a full disk, ...)",
+    EXIT_INTERRUPTED: "interrupted (Ctrl-C)",
+    EXIT_BROKEN_PIPE: "the output's reader went away (as in '| head'); nothing is said",
 }
 
 _INPUTS_HELP = (
@@ -86,7 +93,7 @@ _COMMANDS = {
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
     ),
 }
-_ALWAYS = (EXIT_INTERNAL,)
+_ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
 
 def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
@@ -199,11 +206,24 @@ def _load(inputs: list[str], max_mb: float) -> Loaded:
 
 
 def _write(text: str) -> None:
-    sys.stdout.write(text)
+    """Write to stdout and flush now, so a write error is seen here, not at exit."""
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except OSError as error:
+        raise _OutputError(error.strerror or str(error), error) from None
+    except UnicodeEncodeError as error:
+        raise _OutputError(f"standard output's encoding ({error.encoding}) cannot encode "
+                           f"{error.object[error.start:error.end]!r}; set PYTHONIOENCODING=utf-8",
+                           error) from None
 
 
-def _say(message: str) -> None:
-    print(f"aspexplain: {message}", file=sys.stderr)
+class _OutputError(Exception):
+    """Standard output cannot be written (a full disk, a closed pipe): the user's environment."""
+
+    def __init__(self, message: str, error: Exception) -> None:
+        super().__init__(message)
+        self.error = error
 
 
 def _run(arguments: argparse.Namespace) -> int:
@@ -250,12 +270,40 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     return EXIT_OK
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def _silence_stdout() -> None:
+    """After a write error, send what is still buffered to /dev/null, so the interpreter's own
+    flush at exit does not fail again and print 'Exception ignored' (Python's signal docs)."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # not a real file (in-process callers)
+        pass
+
+
+def _say(message: str) -> None:
+    """One line on stderr, whatever its encoding; if stderr is gone, the exit code is all
+    that is left."""
+    import contextlib
+
+    line = f"aspexplain: {message}\n"
+    with contextlib.suppress(OSError):
+        try:
+            sys.stderr.write(line)
+        except UnicodeEncodeError:
+            sys.stderr.write(line.encode("ascii", "backslashreplace").decode("ascii"))
+        sys.stderr.flush()
+
+
+def _commands(argv: Sequence[str] | None) -> int:
+    """Parse, check and run; every error the user or the environment can cause is one line."""
     try:
         try:
             arguments = build_parser().parse_args(argv)
             _check_usage(arguments)
         except SystemExit as stop:  # --help, --version, or a usage error already printed
+            _write("")  # --help's text is still buffered: flush it here
             return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
         return _run(arguments)
     except SystemExit as stop:  # a usage error found once the input was read (--step)
@@ -263,8 +311,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     except AspexplainError as error:
         _say(str(error))
         return error.exit_code
-    except KeyboardInterrupt:
-        return 130
+    except _OutputError as error:
+        _silence_stdout()
+        if isinstance(error.error, BrokenPipeError):
+            return EXIT_BROKEN_PIPE  # quietly, as a tool killed by SIGPIPE
+        _say(f"cannot write the output: {error}")
+        return EXIT_IO
+    except OSError as error:  # an input's environment, not our bug: one line, no errno
+        where = f"{error.filename}: " if error.filename else ""
+        _say(f"{where}{error.strerror or error}")
+        return EXIT_IO
     except Exception as error:
         _say(f"internal error ({type(error).__name__}: {error}); please report it")
         return EXIT_INTERNAL
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return its exit code."""
+    try:
+        return _commands(argv)
+    except KeyboardInterrupt:
+        return EXIT_INTERRUPTED

@@ -9,10 +9,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-EXIT_OK = 0
-EXIT_INVALID_PLAN = 1
-EXIT_BAD_INPUT = 2
-EXIT_TIMEOUT = 3
+# the exit codes were defined here first: keep them importable from here
+from aspexplain.exitcodes import EXIT_BAD_INPUT as EXIT_BAD_INPUT
+from aspexplain.exitcodes import EXIT_INVALID_PLAN as EXIT_INVALID_PLAN
+from aspexplain.exitcodes import EXIT_OK as EXIT_OK
+from aspexplain.exitcodes import EXIT_TIMEOUT as EXIT_TIMEOUT
 
 
 @dataclass(frozen=True)

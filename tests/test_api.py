@@ -91,3 +91,16 @@ def test_plan_explainer_json_lists_what_is_undecided() -> None:
     assert list(data) == ["D-LINKS", "E-LINKS", "VERBALIZATION", "UNDECIDED"]
     assert data["UNDECIDED"] == {"facts": [{"fact": "(not (served coke))", "step": 0}],
                                  "steps": [1], "superfluous": [1]}
+
+
+def test_importing_the_package_does_not_import_clingo() -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys, aspexplain, aspexplain.cli; "
+            "print(sorted(m for m in ('clingo', 'argparse', 'aspexplain.api') if m in sys.modules))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
+    assert result.stdout == "[]\n"
+    assert aspexplain.__version__
+    assert aspexplain.explain is aspexplain.api.explain

@@ -1,15 +1,38 @@
-"""aspexplain: explain a task plan step by step with E-links and D-links computed in ASP."""
+"""aspexplain: explain a task plan step by step with E-links and D-links computed in ASP.
 
-from importlib.metadata import PackageNotFoundError, version
+The public names are loaded on first use (PEP 562), not when the package is imported: the
+command line (`aspexplain.cli`) is reached through this package, and it must be able to turn a
+Ctrl-C during start-up into one line and exit 130. That is only possible once its `main` runs,
+so everything before it, this file included, imports nothing heavy (clingo takes most of the
+start-up time).
+"""
 
-from aspexplain.api import explain, explain_task, facts, validate_plan
-from aspexplain.errors import AspexplainError, InvalidPlanError
-from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Explanation, Link
+from __future__ import annotations
 
-try:
-    __version__ = version("aspexplain")
-except PackageNotFoundError:  # running from a source tree that was never installed
-    __version__ = "0+unknown"
+TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
+if TYPE_CHECKING:
+    from typing import Any
+
+    from aspexplain.api import explain, explain_task, facts, validate_plan
+    from aspexplain.errors import AspexplainError, InvalidPlanError
+    from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Explanation, Link
+
+    __version__: str
+
+_HOMES = {
+    "explain": "api",
+    "explain_task": "api",
+    "facts": "api",
+    "validate_plan": "api",
+    "AspexplainError": "errors",
+    "InvalidPlanError": "errors",
+    "GOAL": "explanation",
+    "INIT": "explanation",
+    "CausalLink": "explanation",
+    "Demander": "explanation",
+    "Explanation": "explanation",
+    "Link": "explanation",
+}
 
 __all__ = [
     "GOAL",
@@ -26,3 +49,29 @@ __all__ = [
     "facts",
     "validate_plan",
 ]
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("aspexplain")
+    except PackageNotFoundError:  # running from a source tree that was never installed
+        return "0+unknown"
+
+
+def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        value: Any = _version()
+    elif name in _HOMES:
+        from importlib import import_module
+
+        value = getattr(import_module(f"aspexplain.{_HOMES[name]}"), name)
+    else:
+        raise AttributeError(f"module 'aspexplain' has no attribute '{name}'")
+    globals()[name] = value  # later look-ups are plain attribute reads
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

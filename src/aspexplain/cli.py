@@ -1,23 +1,16 @@
 """The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
 
-The options are checked as argparse parses them, or right after, before any input is read:
-a bad `--timeout` should not wait for a large problem to be parsed first. Output is flushed
-inside `main`, so a full disk or a closed pipe is seen there, as one line (or, for the pipe,
-quietly), not as a traceback or an "internal error".
+Start-up is guarded: at the top this module imports only what costs nothing, and `main`
+installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
+at any moment ends with one line and exit 130, not a traceback. The options are checked as
+argparse parses them, before any input is read. Output is flushed inside `main`, so a full
+disk or a closed pipe is seen there too.
 """
 
 from __future__ import annotations
 
-import argparse
 import sys
-import textwrap
-from collections.abc import Callable, Sequence
-from pathlib import Path
-from typing import NoReturn
 
-from aspexplain import __version__
-from aspexplain.api import explain_task, find_lexicon
-from aspexplain.errors import AspexplainError, UsageError, positive_limit
 from aspexplain.exitcodes import (
     EXIT_BAD_INPUT,
     EXIT_BROKEN_PIPE,
@@ -28,17 +21,14 @@ from aspexplain.exitcodes import (
     EXIT_OK,
     EXIT_TIMEOUT,
 )
-from aspexplain.instance import instance_facts
-from aspexplain.progress import ProgressBar
-from aspexplain.render import (
-    superfluous_warnings,
-    to_json,
-    to_plan_explainer,
-    to_text,
-    undecided_text,
-)
-from aspexplain.sources import DEFAULT_MAX_INPUT_MB, Loaded, Text, folder_triple, load, read_stream
-from aspexplain.validate import validate
+
+TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
+if TYPE_CHECKING:
+    import argparse
+    from collections.abc import Callable, Sequence
+    from typing import NoReturn
+
+    from aspexplain.sources import Loaded
 
 __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
 
@@ -104,6 +94,12 @@ def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    import argparse
+    import textwrap
+
+    from aspexplain import __version__
+    from aspexplain.sources import DEFAULT_MAX_INPUT_MB
+
     class Parser(argparse.ArgumentParser):
         def error(self, message: str) -> NoReturn:
             """One line instead of argparse's usage block, pointing to this command's help
@@ -154,6 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _limit(name: str, unit: str) -> Callable[[str], float]:
     """An argparse type: a finite number above 0, refused while parsing (before any input)."""
+    import argparse
+
+    from aspexplain.errors import UsageError, positive_limit
 
     def parse(text: str) -> float:
         try:
@@ -172,6 +171,8 @@ def _limit(name: str, unit: str) -> Callable[[str], float]:
 
 def _step_number(text: str) -> int:
     """An argparse type: a step index, 0 or more (whether the plan has it is known later)."""
+    import argparse
+
     try:
         value = int(text)
     except ValueError:
@@ -198,6 +199,10 @@ def _check_usage(arguments: argparse.Namespace) -> None:
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:
+    from pathlib import Path
+
+    from aspexplain.sources import Text, folder_triple, load, read_stream
+
     if len(inputs) == 1:
         return load(*folder_triple(Path(inputs[0])), max_mb)
     sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
@@ -227,6 +232,8 @@ class _OutputError(Exception):
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain.validate import validate
+
     command = arguments.command_parser
     loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
@@ -240,12 +247,24 @@ def _run(arguments: argparse.Namespace) -> int:
         _write("valid\n")
         return EXIT_OK
     if arguments.command == "facts":
+        from aspexplain.instance import instance_facts
+
         _write(instance_facts(loaded.task))
         return EXIT_OK
     return _explain(arguments, loaded)
 
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.progress import ProgressBar
+    from aspexplain.render import (
+        superfluous_warnings,
+        to_json,
+        to_plan_explainer,
+        to_text,
+        undecided_text,
+    )
+
     lexicon = find_lexicon(loaded, arguments.lexicon)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
@@ -298,6 +317,8 @@ def _say(message: str) -> None:
 
 def _commands(argv: Sequence[str] | None) -> int:
     """Parse, check and run; every error the user or the environment can cause is one line."""
+    from aspexplain.errors import AspexplainError
+
     try:
         try:
             arguments = build_parser().parse_args(argv)
@@ -326,9 +347,36 @@ def _commands(argv: Sequence[str] | None) -> int:
         return EXIT_INTERNAL
 
 
+def _interrupt(signum: int, frame: object) -> None:
+    """The first Ctrl-C stops the run; any more while it stops are ignored, so the
+    one-line message and exit 130 cannot be cut short by a second traceback."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return its exit code."""
+    """Run the command line; return its exit code.
+
+    With `argv` None this is the program itself (the console script, `python -m aspexplain`):
+    Ctrl-C stays handled until the process ends. With `argv` given (a caller in the same
+    process), the caller's SIGINT handler is put back on return.
+    """
+    signal = previous = None
     try:
-        return _commands(argv)
+        import signal
+
+        previous = signal.signal(signal.SIGINT, _interrupt)
+        code = _commands(argv)
+        if argv is None:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)  # the run is over: exit with its code
+        return code
     except KeyboardInterrupt:
+        if signal is not None:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        _say("interrupted")
         return EXIT_INTERRUPTED
+    finally:
+        if argv is not None and signal is not None and previous is not None:
+            signal.signal(signal.SIGINT, previous)

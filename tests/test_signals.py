@@ -1,0 +1,108 @@
+"""Ctrl-C at any moment of a run, start-up included, ends it with one line and exit 130.
+
+SIGINT is sent at several delays after `main` has begun: its first act is `import signal`,
+which an audit hook (installed by a `sitecustomize`) reports through a pipe. Every import of
+weight (argparse, the API, clingo) comes after that point, inside `main`'s handling. Before it
+run only Python's start-up, runpy or pip's console-script wrapper, and the package's and
+`aspexplain.cli`'s own few lines, which import nothing but `aspexplain.exitcodes`; waiting for
+the marker keeps the test deterministic when the machine is loaded.
+"""
+
+from __future__ import annotations
+
+import os
+import select
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import EXAMPLES, REPO
+
+sys.path.insert(0, str(REPO / "benchmarks"))
+from families import random_3cnf, sat_reduction
+
+INTERRUPTED = "aspexplain: interrupted\n"
+HOOK = """import os
+import sys
+
+_fd = os.environ.pop("ASPEXPLAIN_TEST_READY_FD", None)
+
+
+def _ready(event, args):
+    global _fd
+    if _fd is not None and event == "import" and args[0] == "signal":
+        os.write(int(_fd), b"r")
+        os.close(int(_fd))
+        _fd = None
+
+
+sys.addaudithook(_ready)
+"""
+
+def _interrupt(command: list[str], delay: float, hook: Path) -> subprocess.CompletedProcess[str]:
+    read, write = os.pipe()
+    env = {**os.environ, "PYTHONPATH": str(hook), "ASPEXPLAIN_TEST_READY_FD": str(write)}
+    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             cwd=REPO, env=env, pass_fds=(write,))
+    os.close(write)
+    try:
+        # bounded: a child that never imports signal would block on its full stdout pipe
+        started = select.select([read], [], [], 60)[0] and os.read(read, 1) == b"r"
+    finally:
+        os.close(read)
+    if not started:
+        child.kill()
+        child.communicate()
+        pytest.fail("main never began (no `import signal` within 60 s)")
+    time.sleep(delay)
+    child.send_signal(signal.SIGINT)
+    out, err = child.communicate(timeout=120)
+    return subprocess.CompletedProcess(command, child.returncode, out, err)
+
+
+@pytest.fixture()
+def hook(tmp_path: Path) -> Path:
+    (tmp_path / "sitecustomize.py").write_text(HOOK)
+    return tmp_path
+
+
+def _commands() -> dict[str, list[str]]:
+    script = shutil.which("aspexplain", path=str(Path(sys.executable).parent))
+    assert script is not None
+    return {"module": [sys.executable, "-m", "aspexplain"], "script": [script]}
+
+
+@pytest.mark.parametrize("entry", ["module", "script"])
+def test_sigint_during_start_up_is_one_line_exit_130(entry: str, hook: Path) -> None:
+    command = [*_commands()[entry], "explain", str(EXAMPLES / "door")]
+    finished = subprocess.run(command, capture_output=True, text=True, check=True).stdout
+    outcomes = []
+    for delay in (0.0, 0.002, 0.005, 0.01, 0.02, 0.04, 0.07, 0.1, 0.15, 0.25):
+        result = _interrupt(command, delay, hook)
+        assert "Traceback" not in result.stderr, (delay, result.stderr)
+        if result.returncode == 0:  # done before the signal came
+            assert (result.stdout, result.stderr) == (finished, ""), delay
+        else:
+            assert (result.returncode, result.stderr) == (130, INTERRUPTED), delay
+        outcomes.append(result.returncode)
+    assert outcomes[0] == 130, "the first signal, at once, must find the run still starting"
+
+
+def test_sigint_while_clingo_searches_is_one_line_exit_130(hook: Path, tmp_path: Path) -> None:
+    problem = sat_reduction(random_3cnf(60, 4.26, 1), 60)  # about 10 s of search today
+    folder = tmp_path / "sat"
+    folder.mkdir()
+    for name, text in (("domain.pddl", problem.domain), ("problem.pddl", problem.problem),
+                       ("plan", problem.plan)):
+        (folder / name).write_text(text)
+    for delay in (0.6, 1.2):
+        result = _interrupt([sys.executable, "-m", "aspexplain", "explain", str(folder)], delay,
+                            hook)
+        assert "Traceback" not in result.stderr
+        if result.returncode != 0:
+            assert (result.returncode, result.stderr) == (130, INTERRUPTED)

@@ -1,5 +1,4 @@
-"""Benchmark aspexplain end to end: the IPC corpus, the doors-k family against the paper tool's
-algorithm, and the appendix's 3SAT reduction.
+"""Benchmark aspexplain end to end: IPC corpus, doors-k against the paper's tool, 3SAT reduction.
 
     python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat] [--baseline-limit 300]
 

@@ -120,16 +120,6 @@ def test_a_path_holding_a_parenthesis_is_a_file(tmp_path: Path) -> None:
     assert (relative.returncode, relative.stdout) == (0, "valid\n")
 
 
-def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
-    for plan in ("sas_plan", "sas_plan.1", "sas_plan.3"):
-        folder = tmp_path / plan
-        _copy_coke(folder, {"domain": "domain.pddl", "problem": "problem.pddl", "plan": plan})
-        shutil.copy(COKE / "lexicon.toml", folder)
-        result = run_cli("explain", str(folder))
-        assert result.returncode == 0, result.stderr
-        assert result.stdout == (COKE / "expected.txt").read_text()
-
-
 def test_each_input_may_come_from_standard_input() -> None:
     files = [str(COKE / name) for name in ("domain.pddl", "problem.pddl", "plan")]
     for index in range(3):
@@ -144,6 +134,16 @@ def test_each_input_may_come_from_standard_input() -> None:
                          text=True, check=False)
     assert bad.returncode == 2
     assert bad.stderr.startswith("aspexplain: <stdin>:1:1: ")
+
+
+def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
+    for plan in ("sas_plan", "sas_plan.1", "sas_plan.3"):
+        folder = tmp_path / plan
+        _copy_coke(folder, {"domain": "domain.pddl", "problem": "problem.pddl", "plan": plan})
+        shutil.copy(COKE / "lexicon.toml", folder)
+        result = run_cli("explain", str(folder))
+        assert result.returncode == 0, result.stderr
+        assert result.stdout == (COKE / "expected.txt").read_text()
 
 
 def test_a_full_disk_is_one_line_exit_74() -> None:

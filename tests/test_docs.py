@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import os
 import re
 import shutil
@@ -111,9 +112,60 @@ def test_asp_readme_shows_what_the_links_command_prints() -> None:
 
 
 def test_readme_door_paragraph_is_what_explain_prints() -> None:
-    shown = re.search(r"then what it makes possible:\n\n```\n(.*?)```", README, re.DOTALL)[1]
+    shown = re.search(r"Step 2 of the door example \(`--step 2`\):\n\n```\n(.*?)```", README,
+                      re.DOTALL)[1]
     result = run_cli("explain", "examples/door", "--step", "2")
     assert result.stdout == shown
+
+
+def test_readme_says_the_order_the_paragraphs_use() -> None:
+    said = " ".join(README.split())
+    assert ("first the D-links the step consumes (why it is required: from Init, then from "
+            "earlier steps), then the E-links it produces (what it makes possible), then the "
+            "E-links from Init it consumes") in said
+    # coke's step 0 has one of each: D from Init, E it produces, E from Init
+    text = run_cli("explain", "examples/coke", "--step", "0").stdout
+    d_from_init = text.index("holds initially and requires serving coke")
+    e_produced = text.index("Serving coke results in coke being served")
+    e_from_init = text.index("holds initially and enables serving coke")
+    assert d_from_init < e_produced < e_from_init
+
+
+# the README's placeholders, as the bundled coke example fills them
+PLACEHOLDERS = {"DOMAIN": "examples/coke/domain.pddl", "PROBLEM": "examples/coke/problem.pddl",
+                "PLAN": "examples/coke/plan", "FOLDER": "examples/coke"}
+
+
+def _usage_commands() -> list[tuple[str, int]]:
+    """Each command line of the README's Usage block, filled in, and the exit code its comment
+    gives as `(exit N)` (0 when it gives none)."""
+    block = _blocks(README.split("## Usage", 1)[1], "sh")[0]
+    commands = []
+    for line in block.strip().splitlines():
+        command, _, comment = line.partition(" #")
+        code = re.search(r"\(exit (\d+)\)", comment)
+        filled = re.sub(r"\b(DOMAIN|PROBLEM|PLAN|FOLDER)\b",
+                        lambda m: PLACEHOLDERS[m[1]], command.strip())
+        commands.append((filled, int(code[1]) if code else 0))
+    return commands
+
+
+def test_readme_usage_block_is_only_aspexplain_commands() -> None:
+    commands = _usage_commands()
+    assert len(commands) >= 8
+    assert all(command.startswith("aspexplain ") for command, _ in commands)
+    assert {code for _, code in commands} >= {0, 1}
+
+
+@pytest.mark.parametrize(("command", "code"), _usage_commands(), ids=lambda c: str(c))
+def test_readme_usage_commands_run_with_the_documented_exit_code(command: str, code: int) -> None:
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    result = subprocess.run(["bash", "-c", command], cwd=REPO, env=env, capture_output=True,
+                            text=True, check=False, timeout=300)
+    assert result.returncode == code, (command, result.stderr)
+    assert "Traceback" not in result.stderr
+    if code:
+        assert result.stderr.count("\n") == 1, result.stderr
 
 
 def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
@@ -129,3 +181,49 @@ def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
         "exit codes are written as EXIT_* constants only"
     errors = (REPO / "src" / "aspexplain" / "errors.py").read_text()
     assert not re.search(r"exit_code = \d", errors)
+
+
+def test_readme_json_sample_has_the_keys_and_first_entries_printed() -> None:
+    sample = README.split("### JSON", 1)[1].split("```json\n", 1)[1].split("```", 1)[0]
+    printed = json.loads(run_cli("explain", "examples/coke", "--format", "json").stdout)
+    keys = re.findall(r'^  "(\w+)": ', sample, flags=re.MULTILINE)
+    assert keys == list(printed)
+    for key, value in re.findall(r'^  "(\w+)": (.*?),?$', sample, flags=re.MULTILINE):
+        if value.endswith(", ...]"):
+            first = json.loads(value.removesuffix(", ...]") + "]")[0]
+            actual = printed[key][0]
+            for field, shown in first.items():
+                if isinstance(shown, str) and shown.endswith(" ..."):
+                    assert actual[field].startswith(shown.removesuffix(" ...")), key
+                else:
+                    assert actual[field] == shown, key
+        else:
+            assert json.loads(value) == printed[key], key
+
+
+def test_environment_variables_of_the_tests_are_documented() -> None:
+    conftest = (REPO / "tests" / "conftest.py").read_text()
+    names = re.findall(r'os\.environ\.get\("(\w+)"', conftest)
+    assert "ASPEXPLAIN_CORPUS" in names
+    development = README.split("## Development", 1)[1]
+    for name in names:
+        assert f"`{name}`" in development, name
+
+
+def test_facts_first_line_says_what_follows() -> None:
+    output = run_cli("facts", "examples/door").stdout
+    header, *facts = output.splitlines()
+    assert header.startswith("% aspexplain facts: ")
+    used = {(m[1], m[2].count(",") + 1 if m[2] else 0)
+            for line in facts if not line.startswith("%")
+            for m in [re.match(r'(\w+)\((.*)\)\.$', re.sub(r'"[^"]*"', "s", line))]}
+    for name, arity in used:
+        assert f"{name}/{arity}" in header, (name, arity)
+    assert "asp/README.md" in header
+
+
+def test_benchmark_help_says_a_whole_sentence() -> None:
+    result = subprocess.run([sys.executable, str(REPO / "benchmarks" / "run.py"), "--help"],
+                            capture_output=True, text=True, check=True, cwd=REPO)
+    description = " ".join(result.stdout.split("\n\n")[1].split())
+    assert description.endswith(".") and description[0].isupper(), description

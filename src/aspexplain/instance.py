@@ -20,9 +20,15 @@ def atom_term(atom: Atom) -> str:
 
 
 def instance_facts(task: Task) -> str:
-    """The instance: plan length, steps, fact universe, init, goal, preconditions and effects."""
+    """The instance: plan length, steps, fact universe, init, goal, preconditions and effects.
+
+    The first line says what follows, every predicate with its arity, and where the format is
+    described, so a file of facts read on its own says what it is.
+    """
     lines = [
-        "% aspexplain instance: a plan, its initial state and its goal (asp/README.md)",
+        "% aspexplain facts: one valid plan as ASP instance facts: length/1, atom/1 (the fact "
+        "universe), init/1, goal/1, and per step step/2, pre/2, add/2, del/2 "
+        "(format: asp/README.md in aspexplain's sources)",
         f"length({len(task.steps)}).",
     ]
     lines += [f"atom({atom_term(a)})." for a in task.atoms]

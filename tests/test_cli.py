@@ -134,6 +134,11 @@ def test_each_input_may_come_from_standard_input() -> None:
                          text=True, check=False)
     assert bad.returncode == 2
     assert bad.stderr.startswith("aspexplain: <stdin>:1:1: ")
+    closed = subprocess.run(["bash", "-c", f'"{sys.executable}" -m aspexplain validate '
+                             f'"{files[0]}" "{files[1]}" - <&-'], capture_output=True, text=True,
+                            check=False)
+    assert (closed.returncode, closed.stderr) == (
+        2, "aspexplain: <stdin>: is closed, so '-' has nothing to read\n")
 
 
 def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
@@ -154,6 +159,18 @@ def test_a_full_disk_is_one_line_exit_74() -> None:
                                     stderr=subprocess.PIPE, text=True, check=False)
         assert result.returncode == 74, (args, result.stderr)
         assert result.stderr == "aspexplain: cannot write the output: No space left on device\n"
+
+
+def test_closed_standard_streams_are_no_internal_error() -> None:
+    def run(redirect: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(["bash", "-c", f'"{sys.executable}" -m aspexplain {redirect}'],
+                              capture_output=True, text=True, check=False)
+
+    closed_out = run(f'validate "{COKE}" >&-')
+    assert (closed_out.returncode, closed_out.stderr) == (
+        74, "aspexplain: cannot write the output: standard output is closed\n")
+    assert run(f'validate "{COKE}" 2>&-').returncode == 0
+    assert run(f'validate "{COKE / "nowhere"}" 2>&-').returncode == 2
 
 
 def test_a_closed_pipe_stops_quietly() -> None:

@@ -201,10 +201,13 @@ def _check_usage(arguments: argparse.Namespace) -> None:
 def _load(inputs: list[str], max_mb: float) -> Loaded:
     from pathlib import Path
 
-    from aspexplain.sources import Text, folder_triple, load, read_stream
+    from aspexplain.errors import InputError, Location
+    from aspexplain.sources import STDIN_NAME, Text, folder_triple, load, read_stream
 
     if len(inputs) == 1:
         return load(*folder_triple(Path(inputs[0])), max_mb)
+    if STDIN in inputs and sys.stdin is None:  # started with standard input closed (<&-)
+        raise InputError("is closed, so '-' has nothing to read", Location(STDIN_NAME))
     sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
                                  for name in inputs]
     return load(*sources, max_mb)
@@ -212,6 +215,8 @@ def _load(inputs: list[str], max_mb: float) -> Loaded:
 
 def _write(text: str) -> None:
     """Write to stdout and flush now, so a write error is seen here, not at exit."""
+    if sys.stdout is None:  # started with standard output closed (>&-)
+        raise _OutputError("standard output is closed", ValueError("closed"))
     try:
         sys.stdout.write(text)
         sys.stdout.flush()
@@ -307,6 +312,8 @@ def _say(message: str) -> None:
     import contextlib
 
     line = f"aspexplain: {message}\n"
+    if sys.stderr is None:  # started with stderr closed (2>&-)
+        return
     with contextlib.suppress(OSError):
         try:
             sys.stderr.write(line)
@@ -321,6 +328,8 @@ def _commands(argv: Sequence[str] | None) -> int:
 
     try:
         try:
+            if sys.stdout is None:  # every command writes to stdout: say so before any work
+                _write("")
             arguments = build_parser().parse_args(argv)
             _check_usage(arguments)
         except SystemExit as stop:  # --help, --version, or a usage error already printed

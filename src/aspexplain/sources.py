@@ -98,12 +98,15 @@ def read_stream(stream: BinaryIO, max_mb: float = DEFAULT_MAX_INPUT_MB,
     limit = max_mb * 2**20
     chunks: list[bytes] = []
     size = 0
-    while chunk := stream.read(2**20):
-        chunks.append(chunk)
-        size += len(chunk)
-        if size > limit:
-            raise InputError(f"is over the input limit of {max_mb:g} MB (--max-input-mb raises "
-                             "it)", Location(name))
+    try:
+        while chunk := stream.read(2**20):
+            chunks.append(chunk)
+            size += len(chunk)
+            if size > limit:
+                raise InputError(f"is over the input limit of {max_mb:g} MB (--max-input-mb "
+                                 "raises it)", Location(name))
+    except OSError as error:
+        raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
     return _decode(b"".join(chunks), name)
 
 

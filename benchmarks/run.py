@@ -1,5 +1,7 @@
-"""Benchmark aspexplain end to end: the IPC corpus, the doors-k family against the paper tool's
-algorithm, the appendix's 3SAT reduction, a plan that repeats one step, and --timeout.
+"""Benchmark aspexplain end to end: corpus, doors-k, 3SAT, a repeated step, --timeout overshoot.
+
+The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
+appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
     python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat,repeats,timeout]
                              [--baseline-limit 300]

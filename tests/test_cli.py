@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 from conftest import EXAMPLES, run_cli
+from test_bad_input import documented_exit_codes
 
 COKE = EXAMPLES / "coke"
 
@@ -95,3 +97,123 @@ def test_chair_folder_asks_for_the_problem() -> None:
     result = run_cli("explain", str(EXAMPLES / "chair"))
     assert result.returncode == 2
     assert "hallway.pddl, out-of-office.pddl" in result.stderr
+
+
+def _copy_coke(folder: Path, names: dict[str, str]) -> dict[str, Path]:
+    """examples/coke's domain, problem and plan under new names in `folder`."""
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = {}
+    for kind, name in names.items():
+        source = {"domain": "domain.pddl", "problem": "problem.pddl", "plan": "plan"}[kind]
+        paths[kind] = folder / name
+        shutil.copy(COKE / source, paths[kind])
+    return paths
+
+
+def test_a_path_holding_a_parenthesis_is_a_file(tmp_path: Path) -> None:
+    paths = _copy_coke(tmp_path / "p (2)", {"domain": "domain.pddl", "problem": "problem (1).pddl",
+                                            "plan": "plan (1).txt"})
+    result = run_cli("validate", str(paths["domain"]), str(paths["problem"]), str(paths["plan"]))
+    assert (result.returncode, result.stdout, result.stderr) == (0, "valid\n", "")
+    relative = run_cli("validate", "domain.pddl", "problem (1).pddl", "plan (1).txt",
+                       cwd=tmp_path / "p (2)")
+    assert (relative.returncode, relative.stdout) == (0, "valid\n")
+
+
+def test_each_input_may_come_from_standard_input() -> None:
+    files = [str(COKE / name) for name in ("domain.pddl", "problem.pddl", "plan")]
+    for index in range(3):
+        args = [*files]
+        args[index] = "-"
+        result = subprocess.run([sys.executable, "-m", "aspexplain", "validate", *args],
+                                input=Path(files[index]).read_text(), capture_output=True,
+                                text=True, check=False)
+        assert (result.returncode, result.stdout, result.stderr) == (0, "valid\n", ""), index
+    bad = subprocess.run([sys.executable, "-m", "aspexplain", "validate", files[0], "-",
+                          files[2]], input="(define (problem p) (:domain coke)", capture_output=True,
+                         text=True, check=False)
+    assert bad.returncode == 2
+    assert bad.stderr.startswith("aspexplain: <stdin>:1:1: ")
+    closed = subprocess.run(["bash", "-c", f'"{sys.executable}" -m aspexplain validate '
+                             f'"{files[0]}" "{files[1]}" - <&-'], capture_output=True, text=True,
+                            check=False)
+    assert (closed.returncode, closed.stderr) == (
+        2, "aspexplain: <stdin>: is closed, so '-' has nothing to read\n")
+
+
+def test_folder_picks_up_fast_downwards_sas_plan(tmp_path: Path) -> None:
+    for plan in ("sas_plan", "sas_plan.1", "sas_plan.3"):
+        folder = tmp_path / plan
+        _copy_coke(folder, {"domain": "domain.pddl", "problem": "problem.pddl", "plan": plan})
+        shutil.copy(COKE / "lexicon.toml", folder)
+        result = run_cli("explain", str(folder))
+        assert result.returncode == 0, result.stderr
+        assert result.stdout == (COKE / "expected.txt").read_text()
+
+
+def test_a_full_disk_is_one_line_exit_74() -> None:
+    for args in (["explain", str(COKE)], ["facts", str(COKE)], ["validate", str(COKE)],
+                 ["explain", "--help"], ["--version"]):
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([sys.executable, "-m", "aspexplain", *args], stdout=full,
+                                    stderr=subprocess.PIPE, text=True, check=False)
+        assert result.returncode == 74, (args, result.stderr)
+        assert result.stderr == "aspexplain: cannot write the output: No space left on device\n"
+
+
+def test_closed_standard_streams_are_no_internal_error() -> None:
+    def run(redirect: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(["bash", "-c", f'"{sys.executable}" -m aspexplain {redirect}'],
+                              capture_output=True, text=True, check=False)
+
+    closed_out = run(f'validate "{COKE}" >&-')
+    assert (closed_out.returncode, closed_out.stderr) == (
+        74, "aspexplain: cannot write the output: standard output is closed\n")
+    assert run(f'validate "{COKE}" 2>&-').returncode == 0
+    assert run(f'validate "{COKE / "nowhere"}" 2>&-').returncode == 2
+
+
+def test_a_closed_pipe_stops_quietly() -> None:
+    child = subprocess.Popen([sys.executable, "-m", "aspexplain", "facts", str(EXAMPLES / "door")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout is not None and child.stderr is not None
+    child.stdout.close()  # the reader is gone before anything is written, as `| head -0`
+    stderr = child.stderr.read()
+    assert (child.wait(), stderr) == (141, "")
+
+
+def test_output_the_encoding_cannot_hold_is_one_line_exit_74(tmp_path: Path) -> None:
+    lexicon = tmp_path / "lexicon.toml"
+    lexicon.write_text('[objects]\ncoke = "cöke"\n')
+    result = subprocess.run([sys.executable, "-m", "aspexplain", "explain", str(COKE),
+                             "--lexicon", str(lexicon)], capture_output=True, text=True,
+                            check=False, env={**os.environ, "PYTHONIOENCODING": "ascii"})
+    assert result.returncode == 74
+    assert result.stderr.count("\n") == 1
+    assert "PYTHONIOENCODING=utf-8" in result.stderr
+
+
+def test_each_command_help_has_a_description_examples_and_exit_codes() -> None:
+    documented = documented_exit_codes()
+    for command in ("explain", "validate", "facts"):
+        helped = run_cli(command, "--help")
+        assert helped.returncode == 0
+        text = helped.stdout
+        description = text.split("\n\n")[1]
+        assert not description.startswith(("positional", "options")), text
+        examples = text.split("examples:\n", 1)[1].split("\n\n", 1)[0].splitlines()
+        assert examples and all(e.startswith(f"  aspexplain {command} ") for e in examples)
+        codes = {int(line.split()[0]) for line in
+                 text.split("exit codes:\n", 1)[1].strip().splitlines()}
+        assert {0, 2, 70, 74, 130} <= codes <= documented, command
+        assert "'-'" in text and "standard input" in text
+
+
+def test_step_filters_only_the_explanations_in_json() -> None:
+    whole = json.loads(run_cli("explain", str(COKE), "--format", "json").stdout)
+    one = json.loads(run_cli("explain", str(COKE), "--format", "json", "--step", "1").stdout)
+    assert [e["step"] for e in one["explanations"]] == [1]
+    assert {k: v for k, v in one.items() if k != "explanations"} == \
+        {k: v for k, v in whole.items() if k != "explanations"}
+    assert "only the explanations are filtered" in " ".join(run_cli("explain", "--help")
+                                                             .stdout.split())

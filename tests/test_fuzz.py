@@ -79,7 +79,11 @@ def test_mutated_inputs_give_a_documented_exit_and_no_traceback(files: dict[str,
     assert code in documented_exit_codes()
     assert "Traceback" not in stderr.getvalue()
     if code:
-        assert stderr.getvalue().count("\n") == 1, stderr.getvalue()
+        # warnings (liberties taken while reading) may come first; the error is one last line
+        lines = stderr.getvalue().splitlines()
+        errors = [line for line in lines if not line.startswith("aspexplain: warning:")]
+        assert len(errors) == 1 and lines[-1] == errors[0], stderr.getvalue()
+        assert stderr.getvalue().endswith("\n")
         assert stdout.getvalue() == ""
 
 

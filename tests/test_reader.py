@@ -180,7 +180,7 @@ def test_a_file_without_define_says_what_it_found(text: str, found: str) -> None
     # not "unexpected text after the closing ')' of define": there is no define
     with pytest.raises(PDDLSyntaxError, match=rf"^<problem>:1:1: expected \(define \(problem NAME\) "
                                               rf"\.\.\.\), found {found}$"):
-        load(COKE_DOMAIN, text + " ()", "")
+        load(COKE_DOMAIN, text + "\n()", "")
 
 
 @pytest.mark.parametrize(

@@ -15,7 +15,16 @@ if TYPE_CHECKING:
 
     from aspexplain.api import explain, explain_task, facts, validate_plan
     from aspexplain.errors import AspexplainError, InvalidPlanError
-    from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Explanation, Link
+    from aspexplain.explanation import (
+        GOAL,
+        INIT,
+        CausalLink,
+        Demander,
+        Explanation,
+        Link,
+        LinkGroup,
+        StepSpan,
+    )
 
     __version__: str
 
@@ -32,6 +41,8 @@ _HOMES = {
     "Demander": "explanation",
     "Explanation": "explanation",
     "Link": "explanation",
+    "LinkGroup": "explanation",
+    "StepSpan": "explanation",
 }
 
 __all__ = [
@@ -43,6 +54,8 @@ __all__ = [
     "Explanation",
     "InvalidPlanError",
     "Link",
+    "LinkGroup",
+    "StepSpan",
     "__version__",
     "explain",
     "explain_task",

@@ -9,7 +9,10 @@ appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout o
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
 and once with `--links causal`. The wall time and the child's peak memory are per run; the
 summary gives the median, the p90 (nearest rank) and the maximum, and the median ratio of full
-to causal time. `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
+to causal time, the child's CPU time, and the share of CPU spent in clingo (measured in-process),
+then the fitted growth exponent of CPU time against steps per domain. `large` does the same for
+../shared/corpus-large (1,500-10,000 steps), each with --timeout 60 (--large-timeout).
+`repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
@@ -28,6 +31,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from families import (
@@ -41,6 +45,7 @@ from families import (
     toggles,
 )
 
+from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
@@ -51,14 +56,19 @@ from aspexplain.task import Atom, Fact
 REPO = Path(__file__).resolve().parents[1]
 
 
+_LAST_CPU = [0.0]
+
+
 def run_cli(*args: str) -> tuple[float, int, subprocess.CompletedProcess[str] | None, str]:
-    """Run `python -m aspexplain ARGS`; return wall seconds, peak memory (MB), exit code, stdout."""
+    """Run `python -m aspexplain ARGS`; return wall seconds, peak memory (MB), exit code, stdout.
+    The child's CPU seconds are left in _LAST_CPU[0]."""
     started = time.perf_counter()
     process = subprocess.Popen([sys.executable, "-m", "aspexplain", *args], text=True,
                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
     stdout = process.stdout.read() if process.stdout else ""
     _, status, usage = os.wait4(process.pid, 0)
     seconds = time.perf_counter() - started
+    _LAST_CPU[0] = usage.ru_utime + usage.ru_stime
     process.returncode = os.waitstatus_to_exitcode(status)
     return seconds, usage.ru_maxrss // 1024, process.returncode, stdout
 
@@ -68,30 +78,92 @@ def p90(values: list[float]) -> float:
     return ordered[math.ceil(0.9 * len(ordered)) - 1]
 
 
-def corpus(folder: Path) -> None:
+def clingo_share(paths: list[str], timeout: float | None = None) -> tuple[float, float]:
+    """Explain in this process; return CPU seconds and the share of them spent in clingo
+    (grounding and solving: every call of the one module that imports it)."""
+    spent = [0.0]
+    originals = {name: getattr(solver, name) for name in
+                 ("_control", "_enumerate", "_solve", "_single_model")}
+
+    def timed(function: Any) -> Any:
+        def call(*args: Any, **kwargs: Any) -> Any:
+            started = time.process_time()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                spent[0] += time.process_time() - started
+        return call
+
+    for name, function in originals.items():
+        setattr(solver, name, timed(function))
+    try:
+        task = load(*paths).task
+        started = time.process_time()
+        explain_task(task, timeout=timeout)
+        cpu = time.process_time() - started
+    finally:
+        for name, function in originals.items():
+            setattr(solver, name, function)
+    return cpu, spent[0] / cpu if cpu else 0.0
+
+
+def growth(rows: list[tuple[str, int, float]]) -> None:
+    """Per family, the exponent k of CPU time ~ steps^k, fitted by least squares on logs."""
+    families: dict[str, list[tuple[int, float]]] = {}
+    for family, steps, cpu in rows:
+        families.setdefault(family, []).append((steps, cpu))
+    shown = []
+    for family, points in sorted(families.items()):
+        points = [(x, y) for x, y in points if x > 1 and y > 0]
+        if len(points) < 3:
+            continue
+        xs = [math.log(x) for x, _ in points]
+        ys = [math.log(y) for _, y in points]
+        mx, my = statistics.fmean(xs), statistics.fmean(ys)
+        slope = (sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True))
+                 / sum((x - mx) ** 2 for x in xs))
+        shown.append(f"{family} {slope:.2f}")
+    print("growth exponent of CPU time against steps: " + ", ".join(shown))
+
+
+def corpus(folder: Path, timeout: float | None = None, causal: bool = True) -> None:
+    """Every triple of a corpus folder (its INDEX.tsv): the CLI end to end, and in-process for
+    the CPU split between clingo and Python."""
     index = folder / "INDEX.tsv"
     if not index.is_file():
         print(f"no corpus at {folder}: skipped")
         return
     print(f"{'triple':16} {'steps':>5} {'candidates':>10} {'demanders':>9} {'full s':>7} "
-          f"{'MB':>5} {'causal s':>8} {'ratio':>6}")
-    times, memories, ratios = [], [], []
+          f"{'CPU s':>6} {'MB':>5} {'causal s':>8} {'ratio':>6} {'clingo':>6}")
+    times, memories, ratios, cpus, rows = [], [], [], [], []
+    limit = ["--timeout", f"{timeout:g}"] if timeout else []
     for line in index.read_text().splitlines()[1:]:
         domain, problem, plan, steps, *_ = line.split("\t")
         paths = [str(folder / domain / "domain.pddl"), str(folder / problem), str(folder / plan)]
         task = load(*paths).task
         candidates = len(task.atoms) * len(task.steps)
-        seconds, memory, code, stdout = run_cli("explain", *paths, "--format", "json")
-        demanders = len(json.loads(stdout)["demanders"]) if code == 0 else f"exit {code}"
-        causal, _, _, _ = run_cli("explain", *paths, "--format", "json", "--links", "causal")
+        seconds, memory, code, stdout = run_cli("explain", *paths, "--format", "json", *limit)
+        cpu = _LAST_CPU[0]
+        if code in (0, 3):  # 3: cut by --timeout, so at least this many
+            demanders = f"{len(json.loads(stdout)['demanders'])}{'+' if code else ''}"
+        else:
+            demanders = f"exit {code}"
+        causal_s = (run_cli("explain", *paths, "--format", "json", "--links", "causal")[0]
+                    if causal else float("nan"))
+        _, share = clingo_share(paths, timeout)
         times.append(seconds)
+        cpus.append(cpu)
         memories.append(memory)
-        ratios.append(seconds / causal)
-        print(f"{problem.removesuffix('.pddl'):16} {steps:>5} {candidates:>10} {demanders:>9} "
-              f"{seconds:7.2f} {memory:5d} {causal:8.2f} {seconds / causal:6.2f}", flush=True)
-    print(f"corpus: {len(times)} triples; wall s: median {statistics.median(times):.2f}, "
-          f"p90 {p90(times):.2f}, max {max(times):.2f}; peak MB max {max(memories)}; "
-          f"full/causal ratio median {statistics.median(ratios):.2f}")
+        ratios.append(seconds / causal_s)
+        rows.append((domain, int(steps), cpu))
+        print(f"{problem.removesuffix('.pddl'):16} {steps:>5} {candidates:>10} {demanders!s:>9} "
+              f"{seconds:7.2f} {cpu:6.2f} {memory:5d} {causal_s:8.2f} {seconds / causal_s:6.2f} "
+              f"{share:6.0%}", flush=True)
+    print(f"{folder.name}: {len(times)} triples; wall s: median {statistics.median(times):.2f}, "
+          f"p90 {p90(times):.2f}, max {max(times):.2f}; CPU s: median "
+          f"{statistics.median(cpus):.2f}, max {max(cpus):.2f}; peak MB max {max(memories)}"
+          + (f"; full/causal ratio median {statistics.median(ratios):.2f}" if causal else ""))
+    growth(rows)
 
 
 def doors_family(limit: float) -> None:
@@ -188,7 +260,11 @@ def overshoot() -> None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
-    parser.add_argument("--only", default="corpus,doors,sat,repeats,timeout",
+    parser.add_argument("--corpus-large", type=Path,
+                        default=REPO.parent / "shared" / "corpus-large")
+    parser.add_argument("--large-timeout", type=float, default=60.0,
+                        help="--timeout for each corpus-large triple (default: 60)")
+    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -196,6 +272,8 @@ def main() -> int:
     parts = set(arguments.only.split(","))
     if "corpus" in parts:
         corpus(arguments.corpus)
+    if "large" in parts:
+        corpus(arguments.corpus_large, timeout=arguments.large_timeout, causal=False)
     if "doors" in parts:
         doors_family(arguments.baseline_limit)
     if "sat" in parts:

@@ -17,6 +17,11 @@ question goes through sound tests that settle almost all of them in bulk:
   goal fact whose last producer is earlier refutes l at once.
 - Witness. The greedy run executes the later steps in order, skipping any that is not
   applicable; if it reaches the goal, it is a subsequence that does.
+- Shared prefixes. The relaxed and greedy runs with one fact negated run exactly as the runs
+  from s_t until the first step that reads the fact's atom (or, for the greedy run, until a
+  step it runs writes the atom, after which the two runs are equal). So the runs from s_t are
+  made once per step, keeping the literals before each later step, and each question's runs
+  start at that first reader: one run per step t, and per question only the part that differs.
 - Necessity (superfluous steps). A step is in every valid subsequence if it is the only step
   that can give a literal to a consumer that is itself in every valid subsequence (the goal,
   or such a step): the only achiever before the consumer, or after the last necessary step
@@ -74,9 +79,11 @@ class _Literals:
         self.n = len(task.steps)
         self.last_producer = [-1] * (2 * len(self.atoms))
         self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        self.achievers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
         for j in range(self.n):
             for literal in self.eff[j]:
                 self.last_producer[literal] = j
+                self.achievers[literal].append(j)
             for literal in self.pre[j]:
                 self.consumers[literal].append(j)
         true = {index[a] for a in task.init}
@@ -126,6 +133,40 @@ class _Literals:
                 literals |= eff[j]
         return literals
 
+    def relaxed_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
+        """As relaxed_final, and which steps fired, and the literals before each step from
+        `first` on."""
+        literals = start
+        pre, eff = self.pre_bits, self.eff_bits
+        fired: set[int] = set()
+        before: list[int] = []
+        for j in range(first, self.n):
+            before.append(literals)  # ints are immutable: this keeps a reference, no copy
+            if pre[j] & literals == pre[j]:
+                fired.add(j)
+                literals |= eff[j]
+        return literals, fired, before
+
+    def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
+        """The greedy run's final literals, the steps it ran, and the literals before each step
+        from `first` on."""
+        literals = start
+        pre, eff, keep = self.pre_bits, self.eff_bits, self.keep_bits
+        ran: set[int] = set()
+        before: list[int] = []
+        for j in range(first, self.n):
+            before.append(literals)
+            if pre[j] & literals == pre[j]:
+                ran.add(j)
+                literals = (literals & keep[j]) | eff[j]
+        return literals, ran, before
+
+    def first_reader_after(self, literal: int, t: int) -> int:
+        """The first step after t that reads the atom of `literal` either way (n: the goal,
+        n+1: nothing reads it)."""
+        return min(self.first_consumer_after(literal, t),
+                   self.first_consumer_after(literal ^ 1, t))
+
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
         """Whether the greedy run from `start` (bits) reaches the goal."""
         literals = start
@@ -157,7 +198,9 @@ class _Step:
 
     def __init__(self, lits: _Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
-        relaxed = lits.relaxed_final(self.bits, t + 1)
+        relaxed, self.fired, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
+        self.relaxed = relaxed
+        self._greedy: tuple[int, set[int], list[int]] | None = None
         # goal facts the relaxed run without step t misses, earliest last producer first
         self.missing = sorted((lits.last_producer[g], g) for g in lits.goal
                               if not relaxed >> g & 1)
@@ -176,12 +219,58 @@ class _Step:
                 if last_producer < first:
                     return False
                 break
-        start = (self.bits & ~(1 << (negation ^ 1))) | 1 << negation
-        if not lits.reaches_goal(lits.relaxed_final(start, t + 1)):
+        if not self.flipped_relaxed_reaches(negation):
             return False
-        if lits.greedy_reaches(start, t + 1):
+        if self.flipped_greedy_reaches(negation):
             return True
         return None
+
+    def flipped_relaxed_reaches(self, negation: int) -> bool:
+        """Whether the relaxed run from s_t with negation ^ 1 negated reaches the goal.
+
+        Up to the first step that reads the atom either way, it fires the steps the run from
+        s_t fires, so it starts there, from that run's literals: the negated fact taken out
+        (unless a step that fired before put it back) and its negation put in.
+        """
+        lits, t = self.lits, self.t
+        fact = negation ^ 1
+        first = min(lits.first_reader_after(fact, t), lits.n)
+        literals = self.relaxed_before[first - t - 1] if first < lits.n else self.relaxed
+        achievers = lits.achievers[fact]
+        back = any(j in self.fired for j in
+                   achievers[bisect_right(achievers, t):bisect_left(achievers, first)])
+        if not back:
+            literals &= ~(1 << fact)
+        literals |= 1 << negation
+        return lits.reaches_goal(lits.relaxed_final(literals, first))
+
+    def flipped_greedy_reaches(self, negation: int) -> bool:
+        """Whether the greedy run from s_t with negation ^ 1 negated reaches the goal.
+
+        It runs as the greedy run from s_t until a step reads the atom, or one that runs
+        writes it. A write first makes the two runs equal from there on; a read first is where
+        it starts, from that run's literals with the fact negated.
+        """
+        lits, t = self.lits, self.t
+        if self._greedy is None:
+            self._greedy = lits.greedy_trace(self.bits, t + 1)
+        final, ran, before = self._greedy
+        fact = negation ^ 1
+        read = lits.first_reader_after(fact, t)
+        written = lits.n + 1
+        for achievers in (lits.achievers[fact], lits.achievers[negation]):
+            for j in achievers[bisect_right(achievers, t):]:
+                if j >= min(read, written):
+                    break
+                if j in ran:
+                    written = j
+                    break
+        if written < read:
+            return lits.reaches_goal(final)
+        first = min(read, lits.n)
+        literals = before[first - t - 1] if first < lits.n else final
+        literals = (literals & ~(1 << fact)) | 1 << negation
+        return lits.greedy_reaches(literals, first)
 
 
 def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,

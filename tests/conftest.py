@@ -16,6 +16,8 @@ REPO = Path(__file__).resolve().parents[1]
 EXAMPLES = REPO / "examples"
 DATA = Path(__file__).resolve().parent / "data"
 CORPUS = Path(os.environ.get("ASPEXPLAIN_CORPUS", REPO.parent / "shared" / "corpus"))
+CORPUS_LARGE = Path(os.environ.get("ASPEXPLAIN_CORPUS_LARGE",
+                                   REPO.parent / "shared" / "corpus-large"))
 
 
 @dataclass(frozen=True)
@@ -29,16 +31,16 @@ class Triple:
     length: int
 
 
-def corpus_triples() -> list[Triple]:
-    """Every triple listed in the corpus index; empty when the corpus is absent."""
-    index = CORPUS / "INDEX.tsv"
+def corpus_triples(corpus: Path = CORPUS) -> list[Triple]:
+    """Every triple listed in a corpus index; empty when the corpus is absent."""
+    index = corpus / "INDEX.tsv"
     if not index.is_file():
         return []
     triples = []
     for line in index.read_text().splitlines()[1:]:
         domain, problem, plan, length, *_ = line.split("\t")
-        triples.append(Triple(problem.removesuffix(".pddl"), CORPUS / domain / "domain.pddl",
-                              CORPUS / problem, CORPUS / plan, int(length)))
+        triples.append(Triple(problem.removesuffix(".pddl"), corpus / domain / "domain.pddl",
+                              corpus / problem, corpus / plan, int(length)))
     return triples
 
 

@@ -19,9 +19,9 @@ SHORT = [t for t in TRIPLES if t.length <= BRUTE_FORCE_MAX_STEPS]
 @pytest.mark.parametrize("triple", TRIPLES, ids=lambda t: t.name)
 def test_corpus_plan_validates(triple: Triple) -> None:
     loaded = load(triple.domain, triple.problem, triple.plan)
-    states = validate(loaded.task, loaded.plan_name)
+    final = validate(loaded.task, loaded.plan_name)
     assert len(loaded.task.steps) == triple.length
-    assert len(states) == triple.length + 1
+    assert final == loaded.task.states()[-1]
 
 
 @needs_corpus()

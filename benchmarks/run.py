@@ -3,7 +3,7 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,doors,sat,repeats,timeout]
+    python benchmarks/run.py [--corpus DIR] [--only corpus,large,doors,sat,repeats,timeout,startup]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -16,6 +16,7 @@ then the fitted growth exponent of CPU time against steps per domain. `large` do
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
+`startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -198,22 +199,44 @@ def doors_family(limit: float) -> None:
 
 
 def sat_family() -> None:
-    print(f"{'variables':>9} {'clauses':>7} {'steps':>5} {'wall s':>7} {'demands':>7} {'sat':>5}")
-    for variables in (10, 20, 40):
+    """The appendix's reduction: (p) demands step 0 iff the formula is satisfiable (checked
+    against DPLL). CPU is the CLI child's; clingo is its share of an in-process run."""
+    print(f"{'variables':>9} {'clauses':>7} {'steps':>5} {'wall s':>7} {'CPU s':>6} "
+          f"{'clingo':>6} {'demands':>7} {'sat':>5}")
+    for variables in (10, 20, 40, 60, 100, 150):
         clauses = random_3cnf(variables, 4.26, seed=variables)
         problem = sat_reduction(clauses, variables)
         with tempfile.TemporaryDirectory() as folder:
-            for name, text in (("domain.pddl", problem.domain),
-                               ("problem.pddl", problem.problem), ("plan", problem.plan)):
-                Path(folder, name).write_text(text)
+            _folder(problem, folder)
             seconds, _, code, stdout = run_cli("explain", folder, "--format", "json")
+            cpu = _LAST_CPU[0]
+            _, share = clingo_share([str(Path(folder, name)) for name in
+                                     ("domain.pddl", "problem.pddl", "plan")])
         demanders = json.loads(stdout)["demanders"] if code == 0 else []
         demands = {"fact": str(Fact(Atom("p"))), "step": 0} in demanders
         truth = dpll(clauses)
         flag = "" if demands == truth else "  WRONG"
         steps = 1 + 3 * variables + 3 * len(clauses)
-        print(f"{variables:9d} {len(clauses):7d} {steps:5d} {seconds:7.2f} {demands!s:>7} "
-              f"{truth!s:>5}{flag}", flush=True)
+        print(f"{variables:9d} {len(clauses):7d} {steps:5d} {seconds:7.2f} {cpu:6.2f} "
+              f"{share:6.0%} {demands!s:>7} {truth!s:>5}{flag}", flush=True)
+
+
+def startup(runs: int = 21) -> None:
+    """Wall time of the smallest job, side by side with a bare interpreter (medians)."""
+    def median_wall(command: list[str]) -> float:
+        walls = []
+        for _ in range(runs):
+            started = time.perf_counter()
+            subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           check=False)
+            walls.append(time.perf_counter() - started)
+        return statistics.median(walls)
+
+    bare = median_wall([sys.executable, "-c", "pass"])
+    coke = median_wall([sys.executable, "-m", "aspexplain", "explain", str(REPO / "examples" /
+                                                                            "coke")])
+    print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain explain "
+          f"examples/coke {coke:.3f} s")
 
 
 def _folder(problem: Problem, folder: str) -> str:
@@ -264,7 +287,7 @@ def main() -> int:
                         default=REPO.parent / "shared" / "corpus-large")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
-    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout",
+    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout,startup",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -282,6 +305,8 @@ def main() -> int:
         repeats()
     if "timeout" in parts:
         overshoot()
+    if "startup" in parts:
+        startup()
     return 0
 
 

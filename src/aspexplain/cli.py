@@ -97,8 +97,21 @@ def build_parser() -> argparse.ArgumentParser:
     import argparse
     import textwrap
 
-    from aspexplain import __version__
     from aspexplain.sources import DEFAULT_MAX_INPUT_MB
+
+    class Version(argparse.Action):
+        """--version, reading the installed version only when asked: importlib.metadata
+        costs more start-up time than the rest of the command line together."""
+
+        def __init__(self, option_strings: Sequence[str], dest: str, **_: object) -> None:
+            super().__init__(option_strings, dest, nargs=0,
+                             help="show the version number and exit")
+
+        def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
+            from aspexplain import __version__
+
+            _write(f"aspexplain {__version__}\n")
+            parser.exit()
 
     class Parser(argparse.ArgumentParser):
         def error(self, message: str) -> NoReturn:
@@ -113,7 +126,7 @@ def build_parser() -> argparse.ArgumentParser:
         "computed with counterfactual reasoning in ASP.",
         epilog="'aspexplain COMMAND --help' shows each command's inputs, examples and exit codes.",
     )
-    parser.add_argument("--version", action="version", version=f"aspexplain {__version__}")
+    parser.add_argument("--version", action=Version)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                      parser_class=Parser)
     subparsers = {}

@@ -80,6 +80,18 @@ def p90(values: list[float]) -> float:
 
 
 def clingo_share(paths: list[str], timeout: float | None = None) -> tuple[float, float]:
+    """CPU seconds of explaining in a fresh process, and the share of them spent in clingo.
+
+    The child measures itself (`--share`): measuring in this process would grow it, and every
+    child forked from it afterwards would report this process's memory as its own peak."""
+    limit = [] if timeout is None else [f"{timeout:g}"]
+    result = subprocess.run([sys.executable, __file__, "--share", *paths, *limit],
+                            capture_output=True, text=True, check=True)
+    cpu, share = result.stdout.split()
+    return float(cpu), float(share)
+
+
+def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[float, float]:
     """Explain in this process; return CPU seconds and the share of them spent in clingo
     (grounding and solving: every call of the one module that imports it)."""
     spent = [0.0]
@@ -281,6 +293,11 @@ def overshoot() -> None:
 
 
 def main() -> int:
+    if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
+        paths, limit = sys.argv[2:5], sys.argv[5:6]
+        cpu, share = _measure_share(paths, float(limit[0]) if limit else None)
+        print(cpu, share)
+        return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
     parser.add_argument("--corpus-large", type=Path,

@@ -66,3 +66,13 @@ def test_a_deadline_leaves_room_for_the_links() -> None:
     assert Deadline(10.0).earlier(4.0).left() < 6.0
     assert Deadline(None).earlier(4.0).left() is None
     assert Deadline(None).affords(1e9)
+
+
+def test_questions_of_one_step_stop_at_the_deadline() -> None:
+    # a passed deadline: every question is left to the search, which cannot run, so nothing
+    # is decided by the run-per-question tests, and all of it is listed as undecided
+    task = _sat_task(10)
+    explanation = explain_task(task, timeout=1e-9)
+    assert not explanation.complete
+    assert len(explanation.unexamined_steps) + len({d.step for d in explanation.undecided}) > 0
+    assert len(explanation.explanations) >= len(task.steps)

@@ -76,8 +76,10 @@ def explain_task(
     """
     instance = instance_facts(task)
     deadline = Deadline(timeout)
-    # leave room for the links and words, which come after the search and must be done
-    room = min(grounding_estimate(instance), (timeout or 0) / 2)
+    # leave room for the links and the words, which come after the search and must be done:
+    # the words cost about as much as grounding the links (visitall, 4,482 steps: 1.8 s and
+    # 3.5 s), so twice the estimate, and never more than most of the limit
+    room = min(2 * grounding_estimate(instance), 0.8 * (timeout or 0))
     decided = Decisions() if causal_only else decide_all(task, instance, shortcuts,
                                                           deadline.earlier(room), progress)
     windows = solver.link_windows(task, instance, decided.demanders)

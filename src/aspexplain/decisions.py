@@ -294,13 +294,16 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             consumed.update(lits.pre[t])
             continue
         step = _Step(lits, bits, t)
-        for negation in consumed:
-            if negation not in state:
-                answer = step.demands(negation)
-                if answer is None:
-                    open_questions.append((lits.fact_of[negation ^ 1], t))
-                elif answer:
-                    decisions.demanders.add((lits.fact_of[negation ^ 1], t))
+        late = False
+        for asked, negation in enumerate(n for n in consumed if n not in state):
+            # a step can hold thousands of questions, each a run over the later steps: past
+            # the deadline, the rest go to the search, which leaves them undecided
+            late = late or (asked % 32 == 31 and deadline.passed())
+            answer = None if late else step.demands(negation)
+            if answer is None:
+                open_questions.append((lits.fact_of[negation ^ 1], t))
+            elif answer:
+                decisions.demanders.add((lits.fact_of[negation ^ 1], t))
         if step.droppable is not False:
             # only facts whose negation nothing later reads are left, and they hinge on this
             follow = [e for e in state if e ^ 1 not in consumed]
@@ -311,7 +314,8 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
                 waiting[t] = (step, exact, only_if)
             else:
                 droppable[t] = True
-                open_questions += _droppable_step(lits, step, exact, only_if, decisions)
+                open_questions += _droppable_step(lits, step, exact, only_if, decisions,
+                                                  deadline)
         else:
             droppable[t] = False
         consumed.update(lits.pre[t])
@@ -337,7 +341,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
                 droppable[t] = answer
                 if answer and t in waiting:
                     step, exact, only_if = waiting[t]
-                    later += _droppable_step(lits, step, exact, only_if, decisions)
+                    later += _droppable_step(lits, step, exact, only_if, decisions, deadline)
         elif answer is None:
             decisions.undecided.add((fact, t))
         elif answer:
@@ -356,16 +360,24 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
 
 
 def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: list[int],
-                    decisions: Decisions) -> list[Question]:
-    """Settle the facts relevance ties to a droppable step; return what needs search."""
+                    decisions: Decisions, deadline: Deadline) -> list[Question]:
+    """Settle the facts relevance ties to a droppable step; return what needs search (and,
+    past the deadline, what is left)."""
     t = step.t
     decisions.demanders.update((lits.fact_of[e], t) for e in exact)
+    if deadline.passed():
+        return [(lits.fact_of[e], t) for e in only_if]
     reached, read = lits.greedy_reads(step.bits, t + 1)
     questions: list[Question] = []
-    for e in only_if:
+    late = False
+    for asked, e in enumerate(only_if):
         if reached and not read >> e & 1:
             # the greedy witness never reads e, so it works with e negated too
             decisions.demanders.add((lits.fact_of[e], t))
+            continue
+        late = late or (asked % 32 == 31 and deadline.passed())
+        if late:
+            questions.append((lits.fact_of[e], t))
             continue
         answer = step.demands(e ^ 1)
         if answer is None:

@@ -8,6 +8,7 @@ did and did not do.
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 
 import pytest
 
@@ -68,11 +69,36 @@ def test_a_deadline_leaves_room_for_the_links() -> None:
     assert Deadline(None).affords(1e9)
 
 
-def test_questions_of_one_step_stop_at_the_deadline() -> None:
-    # a passed deadline: every question is left to the search, which cannot run, so nothing
-    # is decided by the run-per-question tests, and all of it is listed as undecided
-    task = _sat_task(10)
-    explanation = explain_task(task, timeout=1e-9)
-    assert not explanation.complete
-    assert len(explanation.unexamined_steps) + len({d.step for d in explanation.undecided}) > 0
-    assert len(explanation.explanations) >= len(task.steps)
+
+
+class _PassesWhen(Deadline):
+    """A deadline that passes once `done()` says so."""
+
+    def __init__(self, done: Callable[[], bool]) -> None:
+        super().__init__(None)
+        self.done = done
+
+    def passed(self) -> bool:
+        return self.done()
+
+    def left(self) -> float | None:
+        return -1.0 if self.done() else None
+
+
+def test_questions_of_one_step_stop_at_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+    from aspexplain import decisions
+
+    task = _sat_task(20)
+    asked: list[int] = []
+    original = decisions._Step.demands
+    monkeypatch.setattr(decisions._Step, "demands",
+                        lambda self, negation: asked.append(self.t) or original(self, negation))
+    decisions.decide_all(task, instance_facts(task), deadline=Deadline(None))
+    big = max(set(asked), key=asked.count)
+    assert asked.count(big) > 100  # a step with many questions
+    asked.clear()
+    # the deadline passes after 10 questions of that step: at most one poll interval (32) of
+    # its questions more are asked
+    passes = _PassesWhen(lambda: asked.count(big) >= 10)
+    decisions.decide_all(task, instance_facts(task), deadline=passes)
+    assert 10 <= asked.count(big) <= 10 + 32

@@ -8,7 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from aspexplain import solver
-from aspexplain.deadline import Deadline, grounding_estimate
+from aspexplain.deadline import SECONDS_PER_DEMANDER, Deadline, grounding_estimate
 from aspexplain.decisions import Decisions, decide_all
 from aspexplain.errors import positive_limit
 from aspexplain.explanation import (
@@ -75,13 +75,18 @@ def explain_task(
     `causal_only` computes the causal links alone (the standard approach), no demanders.
     """
     instance = instance_facts(task)
-    deadline = Deadline(timeout)
-    # leave room for the links and the words, which come after the search and must be done:
-    # the words cost about as much as grounding the links (visitall, 4,482 steps: 1.8 s and
-    # 3.5 s), so twice the estimate, and never more than most of the limit
-    room = min(2 * grounding_estimate(instance), 0.8 * (timeout or 0))
-    decided = Decisions() if causal_only else decide_all(task, instance, shortcuts,
-                                                          deadline.earlier(room), progress)
+    decided = Decisions()
+    fixed = 2 * grounding_estimate(instance)
+
+    def room() -> float:
+        # the links and words come after the search and must be done: leave room for them,
+        # for the instance (twice the links' grounding) and for each demander found so far,
+        # but never more than most of the limit
+        return min(fixed + SECONDS_PER_DEMANDER * len(decided.demanders), 0.8 * (timeout or 0))
+
+    if not causal_only:
+        decide_all(task, instance, shortcuts, Deadline(timeout).reserving(room), progress,
+                   decided)
     windows = solver.link_windows(task, instance, decided.demanders)
     groups = [] if causal_only else _link_groups(task, windows, decided)
     causal = [

@@ -10,8 +10,12 @@ of the instance; the constant was measured on the largest inputs of the benchmar
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 SECONDS_PER_INSTANCE_LINE = 50e-6
+# the links and words of each demander found (visitall, 4,482 steps: 144,000 demanders cost
+# 9.8 s of links and 2.8 s of words)
+SECONDS_PER_DEMANDER = 90e-6
 # how far a phase that cannot be interrupted may run past the deadline: half of the one second
 # the CLI promises beyond --timeout, the other half being the links and words
 GROUNDING_SLACK = 0.5
@@ -45,3 +49,17 @@ class Deadline:
         moved = Deadline(None)
         moved.end = None if self.end is None else self.end - seconds
         return moved
+
+    def reserving(self, room: Callable[[], float]) -> Deadline:
+        """This deadline moved earlier by `room()`, asked anew at every look: room for work
+        that comes after and grows with what is found before it."""
+        return _Reserving(self.end, room)
+
+
+class _Reserving(Deadline):
+    def __init__(self, end: float | None, room: Callable[[], float]) -> None:
+        super().__init__(None)
+        self.end, self.room = end, room
+
+    def left(self) -> float | None:
+        return None if self.end is None else self.end - self.room() - time.monotonic()

@@ -274,11 +274,13 @@ class _Step:
 
 
 def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,
-               progress: Callable[[int, int], None] = lambda done, total: None) -> Decisions:
-    """Every demander of every step, and every superfluous step."""
+               progress: Callable[[int, int], None] = lambda done, total: None,
+               decisions: Decisions | None = None) -> Decisions:
+    """Every demander of every step, and every superfluous step, into `decisions` (which the
+    deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
     lits = _Literals(task)
-    decisions = Decisions()
+    decisions = Decisions() if decisions is None else decisions
     open_questions: list[Question] = []
     waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
     droppable: dict[int, bool] = {}

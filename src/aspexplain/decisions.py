@@ -400,17 +400,11 @@ def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
     step added is necessary whatever is added later, so a deadline may stop the fixpoint
     early and leave a smaller, still sound, set.
     """
-    literals = 2 * len(lits.atoms)
-    achievers: list[list[int]] = [[] for _ in range(literals)]
-    readers: list[list[int]] = [[] for _ in range(literals)]
-    for j in range(lits.n):
-        for literal in lits.eff[j]:
-            achievers[literal].append(j)
-        for literal in lits.pre[j]:
-            readers[literal].append(j)
-    for literal in lits.goal:
-        readers[literal].append(lits.n)
-    necessary_achievers: list[list[int]] = [[] for _ in range(literals)]
+    achievers = lits.achievers
+    # the readers of each literal: its consumers, and the goal (at n) for a goal literal
+    readers = [[*consumers, lits.n] if literal in lits.goal_set else consumers
+               for literal, consumers in enumerate(lits.consumers)]
+    necessary_achievers: list[list[int]] = [[] for _ in range(2 * len(lits.atoms))]
     necessary: set[int] = set()
     queue = [(lits.n, literal) for literal in lits.goal]
     polls = 0

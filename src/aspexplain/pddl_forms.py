@@ -4,6 +4,8 @@ lists, atoms, conditions and effects.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl_model import (
     ROOT_TYPE,
@@ -149,21 +151,28 @@ def read_atom(node: SList, variables: bool) -> AtomTemplate:
     return AtomTemplate(head.lower, tuple(terms), node.location, tuple(written))
 
 
+def conjuncts(node: SExpr, what: str) -> Iterator[SList]:
+    """The parts of a conjunction in order, nested `(and ...)` flattened and `()` skipped;
+    each must be a list (`what` names it in the message)."""
+    todo = [node]
+    while todo:
+        current = expect_list(todo.pop(), what)
+        if not current.items:
+            continue
+        if current.head() == "and":
+            todo.extend(reversed(current.items[1:]))
+            continue
+        yield current
+
+
 def read_condition(
     node: SExpr, variables: bool, where: str, uses: FeatureUses | None = None
 ) -> list[LiteralTemplate]:
     """Read a conjunction of literals; `where` ("preconditions", "goals") is for messages.
     Negations and equalities are noted in `uses`."""
     literals: list[LiteralTemplate] = []
-    todo = [node]
-    while todo:
-        current = expect_list(todo.pop(), "a condition in parentheses")
+    for current in conjuncts(node, "a condition in parentheses"):
         head = current.head()
-        if not current.items:
-            continue
-        if head == "and":
-            todo.extend(reversed(current.items[1:]))
-            continue
         refuse_construct(current, where)
         if head == "not":
             if len(current.items) != 2:
@@ -190,15 +199,8 @@ def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
     """Read a conjunction of effects into add and delete lists."""
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
-    todo = [node]
-    while todo:
-        current = expect_list(todo.pop(), "an effect in parentheses")
+    for current in conjuncts(node, "an effect in parentheses"):
         head = current.head()
-        if not current.items:
-            continue
-        if head == "and":
-            todo.extend(reversed(current.items[1:]))
-            continue
         if head in ("increase", "decrease"):
             target = current.items[1] if len(current.items) == 3 else None
             if isinstance(target, SList) and target.head() == TOTAL_COST:

@@ -93,3 +93,35 @@ class Reference:
 
     def superfluous_steps(self) -> set[int]:
         return {t for t in range(self.n) if self.reaches(self.task.init, 0, t)}
+
+    def runs_to_goal(self, state: frozenset[Atom], steps: tuple[int, ...]) -> bool:
+        """The steps, in order, are each applicable from `state` on, and reach the goal."""
+        for j in steps:
+            step = self.task.steps[j]
+            if not step.applicable(state):
+                return False
+            state = step.apply(state)
+        return self.goal_holds(state)
+
+    def is_witness(self, fact: Fact, t: int, steps: tuple[int, ...]) -> bool:
+        """`steps` is a witness of DEMANDER(fact, t): later steps in plan order that, run from
+        s_t with `fact` negated, are applicable and reach the goal."""
+        return (fact.holds_in(self.states[t]) and list(steps) == sorted(set(steps))
+                and all(t < j < self.n for j in steps)
+                and self.runs_to_goal(self.states[t] ^ {fact.atom}, steps))
+
+    def fewest_steps(self, state: frozenset[Atom], first: int, skip: int = -1) -> int | None:
+        """The fewest steps of a subsequence of steps first.. (never `skip`) that, run from
+        `state`, reaches the goal; None when none does."""
+        if first == self.n:
+            return 0 if self.goal_holds(state) else None
+        best = self.fewest_steps(state, first + 1, skip)
+        step = self.task.steps[first]
+        if first != skip and step.applicable(state):
+            taken = self.fewest_steps(step.apply(state), first + 1, skip)
+            if taken is not None and (best is None or taken + 1 < best):
+                best = taken + 1
+        return best
+
+    def shortest_witness_length(self, fact: Fact, t: int) -> int | None:
+        return self.fewest_steps(self.states[t] ^ {fact.atom}, t + 1)

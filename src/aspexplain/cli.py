@@ -1,4 +1,5 @@
-"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
+"""The command line: `aspexplain COMMAND (DOMAIN PROBLEM PLAN | FOLDER)`, COMMAND one of explain,
+validate, facts, why (with a STEP after the inputs) and minimize.
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -82,6 +83,30 @@ _COMMANDS = {
         "the facts are written",
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
     ),
+    "why": (
+        "answer 'why this step?' for one step of a valid plan",
+        "Say everything about one step, the last argument STEP (a number from 0, or the "
+        "step's text such as '(RefillFridge coke)' when it names exactly one step): its D-links "
+        "with a witness and what would have happened otherwise, its E-links in and out, "
+        "whether it is superfluous (and then a valid plan without it), what fails when it "
+        "alone is removed, and the goal facts it serves through chains of E-links.",
+        ["aspexplain why examples/coke 1",
+         "aspexplain why examples/door '(MoveOfficeLab)' --format json",
+         "aspexplain why domain.pddl problem.pddl sas_plan 12"],
+        "answered",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
+    ),
+    "minimize": (
+        "print a shortest valid subsequence of a valid plan",
+        "Print a shortest valid subsequence of the plan as an IPC plan file on stdout (an ASP "
+        "optimisation), and the steps it removes on stderr. The plan it prints has no "
+        "superfluous step.",
+        ["aspexplain minimize examples/coke",
+         "aspexplain minimize domain.pddl problem.pddl sas_plan > sas_plan.min",
+         "aspexplain minimize domain.pddl problem.pddl sas_plan --timeout 30"],
+        "minimized (the plan printed is proven shortest)",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
 }
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
@@ -158,6 +183,27 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
+    explain.add_argument("--why", action="store_true",
+                         help="give each demander a witness (in JSON: \"witness\" in each "
+                         "demander and D-link) and say what would have happened otherwise")
+    explain.add_argument("--shortest-witness", action="store_true",
+                         help="as --why, with witnesses of the fewest steps (an ASP "
+                         "optimisation per demander)")
+    why = subparsers["why"]
+    why.add_argument("--format", choices=("text", "json"), default="text",
+                     help="text (default) or json")
+    why.add_argument("--lexicon", metavar="FILE",
+                     help="TOML lexicon for the wording (default: lexicon.toml beside the "
+                     "domain, if there is one)")
+    why.add_argument("--shortest-witness", action="store_true",
+                     help="witnesses of the fewest steps (an ASP optimisation per demander)")
+    minimize = subparsers["minimize"]
+    minimize.add_argument("--format", choices=("text", "json"), default="text",
+                          help="the IPC plan file (default), or json: the plan, the minimized "
+                          "plan, the kept and removed steps, and whether it is proven shortest")
+    minimize.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
+                          help="stop the optimisation after this long and print the shortest "
+                          f"found so far; the exit code is then {EXIT_TIMEOUT}")
     return parser
 
 
@@ -200,6 +246,11 @@ def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read."""
     command = arguments.command_parser
     inputs = arguments.inputs
+    if arguments.command == "why":
+        if len(inputs) not in (2, 4):
+            command.error("expected DOMAIN PROBLEM PLAN STEP or FOLDER STEP, given "
+                          f"{len(inputs)} arguments")
+        arguments.step_text = inputs.pop()
     if len(inputs) not in (1, 3):
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
     if inputs.count(STDIN) > 1:
@@ -269,7 +320,52 @@ def _run(arguments: argparse.Namespace) -> int:
 
         _write(instance_facts(loaded.task))
         return EXIT_OK
+    if arguments.command == "why":
+        return _why(arguments, loaded)
+    if arguments.command == "minimize":
+        return _minimize(arguments, loaded)
     return _explain(arguments, loaded)
+
+
+def _why(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    import json
+
+    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.progress import ProgressBar
+    from aspexplain.render import superfluous_warnings
+    from aspexplain.why import answer, answer_text, demander_witnesses, step_number
+
+    step = step_number(loaded.task, arguments.step_text)
+    lexicon = find_lexicon(loaded, arguments.lexicon)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness)
+    result = answer(explanation, loaded.task, lexicon, step, found)
+    if arguments.format == "json":
+        _write(json.dumps(result.to_json(), indent=2, ensure_ascii=False) + "\n")
+    else:
+        _write(answer_text(result, explanation.plan))
+    return EXIT_OK
+
+
+def _minimize(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    import json
+
+    from aspexplain.minimize import minimize_task
+
+    minimized = minimize_task(loaded.task, arguments.timeout)
+    if arguments.format == "json":
+        _write(json.dumps(minimized.to_json(), indent=2, ensure_ascii=False) + "\n")
+    else:
+        _write(minimized.plan_file())
+    _say(minimized.removed_line())
+    if not minimized.optimal:
+        _say(f"the time limit of {arguments.timeout:g} s was reached before the subsequence "
+             "was proven shortest")
+        return EXIT_TIMEOUT
+    return EXIT_OK
 
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
@@ -289,11 +385,25 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
                                    progress=progress, causal_only=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
         _say(warning)
+    found = None
+    if arguments.why or arguments.shortest_witness:
+        from aspexplain.why import (
+            counterfactuals,
+            demander_witnesses,
+            json_with_witnesses,
+            with_counterfactuals,
+        )
+
+        found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness)
+        explanation = with_counterfactuals(
+            explanation, counterfactuals(explanation, loaded.task, lexicon, found))
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
     if arguments.step is not None:
         entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
-    if arguments.format == "json":
+    if arguments.format == "json" and found is not None:
+        output = json_with_witnesses(explanation, entries, loaded.task, found)
+    elif arguments.format == "json":
         output = to_json(explanation, entries)
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)

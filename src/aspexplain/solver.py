@@ -200,3 +200,76 @@ def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[i
             break
         answers[step] = answer
     return answers
+
+
+def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, bool]],
+                deadline: Deadline) -> tuple[list[clingo.Symbol] | None, bool]:
+    """The shown atoms of the last model found (with an optimisation, the best so far), and
+    whether the search finished (so that, when optimising, that model is optimal)."""
+    last: list[list[clingo.Symbol]] = []
+
+    def keep(model: clingo.Model) -> None:
+        last[:] = [model.symbols(shown=True)]
+
+    left = deadline.left()
+    if left is None:
+        control.solve(assumptions=assumptions, on_model=keep)
+        return (last[0] if last else None), True
+    if left <= 0:
+        return None, False
+    with control.solve(assumptions=assumptions, on_model=keep, async_=True) as handle:
+        finished = handle.wait(left)
+        if not finished:
+            handle.cancel()
+    return (last[0] if last else None), finished
+
+
+def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
+                  deadline: Deadline) -> dict[Question, tuple[int, ...]]:
+    """For each question that is a demander, the kept steps of one answer set of the
+    counterfactual search (asp/witness.lp); with `shortest`, of one with the fewest kept steps
+    (asp/shortest_witness.lp), proven so. One solve per question, assuming its negate/2.
+    A question is missing from the result when it has no witness or the deadline passed."""
+    if not questions:
+        return {}
+    facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
+    if not deadline.affords(grounding_estimate(instance + facts)):
+        return {}
+    root = "shortest_witness.lp" if shortest else "witness.lp"
+    arguments = ["--opt-mode=opt"] if shortest else ["--models=1"]
+    control = _control(arguments, encoding(root), instance + facts)
+    found: dict[Question, tuple[int, ...]] = {}
+    for question in questions:
+        negate = clingo.parse_term(f"negate({_question_term(question)})")
+        symbols, finished = _last_model(control, [(negate, True)], deadline)
+        if not finished:
+            break
+        if symbols is not None:
+            found[question] = tuple(sorted(s.arguments[0].number for s in symbols
+                                           if s.name == "kept"))
+    return found
+
+
+def shortest_subsequence(instance: str, steps: int,
+                         deadline: Deadline) -> tuple[tuple[int, ...], bool]:
+    """The steps of a shortest valid subsequence of the plan of `steps` steps (asp/minimize.lp),
+    and whether it is proven shortest; when the deadline passes first, the shortest found so
+    far (the plan itself when none was found: a valid plan is its own valid subsequence)."""
+    control = _control(["--opt-mode=opt"], encoding("minimize.lp"), instance)
+    symbols, finished = _last_model(control, [], deadline)
+    if symbols is None:
+        if finished:
+            raise RuntimeError("a valid plan has no valid subsequence: a bug in minimize.lp")
+        return tuple(range(steps)), False
+    return tuple(sorted(s.arguments[0].number for s in symbols if s.name == "in")), finished
+
+
+def subsequence_without(instance: str, step: int) -> tuple[int, ...]:
+    """The steps of a shortest valid subsequence of the plan that leaves out `step` (a
+    superfluous step: one exists), from asp/minimize.lp with `step` assumed out."""
+    control = _control(["--opt-mode=opt"], encoding("minimize.lp"), instance)
+    symbols, _ = _last_model(control, [(clingo.Function("in", [clingo.Number(step)]), False)],
+                             Deadline(None))
+    if symbols is None:
+        raise RuntimeError(f"step {step} is not superfluous: a bug in aspexplain")
+    return tuple(sorted(s.arguments[0].number for s in symbols if s.name == "in"))

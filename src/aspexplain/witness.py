@@ -1,0 +1,138 @@
+"""A witness for every demander: the later steps that would have reached the goal without it.
+
+DEMANDER(e, t) says that some subsequence W of steps t+1..n-1, run from s_t with e negated, is
+applicable and reaches the goal. W is the witness, and it answers "what would have happened
+otherwise". It comes from whichever test decided the question (src/aspexplain/decisions.py):
+
+- The greedy run (run the later steps in order, skip any that is not applicable). Whenever it
+  reaches the goal with e negated, its steps are the witness. That covers every question the
+  greedy shortcut or the relevance test decided: relevance ties e to a droppable step, where
+  the run never reads e's atom, so the greedy run with e negated is the one from s_t.
+- Otherwise the ASP search decided it, and one answer set of the same search
+  (asp/witness.lp, under the assumption negate(e, t)) gives the kept steps.
+
+Either run may keep steps that do nothing for the goal (the greedy run keeps every step it
+can run). So a witness is pruned, in one backward pass over its run: a step stays only when
+it changes an atom that a later step that stays, or the goal, reads before another step that
+stays writes it. Dropping any other step leaves every value read by what stays as it was in
+the run, so the pruned witness is still applicable and reaches the goal. `shortest=True` asks
+the ASP for every witness instead, with the fewest kept steps (asp/shortest_witness.lp, a
+#minimize over the steps that run), which needs no pruning.
+
+The greedy runs share their prefix as the decisions do: with e negated the run is the run from
+s_t until the first later step that reads e's atom, unless a step it runs before then writes
+the atom, after which the two runs are one.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left, bisect_right
+from collections.abc import Iterable
+
+from aspexplain import solver
+from aspexplain.deadline import Deadline
+from aspexplain.decisions import _Literals
+from aspexplain.task import Fact, Task
+
+Witnesses = dict[tuple[Fact, int], tuple[int, ...]]
+
+
+def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
+              shortest: bool = False, deadline: Deadline | None = None) -> Witnesses:
+    """A witness (steps in plan order) for each demander; one that the deadline left without
+    a witness is missing from the result."""
+    deadline = deadline or Deadline(None)
+    wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
+    lits = _Literals(task)
+    starts = _starts(lits, {t for _, t in wanted})
+    found: Witnesses = {} if shortest else _greedy_witnesses(lits, starts, wanted)
+    rest = [(fact, t) for fact, t in wanted if (fact, t) not in found]
+    steps = solver.witness_steps(instance, rest, shortest, deadline)
+    for question, kept in steps.items():
+        fact, t = question
+        assert fact is not None
+        found[fact, t] = kept
+    if not shortest:
+        for (fact, t), kept in found.items():
+            negated = starts[t] & ~(1 << lits.literal_of[fact]) | 1 << (lits.literal_of[fact] ^ 1)
+            found[fact, t] = _pruned(lits, negated, kept)
+    if not deadline.passed() and len(found) < len(wanted):
+        missing = next(d for d in wanted if d not in found)
+        raise RuntimeError(f"no witness for the demander {missing[0]} of step {missing[1]}: "
+                           "a bug in aspexplain's decisions or encodings")
+    return found
+
+
+def _starts(lits: _Literals, steps: set[int]) -> dict[int, int]:
+    """s_t as bits, for each of the steps t."""
+    return {t: bits for t, _, bits in lits.states_backwards() if t in steps}
+
+
+def _greedy_witnesses(lits: _Literals, starts: dict[int, int],
+                      wanted: list[tuple[Fact, int]]) -> Witnesses:
+    """The witnesses the greedy run gives (those whose greedy run reaches the goal)."""
+    by_step: dict[int, list[Fact]] = {}
+    for fact, t in wanted:
+        by_step.setdefault(t, []).append(fact)
+    found: Witnesses = {}
+    for t, facts in by_step.items():
+        final, ran, before = lits.greedy_trace(starts[t], t + 1)
+        ran_steps = sorted(ran)
+        for fact in facts:
+            kept = _flipped_greedy(lits, t, lits.literal_of[fact], final, ran_steps, before)
+            if kept is not None:
+                found[fact, t] = kept
+    return found
+
+
+def _flipped_greedy(lits: _Literals, t: int, fact: int, final: int, ran: list[int],
+                    before: list[int]) -> tuple[int, ...] | None:
+    """The steps of the greedy run from s_t with literal `fact` negated, if it reaches the
+    goal; `final`, `ran` and `before` are the greedy run from s_t itself."""
+    negation = fact ^ 1
+    read = lits.first_reader_after(fact, t)
+    ran_set = set(ran)
+    written = lits.n + 1
+    for achievers in (lits.achievers[fact], lits.achievers[negation]):
+        for j in achievers[bisect_right(achievers, t):]:
+            if j >= min(read, written):
+                break
+            if j in ran_set:
+                written = j
+                break
+    if written < read:  # the run writes the atom before reading it: the two runs are one
+        return tuple(ran) if lits.reaches_goal(final) else None
+    first = min(read, lits.n)
+    prefix = ran[:bisect_left(ran, first)]
+    literals = before[first - t - 1] if first < lits.n else final
+    literals = (literals & ~(1 << fact)) | 1 << negation
+    final_flipped, ran_after, _ = lits.greedy_trace(literals, first)
+    if not lits.reaches_goal(final_flipped):
+        return None
+    return tuple(prefix + sorted(ran_after))
+
+
+def _both_literals(literals: int, even: int) -> int:
+    """Both literals of every atom one of `literals` belongs to: literal 2i is atom i true,
+    2i+1 false, so an atom is a pair of neighbouring bits, and `even` has every bit 2i set."""
+    return literals | (literals & even) << 1 | (literals >> 1) & even
+
+
+def _pruned(lits: _Literals, start: int, kept: tuple[int, ...]) -> tuple[int, ...]:
+    """The steps of `kept` that change an atom read later (see the module docstring): a
+    backward pass over the run of `kept` from `start`, holding the atoms whose value in the
+    run must stay as it is."""
+    even = ((1 << 2 * len(lits.atoms)) - 1) // 3  # binary 0101...01
+    before = []
+    literals = start
+    for j in kept:
+        before.append(literals)
+        literals = (literals & lits.keep_bits[j]) | lits.eff_bits[j]
+    needed = _both_literals(lits.goal_bits, even)
+    stays = []
+    for j, literals in zip(reversed(kept), reversed(before), strict=True):
+        changed = _both_literals(lits.eff_bits[j] & ~literals, even)
+        if needed & changed:
+            stays.append(j)
+            needed = needed & ~lits.touched_bits[j] | _both_literals(lits.pre_bits[j], even)
+    return tuple(reversed(stays))

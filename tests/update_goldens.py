@@ -11,6 +11,7 @@ from pathlib import Path
 from conftest import EXAMPLES, REPO, run_cli
 from test_examples import RUNS, golden_args
 from test_verbalize import BLOCKS_GOLDEN, blocks_args
+from test_why import WHY_RUNS, golden, golden_outputs
 
 
 def _write(args: list[str], target: Path) -> bool:
@@ -30,6 +31,13 @@ def main() -> int:
                 return 1
     if blocks_args() and not _write(blocks_args(), BLOCKS_GOLDEN):
         return 1
+    for run in WHY_RUNS:  # explain --why, why on every step, minimize
+        for kind, output in golden_outputs(run).items():
+            if output is None:
+                print(f"{run}: {kind} failed", file=sys.stderr)
+                return 1
+            golden(run, kind).write_text(output)
+            print(f"wrote {golden(run, kind).relative_to(REPO)}")
     return 0
 
 

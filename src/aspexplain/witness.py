@@ -38,14 +38,17 @@ Witnesses = dict[tuple[Fact, int], tuple[int, ...]]
 
 
 def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
-              shortest: bool = False, deadline: Deadline | None = None) -> Witnesses:
+              shortest: bool = False, deadline: Deadline | None = None,
+              shortcuts: bool = True) -> Witnesses:
     """A witness (steps in plan order) for each demander; one that the deadline left without
-    a witness is missing from the result."""
+    a witness is missing from the result. `shortcuts=False` asks the ASP for every witness,
+    the greedy run for none (as explain_task's `shortcuts`)."""
     deadline = deadline or Deadline(None)
     wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
     lits = _Literals(task)
     starts = _starts(lits, {t for _, t in wanted})
-    found: Witnesses = {} if shortest else _greedy_witnesses(lits, starts, wanted)
+    greedy = shortcuts and not shortest
+    found: Witnesses = _greedy_witnesses(lits, starts, wanted) if greedy else {}
     rest = [(fact, t) for fact, t in wanted if (fact, t) not in found]
     steps = solver.witness_steps(instance, rest, shortest, deadline)
     for question, kept in steps.items():

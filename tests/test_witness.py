@@ -1,0 +1,110 @@
+"""Witnesses: every demander has one, and each is checked by running it (tests/reference.py).
+
+A witness of DEMANDER(e, t) is a subsequence of steps t+1.. that, run from s_t with e negated,
+is applicable and reaches the goal. The default ones come from the greedy run or an answer
+set, pruned; `--shortest-witness` ones from an ASP optimisation, and must be as short as the
+brute force's shortest.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from aspexplain.api import explain_task
+from aspexplain.instance import instance_facts
+from aspexplain.sources import load
+from aspexplain.task import Task
+from aspexplain.why import demander_witnesses, fact_index
+from aspexplain.witness import witnesses
+from conftest import EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
+from reference import Reference
+from test_differential import RandomPlan, random_plans
+from test_examples import RUNS
+
+SHORTEST_MAX_STEPS = 60  # the corpus plans whose shortest witnesses are computed too
+
+
+def _example_tasks() -> dict[str, Task]:
+    tasks = {}
+    for run, (folder, problem, _) in RUNS.items():
+        path = EXAMPLES / folder
+        tasks[run] = load(path / "domain.pddl", path / problem, path / "plan").task
+    return tasks
+
+
+EXAMPLE_TASKS = _example_tasks()
+
+
+def _check_witnesses(task: Task, shortest: bool = False,
+                     shortcuts: bool = True) -> dict[tuple[str, int], tuple[int, ...]]:
+    """Every demander's witness, each checked by running it; keyed by (fact, step)."""
+    explanation = explain_task(task)
+    if shortcuts:
+        found = demander_witnesses(task, explanation, shortest)
+    else:
+        facts = fact_index(task)
+        found = witnesses(task, instance_facts(task),
+                          [(facts[d.fact], d.step) for d in explanation.demanders], shortest,
+                          shortcuts=False)
+    reference = Reference(task)
+    assert {(str(f), t) for f, t in found} == {(d.fact, d.step) for d in explanation.demanders}
+    for (fact, t), steps in found.items():
+        assert reference.is_witness(fact, t, steps), (str(fact), t, steps)
+    return {(str(fact), t): steps for (fact, t), steps in found.items()}
+
+
+@pytest.mark.parametrize("run", sorted(EXAMPLE_TASKS))
+def test_every_example_demander_has_a_valid_witness(run: str) -> None:
+    default = _check_witnesses(EXAMPLE_TASKS[run])
+    shortest = _check_witnesses(EXAMPLE_TASKS[run], shortest=True)
+    assert all(len(shortest[key]) <= len(steps) for key, steps in default.items())
+
+
+def test_door_witnesses_are_those_of_the_issue() -> None:
+    """D(Init, not labOpen, 0): moving alone would have sufficed; with the robot in the lab
+    already, nothing more was needed before step 0, and closing the door before step 1."""
+    found = _check_witnesses(EXAMPLE_TASKS["door"])
+    assert found == {("(not (labOpen))", 0): (1,), ("(not (inLab))", 0): (),
+                     ("(not (inLab))", 1): (2,), ("(not (soundProtected))", 2): ()}
+
+
+@needs_corpus()
+@pytest.mark.parametrize("triple", corpus_triples(), ids=lambda t: t.name)
+def test_every_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
+    task = load(triple.domain, triple.problem, triple.plan).task
+    default = _check_witnesses(task)
+    if triple.length <= SHORTEST_MAX_STEPS:
+        shortest = _check_witnesses(task, shortest=True)
+        assert all(len(shortest[key]) <= len(steps) for key, steps in default.items())
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_plans())
+def test_witnesses_are_valid_and_shortest_ones_minimal(example: RandomPlan) -> None:
+    task = load(example.domain, example.problem, example.plan).task
+    default = _check_witnesses(task)
+    _check_witnesses(task, shortcuts=False)  # every witness from an answer set
+    shortest = _check_witnesses(task, shortest=True)
+    reference = Reference(task)
+    facts = fact_index(task)
+    for (fact, t), steps in shortest.items():
+        assert len(steps) == reference.shortest_witness_length(facts[fact], t)
+        assert len(steps) <= len(default[fact, t])
+
+
+def test_json_gives_every_demander_and_d_link_its_witness() -> None:
+    result = run_cli("explain", str(EXAMPLES / "door"), "--why", "--format", "json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    witness = {(d["fact"], d["step"]): d["witness"] for d in data["demanders"]}
+    assert witness[("(not (labOpen))", 0)] == [1]
+    for link in data["links"]:
+        if link["type"] == "D":
+            assert link["witness"] == witness[(link["fact"], link["consumer"])]
+        else:
+            assert "witness" not in link
+    plain = json.loads(run_cli("explain", str(EXAMPLES / "door"), "--format", "json").stdout)
+    assert all("witness" not in d for d in plain["demanders"])

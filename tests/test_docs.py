@@ -227,3 +227,61 @@ def test_benchmark_help_says_a_whole_sentence() -> None:
                             capture_output=True, text=True, check=True, cwd=REPO)
     description = " ".join(result.stdout.split("\n\n")[1].split())
     assert description.endswith(".") and description[0].isupper(), description
+
+
+def _witness_commands(folder: Path) -> list[str]:
+    """asp/README.md's witness and minimization commands, on the door example in `folder`."""
+    block = ASP_README.split("## Witnesses and minimization with clingo", 1)[1]
+    return _blocks(block, "sh")[0].strip().splitlines()
+
+
+@pytest.mark.parametrize("example", ["door", "door-as-published"])
+def test_asp_readme_witness_commands_give_the_python_answers(example: str,
+                                                            tmp_path: Path) -> None:
+    from aspexplain.api import explain_task
+    from aspexplain.minimize import minimize_task
+    from aspexplain.sources import load
+    from aspexplain.why import demander_witnesses, fact_index
+    from conftest import DATA
+    from reference import Reference
+
+    shutil.copytree(REPO / "asp", tmp_path / "asp")
+    source = EXAMPLES / "door" if example == "door" else DATA / example
+    shutil.copytree(source, tmp_path / "examples" / "door")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    outputs = []
+    for command in _witness_commands(tmp_path):
+        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
+                                env=env, capture_output=True, text=True, check=False)
+        assert result.returncode == 0, (command, result.stderr)
+        outputs.append(result.stdout)
+    task = load(*(source / name for name in ("domain.pddl", "problem.pddl", "plan"))).task
+    reference = Reference(task)
+    facts = fact_index(task)
+    labopen = facts["(not (labOpen))"]
+    shortest = reference.shortest_witness_length(labopen, 0)
+    for output in outputs[1:3]:
+        kept = tuple(int(k) for k in re.findall(r"kept\((\d+)\)", output))
+        assert output.startswith('negate(neg("(labOpen)"),0).')
+        assert reference.is_witness(labopen, 0, kept)
+    assert len(re.findall(r"kept\(", outputs[2])) == shortest
+    explanation = explain_task(task)
+    lines = outputs[3].splitlines()
+    demanders = {re.match(r"negate\((.*?),(\d+)\)\.", line).groups() for line in lines}
+    assert {(f, t) for f, t in demanders if f != "none"} == {
+        (_fact(d.fact), str(d.step)) for d in explanation.demanders}
+    for line in lines:
+        fact, step = re.match(r"negate\((.*?),(\d+)\)\.", line).groups()
+        if fact != "none":
+            negation = next(f for f in facts.values() if _fact(str(f)) == fact)
+            kept = tuple(int(k) for k in re.findall(r"kept\((\d+)\)", line))
+            assert reference.is_witness(negation, int(step), kept)
+    assert set(demander_witnesses(task, explanation)) == {
+        (facts[d.fact], d.step) for d in explanation.demanders}
+    kept = [int(j) for j in re.findall(r"in\((\d+)\)", outputs[4])]
+    assert kept == list(minimize_task(task).kept)
+    if example == "door":
+        assert outputs[1].split() == outputs[2].split()[:2] == [
+            'negate(neg("(labOpen)"),0).', "kept(1)."]
+    else:
+        assert outputs[4].split() == ["in(1).", "superfluous(0).", "superfluous(2)."]

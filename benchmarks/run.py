@@ -3,8 +3,8 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,large,doors,sat,repeats,timeout,startup]
-                             [--baseline-limit 300]
+    python benchmarks/run.py [--corpus DIR] [--baseline-limit 300]
+        [--only corpus,large,doors,sat,repeats,timeout,startup,why,minimize]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
 and once with `--links causal`. The wall time and the child's peak memory are per run; the
@@ -17,6 +17,8 @@ then the fitted growth exponent of CPU time against steps per domain. `large` do
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
 `startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
+`why` times `explain --format json` with and without `--why` (witnesses) on the corpus, and
+`minimize` counts the steps `aspexplain minimize` removes per corpus domain.
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -292,6 +294,72 @@ def overshoot() -> None:
               f"{after - limit:11.2f} {explanation.complete!s:>8}", flush=True)
 
 
+def _corpus_rows(folder: Path) -> list[tuple[str, str, list[str]]]:
+    """(domain, triple name, [domain, problem, plan paths]) for each line of INDEX.tsv."""
+    rows = []
+    for line in (folder / "INDEX.tsv").read_text().splitlines()[1:]:
+        domain, problem, plan, *_ = line.split("\t")
+        rows.append((domain, problem.removesuffix(".pddl"),
+                     [str(folder / domain / "domain.pddl"), str(folder / problem),
+                      str(folder / plan)]))
+    return rows
+
+
+def witnesses_part(folder: Path) -> None:
+    """`explain --format json` with and without `--why` (a witness for every demander, and
+    its sentence), per triple, and the medians: issue 10 asks for at most 1.5x."""
+    if not (folder / "INDEX.tsv").is_file():
+        print(f"no corpus at {folder}: skipped")
+        return
+    print(f"{'triple':16} {'demanders':>9} {'without s':>9} {'--why s':>8} {'ratio':>6}")
+    without, with_why, ratios = [], [], []
+    for _, name, paths in _corpus_rows(folder):
+        plain, _, code, _ = run_cli("explain", *paths, "--format", "json")
+        why, _, why_code, stdout = run_cli("explain", *paths, "--format", "json", "--why")
+        if code or why_code:
+            print(f"{name:16} exit {code}, {why_code}")
+            continue
+        demanders = json.loads(stdout)["demanders"]
+        flag = "" if all(d["witness"] is not None for d in demanders) else "  MISSING"
+        without.append(plain)
+        with_why.append(why)
+        ratios.append(why / plain)
+        print(f"{name:16} {len(demanders):9d} {plain:9.2f} {why:8.2f} {why / plain:6.2f}{flag}",
+              flush=True)
+    plain_median, why_median = statistics.median(without), statistics.median(with_why)
+    print(f"{folder.name}: {len(ratios)} triples; wall s median without {plain_median:.2f}, "
+          f"with --why {why_median:.2f} (ratio of medians {why_median / plain_median:.2f}); "
+          f"median ratio {statistics.median(ratios):.2f}, max {max(ratios):.2f}")
+
+
+def minimize_part(folder: Path, limit: float = 60.0) -> None:
+    """`aspexplain minimize --timeout 60` on every triple: how many steps a shortest valid
+    subsequence removes, per triple and per domain."""
+    if not (folder / "INDEX.tsv").is_file():
+        print(f"no corpus at {folder}: skipped")
+        return
+    print(f"{'triple':16} {'steps':>5} {'kept':>5} {'removed':>7} {'wall s':>7} {'optimal':>7}")
+    domains: dict[str, list[tuple[int, int, bool]]] = {}
+    for domain, name, paths in _corpus_rows(folder):
+        seconds, _, code, stdout = run_cli("minimize", *paths, "--format", "json",
+                                           "--timeout", f"{limit:g}")
+        if code not in (0, 3):
+            print(f"{name:16} exit {code}")
+            continue
+        data = json.loads(stdout)
+        steps, removed = len(data["plan"]), len(data["removed"])
+        domains.setdefault(domain, []).append((steps, removed, data["optimal"]))
+        print(f"{name:16} {steps:5d} {len(data['kept']):5d} {removed:7d} {seconds:7.2f} "
+              f"{data['optimal']!s:>7}", flush=True)
+    for domain, rows in domains.items():
+        steps = sum(r[0] for r in rows)
+        removed = sum(r[1] for r in rows)
+        proven = sum(r[2] for r in rows)
+        print(f"{domain}: {len(rows)} plans, {steps} steps, minimize removes {removed} "
+              f"({removed / steps:.0%}); per plan {', '.join(str(r[1]) for r in rows)}; "
+              f"proven shortest {proven}/{len(rows)}")
+
+
 def main() -> int:
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
@@ -304,7 +372,8 @@ def main() -> int:
                         default=REPO.parent / "shared" / "corpus-large")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
-    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout,startup",
+    parser.add_argument("--only",
+                        default="corpus,large,doors,sat,repeats,timeout,startup,why,minimize",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -324,6 +393,10 @@ def main() -> int:
         overshoot()
     if "startup" in parts:
         startup()
+    if "why" in parts:
+        witnesses_part(arguments.corpus)
+    if "minimize" in parts:
+        minimize_part(arguments.corpus)
     return 0
 
 

@@ -9,14 +9,17 @@ brute force's shortest.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 
 from aspexplain.api import explain_task
+from aspexplain.errors import InvalidPlanError
 from aspexplain.instance import instance_facts
 from aspexplain.sources import load
-from aspexplain.task import Task
+from aspexplain.task import Atom, Fact, Task
+from aspexplain.validate import validate
 from aspexplain.why import demander_witnesses, fact_index
 from aspexplain.witness import witnesses
 from conftest import EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
@@ -49,11 +52,27 @@ def _check_witnesses(task: Task, shortest: bool = False,
         found = witnesses(task, instance_facts(task),
                           [(facts[d.fact], d.step) for d in explanation.demanders], shortest,
                           shortcuts=False)
-    reference = Reference(task)
     assert {(str(f), t) for f, t in found} == {(d.fact, d.step) for d in explanation.demanders}
+    states = task.states()
     for (fact, t), steps in found.items():
-        assert reference.is_witness(fact, t, steps), (str(fact), t, steps)
+        assert runs_from_negated(task, states[t], fact, t, steps), (str(fact), t, steps)
     return {(str(fact), t): steps for (fact, t), steps in found.items()}
+
+
+def runs_from_negated(task: Task, state: frozenset[Atom], fact: Fact, t: int,
+                      steps: tuple[int, ...]) -> bool:
+    """The steps, later than t and in plan order, form a valid plan from `state` (s_t) with
+    `fact`, which holds there, negated: validate.py's simulation says so."""
+    if not (fact.holds_in(state) and list(steps) == sorted(set(steps))
+            and all(t < j < len(task.steps) for j in steps)):
+        return False
+    flipped = replace(task, init=state ^ {fact.atom},
+                      steps=tuple(task.steps[j] for j in steps))
+    try:
+        validate(flipped, "<witness>")
+    except InvalidPlanError:
+        return False
+    return True
 
 
 @pytest.mark.parametrize("run", sorted(EXAMPLE_TASKS))
@@ -86,13 +105,19 @@ def test_every_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
 def test_witnesses_are_valid_and_shortest_ones_minimal(example: RandomPlan) -> None:
     task = load(example.domain, example.problem, example.plan).task
     default = _check_witnesses(task)
+    reference = Reference(task)
+    for (fact, t), steps in default.items():  # the brute force's check agrees
+        assert reference.is_witness(reference_fact(task, fact), t, steps)
     _check_witnesses(task, shortcuts=False)  # every witness from an answer set
     shortest = _check_witnesses(task, shortest=True)
-    reference = Reference(task)
     facts = fact_index(task)
     for (fact, t), steps in shortest.items():
         assert len(steps) == reference.shortest_witness_length(facts[fact], t)
         assert len(steps) <= len(default[fact, t])
+
+
+def reference_fact(task: Task, fact: str) -> Fact:
+    return fact_index(task)[fact]
 
 
 def test_json_gives_every_demander_and_d_link_its_witness() -> None:

@@ -56,9 +56,10 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
         assert fact is not None
         found[fact, t] = kept
     if not shortest:
+        pruner = _Pruner(lits)
         for (fact, t), kept in found.items():
-            negated = starts[t] & ~(1 << lits.literal_of[fact]) | 1 << (lits.literal_of[fact] ^ 1)
-            found[fact, t] = _pruned(lits, negated, kept)
+            literal = lits.literal_of[fact]
+            found[fact, t] = pruner.pruned(starts[t] & ~(1 << literal) | 1 << (literal ^ 1), kept)
     if not deadline.passed() and len(found) < len(wanted):
         missing = next(d for d in wanted if d not in found)
         raise RuntimeError(f"no witness for the demander {missing[0]} of step {missing[1]}: "
@@ -121,21 +122,30 @@ def _both_literals(literals: int, even: int) -> int:
     return literals | (literals & even) << 1 | (literals >> 1) & even
 
 
-def _pruned(lits: _Literals, start: int, kept: tuple[int, ...]) -> tuple[int, ...]:
-    """The steps of `kept` that change an atom read later (see the module docstring): a
-    backward pass over the run of `kept` from `start`, holding the atoms whose value in the
-    run must stay as it is."""
-    even = ((1 << 2 * len(lits.atoms)) - 1) // 3  # binary 0101...01
-    before = []
-    literals = start
-    for j in kept:
-        before.append(literals)
-        literals = (literals & lits.keep_bits[j]) | lits.eff_bits[j]
-    needed = _both_literals(lits.goal_bits, even)
-    stays = []
-    for j, literals in zip(reversed(kept), reversed(before), strict=True):
-        changed = _both_literals(lits.eff_bits[j] & ~literals, even)
-        if needed & changed:
-            stays.append(j)
-            needed = needed & ~lits.touched_bits[j] | _both_literals(lits.pre_bits[j], even)
-    return tuple(reversed(stays))
+class _Pruner:
+    """Prunes witnesses (see the module docstring). The atoms whose value must stay are held
+    with both their literals, so that one `and` tells whether a step changes one of them."""
+
+    def __init__(self, lits: _Literals) -> None:
+        even = ((1 << 2 * len(lits.atoms)) - 1) // 3  # binary 0101...01
+        self.lits = lits
+        self.read = [_both_literals(pre, even) for pre in lits.pre_bits]
+        self.goal_read = _both_literals(lits.goal_bits, even)
+
+    def pruned(self, start: int, kept: tuple[int, ...]) -> tuple[int, ...]:
+        """The steps of `kept` that change an atom read later: a backward pass over the run
+        of `kept` from `start` (bits)."""
+        keep, eff, touched, read = (self.lits.keep_bits, self.lits.eff_bits,
+                                    self.lits.touched_bits, self.read)
+        before = []
+        literals = start
+        for j in kept:
+            before.append(literals)
+            literals = (literals & keep[j]) | eff[j]
+        needed = self.goal_read
+        stays = []
+        for j, literals in zip(reversed(kept), reversed(before), strict=True):
+            if needed & eff[j] & ~literals:  # j makes true a literal of an atom still read
+                stays.append(j)
+                needed = needed & ~touched[j] | read[j]
+        return tuple(reversed(stays))

@@ -57,9 +57,18 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
         found[fact, t] = kept
     if not shortest:
         pruner = _Pruner(lits)
+        # a fact whose atom nothing after t reads never counts in the pruning: the demanders
+        # of one step with such facts and the same run share the pruned witness
+        unread: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
         for (fact, t), kept in found.items():
             literal = lits.literal_of[fact]
+            shared = lits.first_reader_after(literal, t) > lits.n
+            if shared and (t, kept) in unread:
+                found[fact, t] = unread[t, kept]
+                continue
             found[fact, t] = pruner.pruned(starts[t] & ~(1 << literal) | 1 << (literal ^ 1), kept)
+            if shared:
+                unread[t, kept] = found[fact, t]
     if not deadline.passed() and len(found) < len(wanted):
         missing = next(d for d in wanted if d not in found)
         raise RuntimeError(f"no witness for the demander {missing[0]} of step {missing[1]}: "

@@ -341,7 +341,7 @@ def _why(arguments: argparse.Namespace, loaded: Loaded) -> int:
         explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress)
     for warning in superfluous_warnings(explanation):
         _say(warning)
-    found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness)
+    found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness, step=step)
     result = answer(explanation, loaded.task, lexicon, step, found)
     if arguments.format == "json":
         _write(json.dumps(result.to_json(), indent=2, ensure_ascii=False) + "\n")

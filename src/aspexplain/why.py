@@ -44,12 +44,12 @@ def fact_index(task: Task) -> dict[str, Fact]:
 
 
 def demander_witnesses(task: Task, explanation: Explanation, shortest: bool = False,
-                       deadline: Deadline | None = None) -> Witnesses:
-    """A witness for each demander of the explanation."""
+                       deadline: Deadline | None = None, step: int | None = None) -> Witnesses:
+    """A witness for each demander of the explanation (of `step` only, when given)."""
     facts = fact_index(task)
     return witnesses(task, instance_facts(task),
-                     [(facts[d.fact], d.step) for d in explanation.demanders], shortest,
-                     deadline)
+                     [(facts[d.fact], d.step) for d in explanation.demanders
+                      if step is None or d.step == step], shortest, deadline)
 
 
 def _d_groups(explanation: Explanation, step: int) -> list[LinkGroup]:

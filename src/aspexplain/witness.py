@@ -19,6 +19,10 @@ the run, so the pruned witness is still applicable and reaches the goal. `shorte
 the ASP for every witness instead, with the fewest kept steps (asp/shortest_witness.lp, a
 #minimize over the steps that run), which needs no pruning.
 
+A task beyond STRIPS (design-adl.md: conditional effects, formulas) has effects that depend
+on the state, which the bit runs here do not follow: there the ASP gives every witness, with
+the fewest steps, as for `shortest=True`.
+
 The greedy runs share their prefix as the decisions do: with e negated the run is the run from
 s_t until the first later step that reads e's atom, unless a step it runs before then writes
 the atom, after which the two runs are one.
@@ -44,6 +48,7 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     a witness is missing from the result. `shortcuts=False` asks the ASP for every witness,
     the greedy run for none (as explain_task's `shortcuts`)."""
     deadline = deadline or Deadline(None)
+    shortest = shortest or getattr(task, "adl", False)  # `adl`: the ADL reader's flag
     wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
     lits = _Literals(task)
     starts = _starts(lits, {t for _, t in wanted})

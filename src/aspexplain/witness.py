@@ -50,35 +50,39 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     deadline = deadline or Deadline(None)
     shortest = shortest or getattr(task, "adl", False)  # `adl`: the ADL reader's flag
     wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
-    lits = _Literals(task)
-    starts = _starts(lits, {t for _, t in wanted})
-    greedy = shortcuts and not shortest
-    found: Witnesses = _greedy_witnesses(lits, starts, wanted) if greedy else {}
+    found: Witnesses = {}
+    lits = None if shortest else _Literals(task)
+    starts = {} if lits is None else _starts(lits, {t for _, t in wanted})
+    if lits is not None and shortcuts:
+        found = _greedy_witnesses(lits, starts, wanted)
     rest = [(fact, t) for fact, t in wanted if (fact, t) not in found]
-    steps = solver.witness_steps(instance, rest, shortest, deadline)
-    for question, kept in steps.items():
-        fact, t = question
+    for (fact, t), kept in solver.witness_steps(instance, rest, shortest, deadline).items():
         assert fact is not None
         found[fact, t] = kept
-    if not shortest:
-        pruner = _Pruner(lits)
-        # a fact whose atom nothing after t reads never counts in the pruning: the demanders
-        # of one step with such facts and the same run share the pruned witness
-        unread: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
-        for (fact, t), kept in found.items():
-            literal = lits.literal_of[fact]
-            shared = lits.first_reader_after(literal, t) > lits.n
-            if shared and (t, kept) in unread:
-                found[fact, t] = unread[t, kept]
-                continue
-            found[fact, t] = pruner.pruned(starts[t] & ~(1 << literal) | 1 << (literal ^ 1), kept)
-            if shared:
-                unread[t, kept] = found[fact, t]
+    if lits is not None:
+        _prune(lits, starts, found)
     if not deadline.passed() and len(found) < len(wanted):
         missing = next(d for d in wanted if d not in found)
         raise RuntimeError(f"no witness for the demander {missing[0]} of step {missing[1]}: "
                            "a bug in aspexplain's decisions or encodings")
     return found
+
+
+def _prune(lits: _Literals, starts: dict[int, int], found: Witnesses) -> None:
+    """Prune every witness in place (see the module docstring)."""
+    pruner = _Pruner(lits)
+    # a fact whose atom nothing after t reads never counts in the pruning: the demanders of
+    # one step with such facts and the same run share the pruned witness
+    unread: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
+    for (fact, t), kept in found.items():
+        literal = lits.literal_of[fact]
+        shared = lits.first_reader_after(literal, t) > lits.n
+        if shared and (t, kept) in unread:
+            found[fact, t] = unread[t, kept]
+            continue
+        found[fact, t] = pruner.pruned(starts[t] & ~(1 << literal) | 1 << (literal ^ 1), kept)
+        if shared:
+            unread[t, kept] = found[fact, t]
 
 
 def _starts(lits: _Literals, steps: set[int]) -> dict[int, int]:

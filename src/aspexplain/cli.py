@@ -82,6 +82,17 @@ _COMMANDS = {
         "the facts are written",
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
     ),
+    "report": (
+        "write a self-contained HTML report of the plan's links",
+        "Write one HTML file to open in a browser, which loads nothing from anywhere: the plan "
+        "as a timeline (E-links as arcs above the steps, D-links below, causal links on "
+        "demand), each step's explanation below it; click or hover a step to highlight its "
+        "links and read its paragraph.",
+        ["aspexplain report examples/door -o door.html",
+         "aspexplain report domain.pddl problem.pddl sas_plan -o plan.html --timeout 30"],
+        "the report is written",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
 }
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
@@ -142,9 +153,11 @@ def build_parser() -> argparse.ArgumentParser:
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]
-    explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
-                         help="text (default), json, or the JSON of the paper's plan-explainer "
-                         "(not with --links causal: it holds D- and E-links)")
+    explain.add_argument("--format", choices=("text", "json", "plan-explainer", "dot"),
+                         default="text",
+                         help="text (default), json, the JSON of the paper's plan-explainer "
+                         "(not with --links causal: it holds D- and E-links), or a Graphviz "
+                         "graph of the links (dot; render it with 'dot -Tsvg')")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
                          "standard approach reads them, for contrast")
@@ -158,6 +171,12 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
+    report = subparsers["report"]
+    report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
+                        help="the HTML file to write (default: '-', standard output)")
+    report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
+                        help="stop deciding demanders after this long, as explain --timeout")
+    report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
     return parser
 
 
@@ -209,6 +228,8 @@ def _check_usage(arguments: argparse.Namespace) -> None:
     if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
         command.error("--format plan-explainer holds D- and E-links, which --links causal does "
                       "not compute: use --format json or text with --links causal")
+    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
+        command.error("--format dot draws the whole plan: it does not go with --step")
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:
@@ -269,6 +290,8 @@ def _run(arguments: argparse.Namespace) -> int:
 
         _write(instance_facts(loaded.task))
         return EXIT_OK
+    if arguments.command == "report":
+        return _report(arguments, loaded)
     return _explain(arguments, loaded)
 
 
@@ -297,12 +320,50 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
         output = to_json(explanation, entries)
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)
+    elif arguments.format == "dot":
+        from aspexplain.dot import to_dot
+        from aspexplain.pictures import fact_phrases
+
+        output = to_dot(explanation, fact_phrases(loaded.task, lexicon),
+                        causal=arguments.links == "causal")
     else:
         output = to_text(entries) + undecided_text(explanation)
     _write(output)
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    """The HTML report, to standard output or to the file of -o."""
+    from pathlib import Path
+
+    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.pictures import fact_phrases
+    from aspexplain.progress import ProgressBar
+    from aspexplain.render import superfluous_warnings
+    from aspexplain.report import to_html
+
+    lexicon = find_lexicon(loaded, arguments.lexicon)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
+    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title)
+    if arguments.output == STDIN:
+        _write(page)
+    else:
+        try:
+            Path(arguments.output).write_text(page, encoding="utf-8")
+        except OSError as error:
+            raise _OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided in the report")
         return EXIT_TIMEOUT
     return EXIT_OK
 

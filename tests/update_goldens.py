@@ -10,6 +10,7 @@ from pathlib import Path
 
 from conftest import EXAMPLES, REPO, run_cli
 from test_examples import RUNS, golden_args
+from test_pictures import DOT_GOLDEN, dot_args
 from test_verbalize import BLOCKS_GOLDEN, blocks_args
 
 
@@ -29,6 +30,8 @@ def main() -> int:
             if not _write(golden_args(run) + extra, EXAMPLES / folder / f"{expected}{suffix}"):
                 return 1
     if blocks_args() and not _write(blocks_args(), BLOCKS_GOLDEN):
+        return 1
+    if not _write(dot_args(), DOT_GOLDEN):
         return 1
     return 0
 

@@ -3,7 +3,8 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,large,doors,sat,repeats,timeout,startup]
+    python benchmarks/run.py [--corpus DIR]
+                             [--only corpus,large,doors,sat,repeats,timeout,startup,report]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -17,6 +18,8 @@ then the fitted growth exponent of CPU time against steps per domain. `large` do
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
 `startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
+`report` times `aspexplain report` of visitall p06 (1,130 steps) against the text explanation
+of the same plan, and gives the HTML file's size.
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -292,6 +295,22 @@ def overshoot() -> None:
               f"{after - limit:11.2f} {explanation.complete!s:>8}", flush=True)
 
 
+def report(folder: Path) -> None:
+    """The HTML report of the corpus's longest plan against its text explanation (CLI)."""
+    paths = [str(folder / "visitall" / name) for name in ("domain.pddl", "p06.pddl", "p06.plan")]
+    if not all(Path(path).is_file() for path in paths):
+        print(f"no visitall p06 in {folder}: skipped")
+        return
+    text_s, text_mb, text_code, _ = run_cli("explain", *paths)
+    with tempfile.TemporaryDirectory() as scratch:
+        page = Path(scratch) / "report.html"
+        report_s, report_mb, report_code, _ = run_cli("report", *paths, "-o", str(page))
+        size = page.stat().st_size if page.is_file() else 0
+    print(f"visitall p06 (1130 steps): text {text_s:.2f} s ({text_mb} MB, exit {text_code}); "
+          f"report {report_s:.2f} s ({report_mb} MB, exit {report_code}); ratio "
+          f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
+
+
 def main() -> int:
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
@@ -304,7 +323,8 @@ def main() -> int:
                         default=REPO.parent / "shared" / "corpus-large")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
-    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout,startup",
+    parser.add_argument("--only",
+                        default="corpus,large,doors,sat,repeats,timeout,startup,report",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -324,6 +344,8 @@ def main() -> int:
         overshoot()
     if "startup" in parts:
         startup()
+    if "report" in parts:
+        report(arguments.corpus)
     return 0
 
 

@@ -6,9 +6,11 @@ What a browser does with the report is in test_report_browser.py; here, what the
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import subprocess
+import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -20,12 +22,13 @@ from aspexplain.lexicon import Lexicon
 from aspexplain.pictures import fact_phrases, link_arcs
 from aspexplain.report import ReportExtras, to_html
 from aspexplain.sources import load
-from conftest import CORPUS, DATA, EXAMPLES, needs_corpus, run_cli
+from conftest import CORPUS, DATA, EXAMPLES, REPO, needs_corpus, run_cli
 from test_examples import RUNS, golden_args
 
 DOT_GOLDEN = EXAMPLES / "door" / "expected.dot"
 DOOR = str(EXAMPLES / "door")
 PUBLISHED = str(DATA / "door-as-published")
+README = (REPO / "README.md").read_text()
 
 
 def dot_args() -> list[str]:
@@ -251,3 +254,19 @@ def test_report_of_a_1130_step_plan_is_under_10_mb(tmp_path: Path) -> None:
     page = _parse(target.read_text())
     assert len(page.nodes) == 1130 + 2
     assert 'class="arcs compact"' in target.read_text()
+
+
+def test_readme_pictures_commands_run(tmp_path: Path) -> None:
+    """The Pictures section's commands, in a copy of the examples (they write files)."""
+    block = README.split("### Pictures", 1)[1].split("```sh\n", 1)[1].split("```", 1)[0]
+    shutil.copytree(EXAMPLES, tmp_path / "examples")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    for line in block.strip().splitlines():
+        command = line.partition(" #")[0].strip()
+        if "| dot " in command and shutil.which("dot") is None:
+            command = command.split(" | ")[0] + " > /dev/null"
+        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
+                                env=env, capture_output=True, text=True, check=False)
+        assert result.returncode == 0, (command, result.stderr)
+        assert result.stderr == ""
+    assert (tmp_path / "door.html").read_text().startswith("<!DOCTYPE html>")

@@ -25,6 +25,9 @@ from aspexplain.sources import load
 from conftest import CORPUS, DATA, EXAMPLES, REPO, needs_corpus, run_cli
 from test_examples import RUNS, golden_args
 
+sys.path.insert(0, str(REPO / "benchmarks"))
+from families import random_3cnf, sat_reduction
+
 DOT_GOLDEN = EXAMPLES / "door" / "expected.dot"
 DOOR = str(EXAMPLES / "door")
 PUBLISHED = str(DATA / "door-as-published")
@@ -270,3 +273,16 @@ def test_readme_pictures_commands_run(tmp_path: Path) -> None:
         assert result.returncode == 0, (command, result.stderr)
         assert result.stderr == ""
     assert (tmp_path / "door.html").read_text().startswith("<!DOCTYPE html>")
+
+
+def test_report_cut_by_timeout_lists_the_undecided_with_exit_3(tmp_path: Path) -> None:
+    problem = sat_reduction(random_3cnf(20, 4.26, 1), 20)
+    for name, text in (("domain.pddl", problem.domain), ("problem.pddl", problem.problem),
+                       ("plan", problem.plan)):
+        (tmp_path / name).write_text(text)
+    result = run_cli("report", str(tmp_path), "--timeout", "0.001", "-o", str(tmp_path / "r.html"))
+    assert result.returncode == 3
+    assert result.stderr.endswith("the time limit of 0.001 s was reached; what was not decided "
+                                  "is listed as undecided in the report\n")
+    html = (tmp_path / "r.html").read_text()
+    assert '<pre class="undecided">Undecided (the time limit was reached):\n' in html

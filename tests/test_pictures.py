@@ -286,3 +286,13 @@ def test_report_cut_by_timeout_lists_the_undecided_with_exit_3(tmp_path: Path) -
                                   "is listed as undecided in the report\n")
     html = (tmp_path / "r.html").read_text()
     assert '<pre class="undecided">Undecided (the time limit was reached):\n' in html
+
+
+def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -> None:
+    domain = "(define (domain g) (:requirements :strips) (:predicates (a) (b))\n" \
+        "  (:action make-b :parameters () :effect (b)))"
+    problem = "(define (problem g1) (:domain g) (:init (a))\n  (:goal (and (a) (b))))"
+    html = _report(domain, problem, "(make-b)")
+    section = html.split('<section class="step" id="step-goal" data-node="goal">', 1)[1]
+    assert '<p class="text">A holds initially and fulfills the goal.</p>' in section
+    assert [node["data-node"] for node in _parse(html).nodes] == ["init", "0", "goal"]

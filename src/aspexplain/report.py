@@ -70,23 +70,24 @@ def _by_step(entries: Sequence[StepExplanation]) -> dict[int, str]:
 
 
 def _sections(explanation: Explanation, extras: ReportExtras) -> str:
+    """One section per step, and one for the goal when something is said of it (the facts
+    that Init alone fulfills, or a note)."""
     step_template = _template("step.html")
     texts = _by_step(explanation.explanations)
     causal = _by_step(explanation.causal_explanations)
     superfluous = set(explanation.superfluous_steps)
     goal = len(explanation.plan)
+    shown = list(range(goal))
+    if goal in texts or goal in causal or goal in extras.step_notes:
+        shown.append(goal)
     sections = []
-    for step in range(goal + 1):
-        if step == goal and goal not in texts and goal not in causal and goal not in \
-                extras.step_notes:
-            break
+    for step in shown:
         notes = extras.step_notes.get(step, ())
-        is_goal = step == goal
         sections.append(_fill(step_template, {
             "classes": " superfluous" if step in superfluous else "",
-            "node": GOAL if is_goal else str(step),
-            "number": "Goal" if is_goal else str(step),
-            "action": "" if is_goal else escape(explanation.plan[step]),
+            "node": GOAL if step == goal else str(step),
+            "number": "Goal" if step == goal else str(step),
+            "action": "" if step == goal else escape(explanation.plan[step]),
             "superfluous_hidden": _hidden(step in superfluous),
             "text": escape(texts.get(step, "")),
             "causal": escape(causal.get(step, "")),

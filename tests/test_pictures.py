@@ -296,3 +296,10 @@ def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -
     section = html.split('<section class="step" id="step-goal" data-node="goal">', 1)[1]
     assert '<p class="text">A holds initially and fulfills the goal.</p>' in section
     assert [node["data-node"] for node in _parse(html).nodes] == ["init", "0", "goal"]
+
+
+def test_plans_of_up_to_7_steps_are_labelled_longer_ones_compact() -> None:
+    """As the README says: a plan of more than 7 steps is drawn compact."""
+    from aspexplain.timeline import _layout
+
+    assert _layout(7).labelled and not _layout(8).labelled

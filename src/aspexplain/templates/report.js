@@ -15,10 +15,14 @@
   }
 
   let selected = null;
+  let litNode = null;
   let lit = [];
 
-  // highlight the links of `node` (null: none) and dim the others
+  // highlight the links of `node` (null: none) and dim the others; a long plan repaints
+  // thousands of links, so nothing is done when `node` is already lit
   function light(node) {
+    if (node === litNode) return;
+    litNode = node;
     for (const link of lit) link.classList.remove("hl");
     lit = node === null ? [] : linksOf.get(node);
     for (const link of lit) link.classList.add("hl");

@@ -300,6 +300,6 @@ def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -
 
 def test_plans_of_up_to_7_steps_are_labelled_longer_ones_compact() -> None:
     """As the README says: a plan of more than 7 steps is drawn compact."""
-    from aspexplain.timeline import _layout
+    from aspexplain.timeline import layout_of
 
-    assert _layout(7).labelled and not _layout(8).labelled
+    assert layout_of(7).labelled and not layout_of(8).labelled

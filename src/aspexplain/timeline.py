@@ -34,8 +34,9 @@ MAX_STACK = 8  # arcs between the same two boxes stacked one above the other, at
 
 
 @dataclass(frozen=True)
-class _Layout:
-    """Where things go: box centres `gap` apart, arcs starting at the boxes' edges."""
+class Layout:
+    """Where things go for a plan of some length (`layout_of`): box centres `gap` apart,
+    arcs starting at the boxes' edges; `labelled` boxes name their action."""
 
     gap: int
     labelled: bool
@@ -68,10 +69,10 @@ class _Layout:
         return not self.labelled and (arc.producer == INIT or arc.consumer == GOAL)
 
 
-def _layout(steps: int) -> _Layout:
+def layout_of(steps: int) -> Layout:
     gap = max(NARROWEST_GAP, min(WIDEST_GAP, WIDTH_TO_FILL // (steps + 2)))
     gap -= gap % 2  # even, so every arc's half span is a whole number
-    return _Layout(gap, gap >= LABELLED_GAP)
+    return Layout(gap, gap >= LABELLED_GAP)
 
 
 def _position(end: Producer | Consumer, steps: int) -> int:
@@ -94,7 +95,7 @@ class _Rise:
     rise: int  # the arc's height above (or depth below) the line, in pixels
 
 
-def _rises(arcs: Sequence[Arc], layout: _Layout, steps: int) -> list[_Rise]:
+def _rises(arcs: Sequence[Arc], layout: Layout, steps: int) -> list[_Rise]:
     placed = []
     for bundle in by_ends(arcs).values():
         for rank, arc in enumerate(bundle):
@@ -108,7 +109,7 @@ def _rises(arcs: Sequence[Arc], layout: _Layout, steps: int) -> list[_Rise]:
     return placed
 
 
-def _node(end: Producer | Consumer, label: str, layout: _Layout, steps: int, axis: int,
+def _node(end: Producer | Consumer, label: str, layout: Layout, steps: int, axis: int,
           superfluous: bool) -> str:
     x = layout.x(_position(end, steps))
     width, height = layout.box_width, layout.box_height
@@ -130,7 +131,7 @@ def _node(end: Producer | Consumer, label: str, layout: _Layout, steps: int, axi
     return "".join(parts)
 
 
-def _link(placed: _Rise, layout: _Layout, steps: int, axis: int,
+def _link(placed: _Rise, layout: Layout, steps: int, axis: int,
           notes: Mapping[tuple[str, Producer, str, Consumer], str]) -> str:
     arc = placed.arc
     x1 = layout.x(_position(arc.producer, steps))
@@ -172,7 +173,7 @@ def timeline_svg(plan: Sequence[str], superfluous: Sequence[int], arcs: Sequence
     for what other parts say about one link (a D-link's counterfactual witness).
     """
     steps = len(plan)
-    layout = _layout(steps)
+    layout = layout_of(steps)
     placed = _rises(arcs, layout, steps)
     label_room = 16 if layout.labelled else 0
     above = max((p.rise for p in placed if p.arc.kind != "D"), default=0) + label_room

@@ -85,10 +85,24 @@ class _PassesWhen(Deadline):
         return -1.0 if self.done() else None
 
 
+def _wide_task(width: int) -> Task:
+    """Step 0 does nothing the goal needs, so no bound refutes its questions in bulk: each of
+    the `width` facts that step 1 clears and step 2 reads is a question of step 0."""
+    facts = " ".join(f"(p{i})" for i in range(width))
+    domain = f"""(define (domain wide) (:requirements :strips :negative-preconditions)
+      (:predicates {facts} (idle) (done))
+      (:action idle :effect (idle))
+      (:action clear :effect (and {" ".join(f"(not (p{i}))" for i in range(width))}))
+      (:action finish :precondition (and {" ".join(f"(not (p{i}))" for i in range(width))})
+        :effect (done)))"""
+    problem = f"(define (problem w) (:domain wide) (:init {facts}) (:goal (done)))"
+    return load(domain, problem, "(idle)\n(clear)\n(finish)\n").task
+
+
 def test_questions_of_one_step_stop_at_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
     from aspexplain import decisions
 
-    task = _sat_task(20)
+    task = _wide_task(200)
     asked: list[int] = []
     original = decisions._Step.demands
     monkeypatch.setattr(decisions._Step, "demands",

@@ -209,6 +209,29 @@ class _Step:
         else:
             self.droppable = True if lits.greedy_reaches(self.bits, t + 1) else None
 
+    def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
+        """The negations (consumed later, false in s_t) that `demands` does not refute by its
+        first bound alone, found in bulk rather than by a question each.
+
+        With a goal fact g missing from the relaxed run without t, and p its last producer, a
+        negation other than g whose first consumer after t comes after p is refuted (see
+        `demands`). So only the preconditions of steps t+1..p, and g, are worth asking: when
+        those are fewer than the consumed literals, they are what is asked.
+        """
+        if self.missing:
+            last, goal = self.missing[0]
+            pre = self.lits.pre
+            window = {goal}
+            budget = len(consumed)
+            for j in range(self.t + 1, last + 1):
+                budget -= len(pre[j])
+                if budget < 0:
+                    break
+                window.update(pre[j])
+            else:
+                return [n for n in sorted(window) if n not in state]
+        return [n for n in consumed if n not in state]
+
     def demands(self, negation: int) -> bool | None:
         """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
         lits, t = self.lits, self.t
@@ -297,7 +320,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             continue
         step = _Step(lits, bits, t)
         late = False
-        for asked, negation in enumerate(n for n in consumed if n not in state):
+        for asked, negation in enumerate(step.worth_asking(consumed, state)):
             # a step can hold thousands of questions, each a run over the later steps: past
             # the deadline, the rest go to the search, which leaves them undecided
             late = late or (asked % 32 == 31 and deadline.passed())

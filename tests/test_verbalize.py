@@ -73,7 +73,8 @@ def test_default_words_from_names() -> None:
     assert words_of("inFridge") == "in fridge"
     assert words_of("pick-up") == "pick up"
     assert words_of("at_robot") == "at robot"
-    assert words_of("ASK-HUMAN") == "ASK HUMAN"
+    assert words_of("ASK-HUMAN") == "ask human"  # all upper case: lower-cased
+    assert words_of("openURL") == "open URL"  # an upper-case part of a mixed name stays
 
 
 def test_plan_explainer_format() -> None:
@@ -127,4 +128,5 @@ def test_lexicon_beside_the_domain_is_found_and_can_be_overridden(tmp_path: Path
     given = aspexplain.explain(EXAMPLES / "coke" / "domain.pddl",
                                EXAMPLES / "coke" / "problem.pddl", EXAMPLES / "coke" / "plan",
                                lexicon=lexicon)
-    assert given.explanations[1].text.startswith("Handing over coke results in not coke in fridge")
+    assert given.explanations[1].text.startswith("Handing over coke results in coke not being in "
+                                                      "fridge")

@@ -14,10 +14,11 @@ A lexicon (`lexicon.toml` next to the domain, or `--lexicon FILE`) looks like th
 `{0}`, `{1}` .. are the arguments in order, worded by `[objects]`; `{{` and `}}` write braces.
 Nothing else may stand in braces: the slots are filled here, not by `str.format`, whose format
 specs and field access let a lexicon crash a run or pad a phrase to hundreds of MB. Every entry
-is optional; what a lexicon leaves out gets the default wording. Names match the domain
-case-insensitively, so two keys of a section that differ only in case are an error. Predicates
-and actions must be the domain's; objects the problem lacks are ignored, since one lexicon
-beside a domain serves all of its problems.
+is optional; what a lexicon leaves out gets the default wording (the rules are in
+`aspexplain.naming`; `aspexplain lexicon DOMAIN` writes them out as a starter lexicon).
+Names match the domain case-insensitively, so two keys of a section that differ only in case
+are an error. Predicates and actions must be the domain's; objects the problem lacks are
+ignored, since one lexicon beside a domain serves all of its problems.
 """
 
 from __future__ import annotations
@@ -29,8 +30,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from aspexplain.errors import AspexplainError, Location
+from aspexplain.naming import action_template, object_words, predicate_template, words
 from aspexplain.pddl import Domain
-from aspexplain.task import Atom, Fact, Step
+from aspexplain.task import Fact, Step
 
 LEXICON_NAME = "lexicon.toml"
 SECTIONS = ("objects", "predicates", "actions")
@@ -42,10 +44,8 @@ class LexiconError(AspexplainError):
 
 
 def words_of(name: str) -> str:
-    """`inFridge` -> `in fridge`, `pick-up` -> `pick up`, `at_robot` -> `at robot`."""
-    spaced = re.sub(r"(?<=[a-z0-9])(?=[A-Z])|[-_]+", " ", name)
-    return " ".join(part if part.isupper() and len(part) > 1 else part.lower()
-                    for part in spaced.split())
+    """`inFridge` -> `in fridge`, `pick-up` -> `pick up`, `AT_ROBOT` -> `at robot`."""
+    return " ".join(words(name))
 
 
 @dataclass(frozen=True)
@@ -58,7 +58,7 @@ class Lexicon:
     actions: dict[str, str] = field(default_factory=dict)
 
     def object(self, name: str) -> str:
-        return self.objects.get(name.lower(), name)
+        return self.objects.get(name.lower()) or object_words(name)
 
     def fact(self, fact: Fact) -> str:
         atom = fact.atom
@@ -68,22 +68,17 @@ class Lexicon:
         if template is not None:
             return fill(template, args)
         positive = self.true_phrases.get(atom.predicate.lower())
-        wording = fill(positive, args) if positive is not None else _default_atom(atom, args)
-        return wording if fact.positive else f"not {wording}"
+        if positive is not None:
+            wording = fill(positive, args)
+            return wording if fact.positive else f"not {wording}"
+        return fill(predicate_template(atom.predicate, len(args), fact.positive), args)
 
     def action(self, step: Step) -> str:
         args = [self.object(a) for a in step.args]
         template = self.actions.get(step.action.lower())
         if template is not None:
             return fill(template, args)
-        return " ".join([words_of(step.action), *args])
-
-
-def _default_atom(atom: Atom, args: list[str]) -> str:
-    """`(inFridge coke)` -> `coke in fridge`, `(on a b)` -> `a on b`, `(handempty)` as is."""
-    if not args:
-        return words_of(atom.predicate)
-    return " ".join([args[0], words_of(atom.predicate), *args[1:]])
+        return fill(action_template(step.action, len(args)), args)
 
 
 # What a phrase may hold besides text: `{{`, `}}` and plain argument slots `{N}`.

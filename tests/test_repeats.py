@@ -40,9 +40,10 @@ def test_every_producer_is_a_link_but_one_sentence_per_fact_and_consumer() -> No
     e_on = {link.producer for link in explanation.e_links if link.fact == "(on)"}
     assert e_on == set(range(6))
     step5 = explanation.explanations[4].text
-    assert step5 == ("Not done holds initially and requires toggle. Toggle (steps 0–3) results "
-                     "in on, which requires toggle (step 4). Toggle results in on, which "
-                     "enables finish.")
+    # every toggle produces on for finish (overdetermination): one sentence names them all
+    assert step5 == ("Not done holds initially and requires toggling. Toggling (steps 0–3) "
+                     "results in on, which requires toggling (step 4). Toggling (steps 0–5) "
+                     "results in on, which enables finishing.")
 
 
 def test_no_sentence_repeats_within_a_paragraph() -> None:

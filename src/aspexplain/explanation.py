@@ -143,18 +143,44 @@ class Demander:
 
 
 @dataclass(frozen=True)
+class Sentence:
+    """One sentence of an explanation, the links it words and the objects it mentions.
+
+    `links` are link groups (for the causal contrast, causal links), spelled out one link per
+    producer in JSON; `referents` are the objects of its fact(s) and steps, in the order they
+    first appear, so that a robot can point at them while it speaks.
+    """
+
+    text: str
+    links: tuple[LinkGroup | CausalLink, ...] = ()
+    referents: tuple[str, ...] = ()
+
+    def mentions(self, name: str) -> bool:
+        """Whether the sentence's facts or steps name object `name` (case-insensitively)."""
+        return name.lower() in (referent.lower() for referent in self.referents)
+
+    def to_json(self) -> dict[str, Any]:
+        links = [link.to_json() for entry in self.links
+                 for link in (entry.links() if isinstance(entry, LinkGroup) else (entry,))]
+        return {"text": self.text, "links": links, "referents": list(self.referents)}
+
+
+@dataclass(frozen=True)
 class StepExplanation:
     """The words for one step: its index, its action as in the plan, and the sentences.
 
     A last entry with action "goal" holds what Init alone contributes to the goal, if anything.
+    `text` is the sentences joined; `sentences` keeps them apart with their links.
     """
 
     step: int
     action: str
     text: str
+    sentences: tuple[Sentence, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        return {"step": self.step, "action": self.action, "text": self.text}
+        return {"step": self.step, "action": self.action, "text": self.text,
+                "sentences": [sentence.to_json() for sentence in self.sentences]}
 
 
 @dataclass(frozen=True)
@@ -205,6 +231,14 @@ class Explanation:
     @property
     def d_links(self) -> tuple[Link, ...]:
         return tuple(link for link in self.links if link.kind == "D")
+
+    def step(self, index: int) -> StepExplanation:
+        """The explanation of step `index` (from 0), for a robot that explains each step just
+        before or after it executes it; IndexError for a step the plan does not have."""
+        if not 0 <= index < len(self.plan):
+            raise IndexError(f"step {index}: the plan has steps 0 to {len(self.plan) - 1}"
+                             if self.plan else f"step {index}: the plan has no steps")
+        return self.explanations[index]
 
     def to_json(self) -> dict[str, Any]:
         """The JSON form as a dict, not a string: `json.dumps(explanation.to_json())` gives what

@@ -11,10 +11,11 @@ from aspexplain.verbalize import DASH
 
 
 def to_text(entries: Sequence[StepExplanation]) -> str:
-    """One paragraph per step, opened by the step's number and action."""
+    """One paragraph per step, opened by the step's number and action (or "Goal", "Summary")."""
     paragraphs = []
     for entry in entries:
-        heading = "Goal" if entry.action == "goal" else f"{entry.step} {entry.action}"
+        heading = ("Goal" if entry.action == "goal" else "Summary" if entry.action == "summary"
+                   else f"{entry.step} {entry.action}")
         paragraphs.append(f"{heading}\n{entry.text}\n")
     return "\n".join(paragraphs)
 
@@ -37,9 +38,12 @@ def _dump(data: dict[str, Any]) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
-def to_json(explanation: Explanation, entries: Sequence[StepExplanation]) -> str:
+def to_json(explanation: Explanation, entries: Sequence[StepExplanation],
+            summary: StepExplanation | None = None) -> str:
     data = explanation.to_json()
     data["explanations"] = [entry.to_json() for entry in entries]
+    if summary is not None:
+        data["summary"] = summary.to_json()
     return _dump(data)
 
 

@@ -6,10 +6,13 @@ one kind to one consumer share a sentence. A D-link from a step more than one st
 "earlier". `causal_explanations` words the causal links the standard way, for comparison.
 
 Links come in groups (one fact, one consumer, all its producers), and a group is one sentence:
-"Toggle (steps 0-4) results in on, which requires toggle (step 5)." (with an en dash). So
-the text grows with the groups, not with producers times consumers. Where a producer and the
-consumer would read the same, both carry their step numbers, and no sentence is said twice
-in one paragraph.
+"Toggling (steps 0-4) results in on, which requires toggling (step 5)." (with an en dash). So
+the text grows with the groups, not with producers times consumers. A fact that several steps
+produce for one consumer (overdetermination, the paper's Sect. IV-B.2) is said as a fact, in
+every producer's paragraph: "Both serving coffee and serving water result in having served a
+drink, which fulfills the goal."; three or more "A, B and C all result in ..". Where a
+producer and the consumer would read the same, both carry their step numbers, and no sentence
+is said twice in one paragraph.
 """
 
 from __future__ import annotations
@@ -20,9 +23,11 @@ from collections.abc import Callable, Iterable, Sequence
 from aspexplain.explanation import (
     GOAL,
     INIT,
+    CausalLink,
     Consumer,
     Explanation,
     LinkGroup,
+    Sentence,
     StepExplanation,
 )
 from aspexplain.lexicon import Lexicon
@@ -77,6 +82,18 @@ class _Words:
     def consumer(self, consumer: Consumer) -> str:
         return "the goal" if consumer == GOAL else self.step(int(consumer))
 
+    def referents(self, steps: Iterable[int], facts: Iterable[str],
+                  consumer: Consumer) -> tuple[str, ...]:
+        """The objects named by the producers, the facts and the consumer, each once."""
+        found: dict[str, None] = {}
+        for step in steps:
+            found.update(dict.fromkeys(self.task.steps[step].args))
+        for fact in facts:
+            found.update(dict.fromkeys(self.facts[fact].atom.args))
+        if consumer != GOAL:
+            found.update(dict.fromkeys(self.task.steps[int(consumer)].args))
+        return tuple(found)
+
 
 def _initially(facts: Sequence[str], verb: str, consumer: str) -> str:
     """"A and B hold initially and require C": several Init links of one kind, one sentence."""
@@ -85,13 +102,26 @@ def _initially(facts: Sequence[str], verb: str, consumer: str) -> str:
     return _sentence(f"{_join(facts)} hold initially and {verb} {consumer}")
 
 
-def _link_sentence(words: _Words, kind: str, steps: Sequence[int], fact: str,
-                   consumer: Consumer) -> str:
-    """One sentence for the links of one fact from `steps` (in plan order) to `consumer`.
+def producers_subject(producers: Sequence[str], after: str = "") -> tuple[str, str]:
+    """The subject and its verb "result(s)" for one or more producers of one fact.
+
+    Overdetermination (the paper's (8)) is said as a fact: "Both A and B result in ..",
+    "A, B and C all result in ..", and one repeated action "A (steps 0-9) results in ..".
+    """
+    if len(producers) == 1:
+        return producers[0] + after, "results"
+    if len(producers) == 2:
+        return f"both {producers[0]} and {producers[1]}{after}", "result"
+    return f"{_join(producers)}{after} all", "result"
+
+
+def _link_sentence(words: _Words, kind: str, group: LinkGroup) -> Sentence:
+    """One sentence for the links of one fact from its steps (in plan order) to a consumer.
 
     Producers that read the same are named once, with their step numbers when there are
     several; when a producer reads like the consumer, both carry their step numbers.
     """
+    steps, fact, consumer = group.steps, group.fact, group.consumer
     by_wording: dict[str, list[int]] = {}
     for step in steps:
         by_wording.setdefault(words.step(step), []).append(step)
@@ -100,14 +130,17 @@ def _link_sentence(words: _Words, kind: str, steps: Sequence[int], fact: str,
     producers = [f"{wording} ({steps_phrase(own)})" if same or len(own) > 1 else wording
                  for wording, own in by_wording.items()]
     earlier = kind == "D" and consumer != GOAL and int(consumer) - steps[-1] > 1
-    subject = _join(producers) + (" earlier" if earlier else "")
-    verb = "results" if len(producers) == 1 else "result"
+    subject, verb = producers_subject(producers, " earlier" if earlier else "")
+    links = (LinkGroup(group.kind, fact, consumer, False, steps),)
+    referents = words.referents(steps, [fact], consumer)
     if consumer == GOAL:
-        return _sentence(f"{subject} {verb} in {words.fact(fact)}, which fulfills the goal")
+        text = _sentence(f"{subject} {verb} in {words.fact(fact)}, which fulfills the goal")
+        return Sentence(text, links, referents)
     if same:
         target = f"{target} (step {consumer})"
     which = "requires" if kind == "D" else "enables"
-    return _sentence(f"{subject} {verb} in {words.fact(fact)}, which {which} {target}")
+    text = _sentence(f"{subject} {verb} in {words.fact(fact)}, which {which} {target}")
+    return Sentence(text, links, referents)
 
 
 def _consumer_order(consumer: Consumer) -> tuple[int, int]:
@@ -149,43 +182,77 @@ class _Index:
         return sorted(found, key=lambda g: (_consumer_order(g.consumer), g.fact))
 
 
-def _init_sentence(words: _Words, index: _Index, kind: str, consumer: Consumer) -> list[str]:
-    facts = [words.fact(group.fact) for group in index.consumed(consumer)
-             if group.kind == kind and group.init]
-    if not facts:
+def _init_sentence(words: _Words, index: _Index, kind: str, consumer: Consumer) -> list[Sentence]:
+    groups = [group for group in index.consumed(consumer) if group.kind == kind and group.init]
+    if not groups:
         return []
+    facts = [words.fact(group.fact) for group in groups]
     if consumer == GOAL:
-        return [_initially(facts, "fulfill", "the goal")]
-    return [_initially(facts, "require" if kind == "D" else "enable", words.consumer(consumer))]
+        text = _initially(facts, "fulfill", "the goal")
+    else:
+        text = _initially(facts, "require" if kind == "D" else "enable",
+                          words.consumer(consumer))
+    links = tuple(LinkGroup(g.kind, g.fact, g.consumer, True, ()) for g in groups)
+    return [Sentence(text, links, words.referents((), [g.fact for g in groups], consumer))]
 
 
-def _paragraphs(task: Task, sentences_of: Callable[[int], list[str]],
-                closing: list[str]) -> list[StepExplanation]:
-    result = []
-    for step in task.steps:
-        sentences = list(dict.fromkeys(sentences_of(step.index)))  # each said once
-        text = " ".join(sentences) or "Nothing in the plan's links explains this step."
-        result.append(StepExplanation(step.index, str(step), text))
+def _said_once(sentences: Iterable[Sentence]) -> list[Sentence]:
+    """Each text once, with the links and referents of every sentence that read so."""
+    merged: dict[str, Sentence] = {}
+    for sentence in sentences:
+        first = merged.get(sentence.text)
+        if first is None:
+            merged[sentence.text] = sentence
+        elif sentence is not first:
+            merged[sentence.text] = Sentence(
+                first.text, first.links + sentence.links,
+                tuple(dict.fromkeys(first.referents + sentence.referents)))
+    return list(merged.values())
+
+
+def paragraph(step: int, action: str, sentences: Iterable[Sentence]) -> StepExplanation:
+    """A step's explanation from its sentences, each said once."""
+    kept = tuple(_said_once(sentences))
+    text = " ".join(s.text for s in kept) or "Nothing in the plan's links explains this step."
+    return StepExplanation(step, action, text, kept)
+
+
+def _paragraphs(task: Task, sentences_of: Callable[[int], list[Sentence]],
+                closing: list[Sentence]) -> list[StepExplanation]:
+    result = [paragraph(step.index, str(step), sentences_of(step.index)) for step in task.steps]
     if closing:
-        result.append(StepExplanation(len(task.steps), "goal", " ".join(closing)))
+        result.append(paragraph(len(task.steps), "goal", closing))
     return result
 
 
-def explanations(explanation: Explanation, task: Task, lexicon: Lexicon) -> list[StepExplanation]:
-    """One explanation per step (and one for the goal when Init alone fulfills part of it)."""
+ORDERS = ("d-first", "e-first")
+
+
+def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
+                 order: str = "d-first") -> list[StepExplanation]:
+    """One explanation per step (and one for the goal when Init alone fulfills part of it).
+
+    `order` "d-first" says why a step is required before what it makes possible, as the
+    paper's demonstrator did; "e-first" the other way round (the paper's Sect. VII).
+    """
     words = _Words(task, lexicon)
     index = _Index(explanation.link_groups)
+    enabling: dict[int, Sentence] = {}  # one sentence per E-group, said by each producer
 
-    def sentences_of(step: int) -> list[str]:
+    def enabled_by(group: LinkGroup) -> Sentence:
+        if id(group) not in enabling:
+            enabling[id(group)] = _link_sentence(words, "E", group)
+        return enabling[id(group)]
+
+    def sentences_of(step: int) -> list[Sentence]:
         required = _init_sentence(words, index, "D", step)
         demanded = sorted((g for g in index.consumed(step) if g.kind == "D" and g.steps),
                           key=lambda g: (g.steps[0], g.fact))
-        required += [_link_sentence(words, "D", g.steps, g.fact, step) for g in demanded]
+        required += [_link_sentence(words, "D", g) for g in demanded]
         made = [str(fact) for fact in task.steps[step].effects()]
-        enabled = [_link_sentence(words, "E", [step], group.fact, group.consumer)
-                   for group in index.e_produced(step, made)]
+        enabled = [enabled_by(group) for group in index.e_produced(step, made)]
         enabled += _init_sentence(words, index, "E", step)
-        return required + enabled
+        return required + enabled if order == "d-first" else enabled + required
 
     return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL))
 
@@ -199,15 +266,32 @@ def causal_explanations(explanation: Explanation, task: Task,
                  for c in explanation.causal_links]
     index = _Index(as_groups)
 
-    def intended(step: int, group: LinkGroup) -> str:
+    def intended(step: int, group: LinkGroup) -> Sentence:
         target = ("fulfills the goal" if group.consumer == GOAL
                   else f"enables {words.consumer(group.consumer)}")
-        return _sentence(f"the robot executes {words.step(step)} in order to "
+        text = _sentence(f"the robot executes {words.step(step)} in order to "
                          f"achieve {words.fact(group.fact)}, which {target}")
+        return Sentence(text, (CausalLink(step, group.fact, group.consumer),),
+                        words.referents([step], [group.fact], group.consumer))
 
-    def sentences_of(step: int) -> list[str]:
+    def as_causal(sentences: list[Sentence]) -> list[Sentence]:
+        return [Sentence(s.text, tuple(CausalLink(INIT, link.fact, link.consumer)
+                                       for link in s.links), s.referents) for s in sentences]
+
+    def sentences_of(step: int) -> list[Sentence]:
         made = [str(fact) for fact in task.steps[step].effects()]
         produced = [intended(step, group) for group in index.e_produced(step, made)]
-        return produced + _init_sentence(words, index, "E", step)
+        return produced + as_causal(_init_sentence(words, index, "E", step))
 
-    return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL))
+    return _paragraphs(task, sentences_of, as_causal(_init_sentence(words, index, "E", GOAL)))
+
+
+def focus_on(entries: Iterable[StepExplanation], name: str) -> tuple[StepExplanation, ...]:
+    """The sentences whose facts or steps mention object `name`; a paragraph left with none
+    is dropped."""
+    kept = []
+    for entry in entries:
+        sentences = [sentence for sentence in entry.sentences if sentence.mentions(name)]
+        if sentences:
+            kept.append(paragraph(entry.step, entry.action, sentences))
+    return tuple(kept)

@@ -1,8 +1,10 @@
-"""The four paper examples give exactly the links of design.md section 4, and their goldens."""
+"""The paper's examples give exactly the links of design.md section 4 (and the drinks of its
+Sect. IV-B.2), and their goldens: step by step, and summarized."""
 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -17,6 +19,7 @@ RUNS = {
     "chair-hallway": ("chair", "hallway.pddl", "expected-hallway"),
     "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office"),
     "door": ("door", "problem.pddl", "expected"),
+    "drinks": ("drinks", "problem.pddl", "expected"),
 }
 
 # design.md section 4, written out with this project's argument names
@@ -52,6 +55,15 @@ LINKS = {
         ("E", 1, "(inLab)", GOAL),
         ("D", 0, "(not (soundProtected))", 2),
         ("E", 2, "(soundProtected)", GOAL),
+    },
+    # overdetermination (the paper's Sect. IV-B.2): both steps produce servedDrink
+    "drinks": {
+        ("D", INIT, "(not (servedCoffee))", 0),
+        ("D", INIT, "(not (servedWater))", 1),
+        ("E", 0, "(servedCoffee)", GOAL),
+        ("E", 0, "(servedDrink)", GOAL),
+        ("E", 1, "(servedDrink)", GOAL),
+        ("E", 1, "(servedWater)", GOAL),
     },
 }
 
@@ -123,3 +135,40 @@ def test_causal_links_of_coke_are_the_standard_approach() -> None:
 def test_demanders_of_proxemics_need_not_be_preconditions() -> None:
     demanders = {(d.fact, d.step) for d in _explain("proxemics").demanders}
     assert ("(violation)", 1) in demanders
+
+
+def summary_golden(run: str) -> tuple[list[str], Path]:
+    """The arguments of a summary run and its golden file."""
+    folder, _, expected = RUNS[run]
+    return [*golden_args(run), "--summary"], EXAMPLES / folder / f"{expected}-summary.txt"
+
+
+@pytest.mark.parametrize("run", sorted(RUNS))
+def test_summary_matches_golden(run: str) -> None:
+    args, golden = summary_golden(run)
+    result = run_cli(*args)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == golden.read_text()
+
+
+def test_drinks_say_overdetermination_as_a_fact_and_keep_one_link_per_producer() -> None:
+    """The paper's (8), in both producers' paragraphs; JSON keeps both links apart."""
+    explanation = _explain("drinks")
+    both = ("Both serving coffee and serving water result in having served a drink, which "
+            "fulfills the goal.")
+    assert [both in entry.text for entry in explanation.explanations] == [True, True]
+    drink = [link.producer for link in explanation.links if link.fact == "(servedDrink)"]
+    assert drink == [0, 1]
+    sentence = next(s for s in explanation.explanations[0].sentences if s.text == both)
+    assert [link["producer"] for link in sentence.to_json()["links"]] == [0, 1]
+
+
+def test_coke_summary_makes_no_transitive_claim() -> None:
+    """The paper's false inference (10), "serving coke achieves there being coke in the
+    fridge", is what chaining causal links gives; the summary follows E-links only."""
+    result = run_cli(*summary_golden("coke")[0])
+    assert result.returncode == 0, result.stderr
+    claims = [s for s in result.stdout.split(". ") if "there being coke in the fridge" in s]
+    assert claims == ["Refilling the fridge leads to there being coke in the fridge"]
+    assert "Serving coke achieves" not in result.stdout
+    assert "Refilling the fridge repairs what serving coke did" in result.stdout

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from conftest import EXAMPLES, REPO, run_cli
-from test_examples import RUNS, golden_args
+from test_examples import RUNS, golden_args, summary_golden
 from test_verbalize import BLOCKS_GOLDEN, blocks_args
 
 
@@ -28,6 +28,8 @@ def main() -> int:
         for suffix, extra in ((".json", ["--format", "json"]), (".txt", [])):
             if not _write(golden_args(run) + extra, EXAMPLES / folder / f"{expected}{suffix}"):
                 return 1
+        if not _write(*summary_golden(run)):
+            return 1
     if blocks_args() and not _write(blocks_args(), BLOCKS_GOLDEN):
         return 1
     return 0

@@ -6,10 +6,21 @@
 from __future__ import annotations
 
 import sys
+import tempfile
 from pathlib import Path
 
 from conftest import EXAMPLES, REPO, run_cli
 from test_examples import RUNS, golden_args, summary_golden
+from test_naming import (
+    CORPUS_PARAGRAPHS,
+    DEFAULT_WORDING,
+    LEXICONS,
+    STARTERS,
+    corpus_paragraph_args,
+    corpus_paragraph_skip,
+    starter_args,
+    without_lexicon,
+)
 from test_verbalize import BLOCKS_GOLDEN, blocks_args
 
 
@@ -32,6 +43,24 @@ def main() -> int:
             return 1
     if blocks_args() and not _write(blocks_args(), BLOCKS_GOLDEN):
         return 1
+    return _default_wording()
+
+
+def _default_wording() -> int:
+    """The examples without their lexicons, corpus paragraphs, starter lexicons."""
+    for run in RUNS:
+        with tempfile.TemporaryDirectory() as folder:
+            if not _write(without_lexicon(run, Path(folder)), DEFAULT_WORDING / f"{run}.txt"):
+                return 1
+    for name in CORPUS_PARAGRAPHS:
+        reason = corpus_paragraph_skip(name)
+        if reason:
+            print(f"skipped {name}: {reason}")
+        elif not _write(corpus_paragraph_args(name), DEFAULT_WORDING / f"{name}.txt"):
+            return 1
+    for name, (domain, _) in STARTERS.items():
+        if domain.is_file() and not _write(starter_args(name), LEXICONS / f"{name}.toml"):
+            return 1
     return 0
 
 

@@ -14,7 +14,11 @@ The rules, in order (each a phrase template with `{0}`, `{1}` .. slots, as a lex
   `pick-up b` -> `picking up b`. A name that is only a particle (`up`, `down`) is a move:
   `going up`.
 - Facts, by arity and by the predicate's words (negation puts "not" where it reads):
-  - no argument: the words (`handempty`, `not handempty`);
+  - no argument: after a leading preposition or participle, "being" or "having" (`inLab` ->
+    `being in lab`, `servedDrink` -> `having served drink`); before an inner preposition or a
+    last adjective, "being" (`chairInOffice` -> `chair being in office`, `labOpen` -> `lab
+    being open`), or before a last participle (`soundProtected` -> `being sound protected`);
+    else the words (`handempty`, `not handempty`);
   - "have .."/"has ..": `{0} having ..` (`r1 having rock analysis w1`); "can ..":
     `{0} being able to ..`;
   - one word ending in "-ing", or a common verb (carry, hold, contain ..): the verb before its
@@ -87,9 +91,14 @@ def _slots(start: int, stop: int) -> list[str]:
     return [f"{{{i}}}" for i in range(start, stop)]
 
 
+def is_gerund(word: str) -> bool:
+    """`holding`, `toggling`, not `bring` or `sing`: a vowel before the "-ing"."""
+    return word.isalpha() and word.endswith("ing") and any(c in _VOWELS for c in word[:-3])
+
+
 def gerund(verb: str) -> str:
     """serve -> serving, get -> getting, stack -> stacking, tie -> tying, see -> seeing."""
-    if verb.endswith("ing") or not verb.isalpha() or not verb.islower():
+    if is_gerund(verb) or not verb.isalpha() or not verb.islower():
         return verb
     if verb.endswith("ie"):
         return verb[:-2] + "ying"
@@ -115,11 +124,30 @@ def action_template(name: str, arity: int) -> str:
 def _is_noun(word: str) -> bool:
     return (word.isalpha() and word not in PREPOSITIONS and word not in ADJECTIVES
             and word not in ("no", "not", "non", "all", "some", "any")
-            and not word.endswith(_ADJECTIVE_ENDINGS) and not word.endswith("ing"))
+            and not word.endswith(_ADJECTIVE_ENDINGS) and not is_gerund(word))
 
 
 def _article(word: str) -> str:
     return "an" if word[0] in _VOWELS else "a"
+
+
+def _nullary(parts: list[str], positive: bool) -> str:
+    """A fact without arguments: `inLab` -> `being in lab`, `servedDrink` -> `having served
+    drink`, `chairInOffice` -> `chair being in office`, `labOpen` -> `lab being open`."""
+    text = _escape(" ".join(parts))
+    being = "being" if positive else "not being"
+    if len(parts) > 1:
+        if parts[0] in PREPOSITIONS:
+            return f"{being} {text}"
+        if parts[0].endswith("ed") and parts[0].isalpha():
+            return f"{'having' if positive else 'not having'} {text}"
+        inner = [i for i, part in enumerate(parts) if i and part in PREPOSITIONS]
+        if inner or parts[-1] in ADJECTIVES:
+            split = inner[0] if inner else len(parts) - 1
+            return f"{_escape(' '.join(parts[:split]))} {being} {_escape(' '.join(parts[split:]))}"
+        if parts[-1].endswith(_ADJECTIVE_ENDINGS):
+            return f"{being} {text}"
+    return text if positive else f"not {text}"
 
 
 def predicate_template(name: str, arity: int, positive: bool = True) -> str:
@@ -130,17 +158,17 @@ def predicate_template(name: str, arity: int, positive: bool = True) -> str:
     rest = " ".join(_slots(1, arity))
     after = f" {rest}" if rest else ""
     if arity == 0:
-        return shown if positive else f"not {shown}"
+        return _nullary(parts, positive)
     being = "being" if positive else "not being"
     if parts[0] in ("have", "has") and len(parts) > 1:
         having = "having" if positive else "not having"
         return f"{{0}} {having} {_escape(' '.join(parts[1:]))}{after}"
     if parts[0] == "can" and len(parts) > 1:
         return f"{{0}} {being} able to {_escape(' '.join(parts[1:]))}{after}"
-    if len(parts) == 1 and text.isalpha() and (text.endswith("ing") or text in VERBS):
+    if len(parts) == 1 and (is_gerund(text) or text in VERBS):
         phrase = " ".join([gerund(text), *_slots(0, arity)])
         return phrase if positive else f"not {phrase}"
-    if len(parts) > 1 and parts[0].endswith("ing") and parts[0].isalpha():
+    if len(parts) > 1 and is_gerund(parts[0]):
         return f"{{0}} {'' if positive else 'not '}{shown}{after}"
     if parts[0] == "at" and len(parts) > 1 and arity <= 2:
         if arity == 1:

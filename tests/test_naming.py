@@ -1,0 +1,181 @@
+"""The default wording without a lexicon (aspexplain.naming), and `aspexplain lexicon`.
+
+Goldens: one paragraph of each corpus domain and every example with its lexicon removed, in
+tests/data/default-wording/; starter lexicons in tests/data/lexicon/. A starter lexicon loaded
+unchanged must give the default wording byte for byte.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from aspexplain.naming import action_template, gerund, predicate_template, words
+from conftest import CORPUS, DATA, EXAMPLES, REPO, run_cli
+from test_examples import RUNS
+
+DEFAULT_WORDING = DATA / "default-wording"
+LEXICONS = DATA / "lexicon"
+CORPUS_ADL = Path(os.environ.get("ASPEXPLAIN_CORPUS_ADL", REPO.parent / "shared" / "corpus-adl"))
+
+# one paragraph (the step given) of a small plan of each domain; blocks has a whole golden in
+# test_verbalize.py
+CORPUS_PARAGRAPHS = {
+    "logistics": (CORPUS / "logistics", "p01", 2),
+    "gripper": (CORPUS / "gripper", "p01", 2),
+    "rovers": (CORPUS / "rovers", "p01", 0),
+    "miconic": (CORPUS_ADL / "miconic-fulladl", "p01", 1),
+}
+# starter lexicons: (domain, problem or None)
+STARTERS = {
+    "coke": (EXAMPLES / "coke" / "domain.pddl", EXAMPLES / "coke" / "problem.pddl"),
+    "door": (EXAMPLES / "door" / "domain.pddl", None),
+    "blocks": (CORPUS / "blocks" / "domain.pddl", CORPUS / "blocks" / "p01.pddl"),
+    "rovers": (CORPUS / "rovers" / "domain.pddl", None),
+}
+
+
+@pytest.mark.parametrize(("name", "expected"), [
+    ("serve", "serving"), ("move", "moving"), ("stack", "stacking"), ("get", "getting"),
+    ("drop", "dropping"), ("tie", "tying"), ("see", "seeing"), ("visit", "visiting"),
+    ("open", "opening"), ("refill", "refilling"), ("board", "boarding"), ("toggling", "toggling"),
+])
+def test_gerunds(name: str, expected: str) -> None:
+    assert gerund(name) == expected
+
+
+def test_the_issues_examples() -> None:
+    assert action_template("serve", 1) == "serving {0}"
+    assert action_template("RefillFridge", 0) == "refilling fridge"
+    assert action_template("drive-truck", 3) == "driving truck {0} {1} {2}"
+    assert action_template("pick-up", 1) == "picking up {0}"
+    assert action_template("up", 2) == "going up {0} {1}"  # miconic
+    assert predicate_template("served", 1) == "{0} being served"
+    assert predicate_template("served", 1, positive=False) == "{0} not being served"
+    assert predicate_template("clear", 1) == "{0} being clear"
+    assert predicate_template("at", 2) == "{0} being at {1}"
+    assert predicate_template("on", 2) == "{0} being on {1}"
+    assert words("COKE") == ["coke"]
+    assert words("INFRIDGE") == ["in", "fridge"]
+    assert words("ontable") == ["on", "table"]
+    assert words("attached") == ["attached"]
+
+
+@pytest.mark.parametrize(("name", "arity", "true", "false"), [
+    ("holding", 1, "holding {0}", "not holding {0}"),
+    ("handempty", 0, "handempty", "not handempty"),
+    ("package", 1, "{0} being a package", "{0} not being a package"),
+    ("airport", 1, "{0} being an airport", "{0} not being an airport"),
+    ("in-city", 2, "{0} being in city {1}", "{0} not being in city {1}"),
+    ("at-robby", 1, "robby being at {0}", "robby not being at {0}"),
+    ("carry", 2, "carrying {0} {1}", "not carrying {0} {1}"),
+    ("have_image", 3, "{0} having image {1} {2}", "{0} not having image {1} {2}"),
+    ("can_traverse", 3, "{0} being able to traverse {1} {2}",
+     "{0} not being able to traverse {1} {2}"),
+    ("supports", 2, "{0} supports {1}", "{0} does not support {1}"),
+    ("at_lander", 2, "{0} being at {1}", "{0} not being at {1}"),
+    ("calibration_target", 2, "the calibration target of {0} being {1}",
+     "the calibration target of {0} not being {1}"),
+    # miconic's names
+    ("origin", 2, "the origin of {0} being {1}", "the origin of {0} not being {1}"),
+    ("lift-at", 1, "lift being at {0}", "lift not being at {0}"),
+    ("going_up", 1, "{0} going up", "{0} not going up"),
+    ("boarded", 1, "{0} being boarded", "{0} not being boarded"),
+])
+def test_facts_by_arity(name: str, arity: int, true: str, false: str) -> None:
+    assert predicate_template(name, arity) == true
+    assert predicate_template(name, arity, positive=False) == false
+
+
+def corpus_paragraph_args(name: str) -> list[str]:
+    folder, problem, step = CORPUS_PARAGRAPHS[name]
+    return ["explain", str(folder / "domain.pddl"), str(folder / f"{problem}.pddl"),
+            str(folder / f"{problem}.plan"), "--step", str(step)]
+
+
+def corpus_paragraph_skip(name: str) -> str | None:
+    """Why this paragraph cannot be made here: no corpus, or a domain the reader refuses."""
+    folder = CORPUS_PARAGRAPHS[name][0]
+    if not (folder / "domain.pddl").is_file():
+        return f"no corpus at {folder}"
+    result = run_cli("validate", *corpus_paragraph_args(name)[1:4])
+    if result.returncode == 2 and "not supported" in result.stderr:
+        return f"{name} needs ADL: {result.stderr.strip()}"
+    return None
+
+
+@pytest.mark.parametrize("name", sorted(CORPUS_PARAGRAPHS))
+def test_corpus_paragraph_matches_golden(name: str) -> None:
+    reason = corpus_paragraph_skip(name)
+    if reason:
+        pytest.skip(reason)
+    result = run_cli(*corpus_paragraph_args(name))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (DEFAULT_WORDING / f"{name}.txt").read_text()
+
+
+def without_lexicon(run: str, folder: Path) -> list[str]:
+    """Copy an example's domain, problem and plan to `folder` (no lexicon.toml beside them)."""
+    source, problem, _ = RUNS[run]
+    for name in ("domain.pddl", problem, "plan"):
+        shutil.copy(EXAMPLES / source / name, folder / name)
+    return ["explain", str(folder / "domain.pddl"), str(folder / problem), str(folder / "plan")]
+
+
+@pytest.mark.parametrize("run", sorted(RUNS))
+def test_example_without_lexicon_matches_golden(run: str, tmp_path: Path) -> None:
+    result = run_cli(*without_lexicon(run, tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (DEFAULT_WORDING / f"{run}.txt").read_text()
+
+
+def starter_args(name: str) -> list[str]:
+    domain, problem = STARTERS[name]
+    return ["lexicon", str(domain), *([str(problem)] if problem else [])]
+
+
+@pytest.mark.parametrize("name", sorted(STARTERS))
+def test_starter_lexicon_matches_golden(name: str) -> None:
+    if not STARTERS[name][0].is_file():
+        pytest.skip(f"no corpus at {CORPUS}")
+    result = run_cli(*starter_args(name))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (LEXICONS / f"{name}.toml").read_text()
+
+
+def _round_trip(explain: list[str], tmp_path: Path) -> None:
+    """The starter lexicon of this domain and problem, loaded unchanged, words as no lexicon."""
+    lexicon = tmp_path / "starter.toml"
+    made = run_cli("lexicon", explain[1], explain[2])
+    assert made.returncode == 0, made.stderr
+    lexicon.write_text(made.stdout)
+    for extra in ([], ["--format", "json"], ["--summary"]):
+        plain = run_cli(*explain, *extra)
+        given = run_cli(*explain, *extra, "--lexicon", str(lexicon))
+        assert plain.returncode == given.returncode == 0, given.stderr
+        assert given.stdout == plain.stdout
+
+
+@pytest.mark.parametrize("run", sorted(RUNS))
+def test_starter_lexicon_unchanged_gives_the_default_wording(run: str, tmp_path: Path) -> None:
+    _round_trip(without_lexicon(run, tmp_path), tmp_path)
+
+
+@pytest.mark.parametrize("name", ["logistics", "gripper", "rovers"])
+def test_starter_lexicon_round_trip_on_the_corpus(name: str, tmp_path: Path) -> None:
+    if corpus_paragraph_skip(name):
+        pytest.skip(f"no corpus at {CORPUS}")
+    _round_trip(corpus_paragraph_args(name)[:4], tmp_path)
+
+
+def test_lexicon_command_usage() -> None:
+    three = run_cli("lexicon", "a", "b", "c")
+    assert three.returncode == 2
+    assert three.stderr == ("aspexplain: error: expected DOMAIN or DOMAIN PROBLEM, given 3 "
+                            "inputs (see aspexplain lexicon --help)\n")
+    missing = run_cli("lexicon", "no-such-domain.pddl")
+    assert missing.returncode == 2
+    assert missing.stderr == "aspexplain: no-such-domain.pddl: no such file\n"

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from conftest import EXAMPLES, REPO, run_cli
 from test_examples import RUNS, golden_args, summary_golden
+from test_focus import FOCUS, FOCUS_RUNS
 from test_naming import (
     CORPUS_PARAGRAPHS,
     DEFAULT_WORDING,
@@ -60,6 +61,9 @@ def _default_wording() -> int:
             return 1
     for name, (domain, _) in STARTERS.items():
         if domain.is_file() and not _write(starter_args(name), LEXICONS / f"{name}.toml"):
+            return 1
+    for name, args in FOCUS_RUNS.items():
+        if Path(args[1]).exists() and not _write(args, FOCUS / f"{name}.txt"):
             return 1
     return 0
 

@@ -227,3 +227,27 @@ def test_benchmark_help_says_a_whole_sentence() -> None:
                             capture_output=True, text=True, check=True, cwd=REPO)
     description = " ".join(result.stdout.split("\n\n")[1].split())
     assert description.endswith(".") and description[0].isupper(), description
+
+
+def _shown_runs() -> list[tuple[str, str]]:
+    """The README's outputs shown after "(`aspexplain ...`):", with their commands."""
+    return re.findall(r"\(`(aspexplain [^`]+)`\):\n\n```\n(.*?)```", README, re.DOTALL)
+
+
+@pytest.mark.parametrize(("command", "shown"), _shown_runs(), ids=lambda c: c[:60])
+def test_readme_shows_what_those_commands_print(command: str, shown: str) -> None:
+    from conftest import CORPUS, corpus_triples
+
+    if "../shared/corpus/" in command and not corpus_triples():
+        pytest.skip(f"no IPC corpus at {CORPUS}")
+    args = command.replace("../shared/corpus/", f"{CORPUS}/").split()[1:]
+    result = run_cli(*args)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == shown
+
+
+def test_readme_door_without_lexicon_is_the_golden() -> None:
+    shown = re.search(r"and step 2 of the door without its lexicon:\n\n```\n(.*?)```", README,
+                      re.DOTALL)[1]
+    golden = (REPO / "tests" / "data" / "default-wording" / "door.txt").read_text()
+    assert shown == golden.split("\n\n")[2]

@@ -1,5 +1,5 @@
 """The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`, and
-`aspexplain lexicon DOMAIN [PROBLEM]`.
+`aspexplain lexicon DOMAIN [PROBLEM]` (its options and those of the wording: `cli_words.py`).
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -29,7 +29,6 @@ if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
     from typing import NoReturn
 
-    from aspexplain.explanation import StepExplanation
     from aspexplain.sources import Loaded
 
 __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
@@ -160,64 +159,13 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
-    _add_word_options(explain)
-    _add_lexicon_command(commands)
+    from aspexplain import cli_words
+
+    cli_words.add_word_options(explain, _step_number)
+    cli_words.add_lexicon_command(
+        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
+        _limit("--max-input-mb", "MB"))
     return parser
-
-
-def _add_word_options(explain: argparse.ArgumentParser) -> None:
-    """What to say (a summary, or only some sentences) and in which order."""
-    explain.add_argument("--summary", action="store_true",
-                         help="a short account of the whole plan instead of every link: the "
-                         "steps that serve each goal fact through E-links, then the repairs "
-                         "(D-links); JSON adds it as \"summary\"")
-    explain.add_argument("--object", metavar="NAME", dest="focus_object",
-                         help="keep only the sentences whose fact or steps mention object NAME")
-    explain.add_argument("--steps", type=_step_range, metavar="A..B",
-                         help="keep only the paragraphs of steps A to B (from 0); like --step, "
-                         "JSON filters only its explanations")
-    explain.add_argument("--order", choices=("d-first", "e-first"), default="d-first",
-                         help="per step, why it is required (D-links) before what it makes "
-                         "possible (E-links), as the paper's demonstrator did (default), or "
-                         "the other way round")
-
-
-def _add_lexicon_command(commands: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    import argparse
-    import textwrap
-
-    sub = commands.add_parser(
-        "lexicon", help="print a starter lexicon.toml of the default wording",
-        description=textwrap.fill(
-            "Print a starter lexicon.toml: the default phrase for every predicate (true and "
-            "false) and action of DOMAIN and, with PROBLEM, every object, commented. Loaded "
-            "unchanged it words explanations exactly as no lexicon does; edit what reads "
-            "badly.", 78),
-        epilog=_epilog(["aspexplain lexicon examples/coke/domain.pddl > lexicon.toml",
-                        "aspexplain lexicon domain.pddl problem.pddl"],
-                       "the lexicon is written", (EXIT_BAD_INPUT,)),
-        formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub.add_argument("inputs", nargs="+", metavar="INPUT",
-                     help="DOMAIN, or DOMAIN PROBLEM (files, or '-' for one on standard input)")
-    from aspexplain.sources import DEFAULT_MAX_INPUT_MB
-
-    sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
-                     default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                     help=f"refuse an input larger than this (default: {DEFAULT_MAX_INPUT_MB})")
-    sub.set_defaults(command_parser=sub)
-
-
-def _step_range(text: str) -> tuple[int, int]:
-    """An argparse type: `A..B`, two step numbers with A <= B (checked against the plan later)."""
-    import argparse
-
-    first, dots, last = text.partition("..")
-    if not dots:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a range of steps A..B, such as 0..3")
-    start, stop = _step_number(first.strip()), _step_number(last.strip())
-    if start > stop:
-        raise argparse.ArgumentTypeError(f"'{text}': the first step is after the last")
-    return start, stop
 
 
 def _limit(name: str, unit: str) -> Callable[[str], float]:
@@ -257,19 +205,12 @@ def _step_number(text: str) -> int:
 
 def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain import cli_words
+
+    if cli_words.check_usage(arguments):
+        return
     command = arguments.command_parser
     inputs = arguments.inputs
-    if arguments.command == "lexicon":
-        if len(inputs) > 2:
-            command.error(f"expected DOMAIN or DOMAIN PROBLEM, given {len(inputs)} inputs")
-        if inputs.count(STDIN) > 1:
-            command.error("at most one of DOMAIN and PROBLEM can be '-' (standard input)")
-        return
-    if getattr(arguments, "step", None) is not None and getattr(arguments, "steps", None):
-        command.error("--step N and --steps A..B choose steps both: give one of them")
-    if getattr(arguments, "summary", False) and arguments.links == "causal":
-        command.error("--summary is made from E- and D-links, which --links causal does not "
-                      "compute")
     if len(inputs) not in (1, 3):
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
     if inputs.count(STDIN) > 1:
@@ -320,11 +261,16 @@ class _OutputError(Exception):
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain import cli_words
     from aspexplain.validate import validate
 
     command = arguments.command_parser
     if arguments.command == "lexicon":
-        return _lexicon(arguments)
+        lexicon, warnings = cli_words.starter(arguments, sys.stdin)
+        for warning in warnings:
+            _say(f"warning: {warning}")
+        _write(lexicon)
+        return EXIT_OK
     loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
         _say(f"warning: {warning}")
@@ -332,19 +278,7 @@ def _run(arguments: argparse.Namespace) -> int:
     if getattr(arguments, "step", None) is not None and arguments.step >= steps:
         command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                       if steps else f"--step {arguments.step}: the plan has no steps")
-    focus = getattr(arguments, "focus_object", None)
-    if focus is not None:
-        objects = {**loaded.domain.constants, **loaded.problem.objects}
-        if focus.lower() not in objects:
-            known = sorted(e.name.text for e in objects.values())
-            names = ", ".join(known[:10]) + (f" and {len(known) - 10} more"
-                                             if len(known) > 10 else "") or "none"
-            command.error(f"--object {focus}: the problem has no such object (its objects: "
-                          f"{names})")
-    if getattr(arguments, "steps", None) and arguments.steps[1] >= steps:
-        start, stop = arguments.steps
-        command.error(f"--steps {start}..{stop}: the plan's steps are 0 to {steps - 1}"
-                      if steps else f"--steps {start}..{stop}: the plan has no steps")
+    cli_words.check_focus(arguments, loaded)
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
         _write("valid\n")
@@ -357,29 +291,9 @@ def _run(arguments: argparse.Namespace) -> int:
     return _explain(arguments, loaded)
 
 
-def _lexicon(arguments: argparse.Namespace) -> int:
-    """`aspexplain lexicon DOMAIN [PROBLEM]`: the starter lexicon on stdout."""
-    from aspexplain.pddl import parse_domain, parse_problem
-    from aspexplain.scaffold import starter_lexicon
-    from aspexplain.sources import read_pddl, read_stream
-
-    max_mb = arguments.max_input_mb
-    texts = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN and sys.stdin is not None
-             else read_pddl(name, kind, max_mb)
-             for name, kind in zip(arguments.inputs, ("domain", "problem"), strict=False)]
-    domain, warnings = parse_domain(texts[0].text, texts[0].name)
-    problem = None
-    if len(texts) == 2:
-        problem, more = parse_problem(texts[1].text, texts[1].name, domain)
-        warnings += more
-    for warning in warnings:
-        _say(f"warning: {warning}")
-    _write(starter_lexicon(domain, problem))
-    return EXIT_OK
-
-
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
         superfluous_warnings,
@@ -397,18 +311,7 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
         _say(warning)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
-    if arguments.order != "d-first" and arguments.links != "causal":
-        from aspexplain.verbalize import explanations
-
-        entries = tuple(explanations(explanation, loaded.task, lexicon, arguments.order))
-    if arguments.step is not None:
-        entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
-    entries = _focus(arguments, entries)
-    summary = None
-    if arguments.summary:
-        from aspexplain.summary import summarize
-
-        summary = summarize(explanation, loaded.task, lexicon)
+    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
     if arguments.format == "json":
         output = to_json(explanation, entries, summary)
     elif arguments.format == "plan-explainer":
@@ -423,20 +326,6 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
              "is listed as undecided")
         return EXIT_TIMEOUT
     return EXIT_OK
-
-
-def _focus(arguments: argparse.Namespace, entries: Sequence[StepExplanation]
-           ) -> tuple[StepExplanation, ...]:
-    """--steps A..B keeps those steps' paragraphs; --object NAME the sentences naming NAME."""
-    kept = tuple(entries)
-    if arguments.steps:
-        start, stop = arguments.steps
-        kept = tuple(e for e in kept if start <= e.step <= stop and e.action != "goal")
-    if arguments.focus_object is not None:
-        from aspexplain.verbalize import focus_on
-
-        kept = focus_on(kept, arguments.focus_object)
-    return kept
 
 
 def _silence_stdout() -> None:

@@ -127,3 +127,15 @@ def test_bad_focus_is_one_line_exit_2(args: list[str], message: str) -> None:
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1
     assert message in result.stderr
+
+
+def test_object_focuses_the_summary_too() -> None:
+    if not corpus_triples():
+        pytest.skip(f"no IPC corpus at {CORPUS}")
+    gripper = CORPUS / "gripper"
+    args = ["explain", str(gripper / "domain.pddl"), str(gripper / "p01.pddl"),
+            str(gripper / "p01.plan"), "--summary"]
+    whole = _json(*args)["summary"]["sentences"]
+    focused = _json(*args, "--object", "ball1")["summary"]["sentences"]
+    assert focused == [s for s in whole if "ball1" in s["referents"]]
+    assert 0 < len(focused) < len(whole)

@@ -146,7 +146,7 @@ def chosen_words(arguments: argparse.Namespace, explanation: Explanation, loaded
                  lexicon: Lexicon, entries: Sequence[StepExplanation]
                  ) -> tuple[tuple[StepExplanation, ...], StepExplanation | None]:
     """The paragraphs to print (in --order, cut down by --step, --steps and --object) and the
-    summary, when --summary asks for it."""
+    summary, when --summary asks for it (cut down by --object too)."""
     from aspexplain.verbalize import explanations, focus_on
 
     kept = tuple(entries)
@@ -161,6 +161,13 @@ def chosen_words(arguments: argparse.Namespace, explanation: Explanation, loaded
         kept = focus_on(kept, arguments.focus_object)
     if not arguments.summary:
         return kept, None
+    from aspexplain.explanation import StepExplanation
     from aspexplain.summary import summarize
 
-    return kept, summarize(explanation, loaded.task, lexicon)
+    summary = summarize(explanation, loaded.task, lexicon)
+    if arguments.focus_object is not None:  # the summary's sentences are focused alike
+        focused = focus_on((summary,), arguments.focus_object)
+        summary = focused[0] if focused else StepExplanation(
+            summary.step, summary.action,
+            f"Nothing in the summary mentions {arguments.focus_object}.")
+    return kept, summary

@@ -41,6 +41,7 @@ for a person to correct.
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 PREPOSITIONS = frozenset((
     "at", "on", "in", "into", "onto", "under", "above", "below", "over", "near", "inside",
@@ -111,6 +112,7 @@ def gerund(verb: str) -> str:
     return verb + "ing"
 
 
+@lru_cache(maxsize=4096)  # a plan words the same few names thousands of times
 def action_template(name: str, arity: int) -> str:
     """`drive-truck` with 3 parameters -> `driving truck {0} {1} {2}`."""
     parts = words(name)
@@ -150,6 +152,7 @@ def _nullary(parts: list[str], positive: bool) -> str:
     return text if positive else f"not {text}"
 
 
+@lru_cache(maxsize=4096)
 def predicate_template(name: str, arity: int, positive: bool = True) -> str:
     """A fact's default phrase: `served` 1 -> `{0} being served` (`{0} not being served`)."""
     parts = words(name)

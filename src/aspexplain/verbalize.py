@@ -70,6 +70,7 @@ class _Words:
         self.lexicon = lexicon
         self.facts = {str(Fact(a, p)): Fact(a, p) for a in task.atoms for p in (True, False)}
         self.steps: dict[int, str] = {}
+        self.args = [step.args for step in task.steps]
 
     def fact(self, fact: str) -> str:
         return self.lexicon.fact(self.facts[fact])
@@ -86,8 +87,8 @@ class _Words:
                   consumer: Consumer) -> tuple[str, ...]:
         """The objects named by the producers, the facts and the consumer, each once."""
         found: dict[str, None] = {}
-        for step in steps:
-            found.update(dict.fromkeys(self.task.steps[step].args))
+        for args in dict.fromkeys(map(self.args.__getitem__, steps)):  # repeated steps once
+            found.update(dict.fromkeys(args))
         for fact in facts:
             found.update(dict.fromkeys(self.facts[fact].atom.args))
         if consumer != GOAL:

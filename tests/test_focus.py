@@ -121,6 +121,8 @@ def test_summary_in_json() -> None:
     (["--steps", "2..1"], "argument --steps: '2..1': the first step is after the last"),
     (["--step", "1", "--steps", "0..1"], "--step N and --steps A..B choose steps both"),
     (["--summary", "--links", "causal"], "--summary is made from E- and D-links"),
+    (["--summary", "--format", "plan-explainer"], "--format plan-explainer has no place for a "
+                                                  "summary"),
 ])
 def test_bad_focus_is_one_line_exit_2(args: list[str], message: str) -> None:
     result = run_cli("explain", str(EXAMPLES / "coke"), *args)

@@ -96,6 +96,9 @@ def check_usage(arguments: argparse.Namespace) -> bool:
         if arguments.summary and arguments.links == "causal":
             command.error("--summary is made from E- and D-links, which --links causal does "
                           "not compute")
+        if arguments.summary and arguments.format == "plan-explainer":
+            command.error("--format plan-explainer has no place for a summary: use --format "
+                          "text or json with --summary")
     return False
 
 

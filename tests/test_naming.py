@@ -8,11 +8,15 @@ unchanged must give the default wording byte for byte.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from aspexplain.lexicon import _check_phrase
 from aspexplain.naming import action_template, gerund, predicate_template, words
 from conftest import CORPUS, DATA, EXAMPLES, REPO, run_cli
 from test_examples import RUNS
@@ -179,3 +183,19 @@ def test_lexicon_command_usage() -> None:
     missing = run_cli("lexicon", "no-such-domain.pddl")
     assert missing.returncode == 2
     assert missing.stderr == "aspexplain: no-such-domain.pddl: no such file\n"
+
+
+NAMES = st.from_regex(r"[A-Za-z][A-Za-z0-9]{0,7}([-_][A-Za-z0-9]{1,7}){0,3}", fullmatch=True)
+
+
+@settings(max_examples=300, deadline=None)
+@given(name=NAMES, arity=st.integers(0, 4), positive=st.booleans())
+def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
+                                                       positive: bool) -> None:
+    """Whatever the name, a default phrase names every argument exactly once and is a phrase
+    a lexicon accepts, so the starter lexicon always loads."""
+    for template in (predicate_template(name, arity, positive), action_template(name, arity)):
+        slots = re.findall(r"\{(\d+)\}", template)
+        assert sorted(slots) == [str(i) for i in range(arity)], template
+        assert _check_phrase(template, arity, "phrase") == template
+        assert template.strip() == template and "  " not in template

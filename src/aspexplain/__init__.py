@@ -23,6 +23,8 @@ if TYPE_CHECKING:
         Explanation,
         Link,
         LinkGroup,
+        Sentence,
+        StepExplanation,
         StepSpan,
     )
 
@@ -42,6 +44,8 @@ _HOMES = {
     "Explanation": "explanation",
     "Link": "explanation",
     "LinkGroup": "explanation",
+    "Sentence": "explanation",
+    "StepExplanation": "explanation",
     "StepSpan": "explanation",
 }
 
@@ -55,6 +59,8 @@ __all__ = [
     "InvalidPlanError",
     "Link",
     "LinkGroup",
+    "Sentence",
+    "StepExplanation",
     "StepSpan",
     "__version__",
     "explain",

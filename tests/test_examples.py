@@ -160,7 +160,7 @@ def test_drinks_say_overdetermination_as_a_fact_and_keep_one_link_per_producer()
     drink = [link.producer for link in explanation.links if link.fact == "(servedDrink)"]
     assert drink == [0, 1]
     sentence = next(s for s in explanation.explanations[0].sentences if s.text == both)
-    assert [link["producer"] for link in sentence.to_json()["links"]] == [0, 1]
+    assert [group["producers"] for group in sentence.to_json()["links"]] == [[0, 1]]
 
 
 def test_coke_summary_makes_no_transitive_claim() -> None:

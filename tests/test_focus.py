@@ -71,15 +71,17 @@ def test_sentences_carry_their_links_and_referents() -> None:
     first = data["explanations"][0]["sentences"][0]
     assert first == {"text": "That coke is not served holds initially and requires serving "
                              "coke.",
-                     "links": [{"type": "D", "producer": "init", "fact": "(not (served coke))",
-                                "consumer": 0}],
+                     "links": [{"type": "D", "fact": "(not (served coke))", "consumer": 0,
+                                "producers": ["init"]}],
                      "referents": ["coke"]}
     for entry in data["explanations"]:
         assert " ".join(s["text"] for s in entry["sentences"]) == entry["text"]
-    # every link is worded by some sentence
-    worded = {json.dumps(link, sort_keys=True) for entry in data["explanations"]
-              for s in entry["sentences"] for link in s["links"]}
-    assert worded == {json.dumps(link, sort_keys=True) for link in data["links"]}
+    # every link is worded by some sentence, and no sentence words a link that is not one
+    worded = {(group["type"], producer, group["fact"], group["consumer"])
+              for entry in data["explanations"] for s in entry["sentences"]
+              for group in s["links"] for producer in group["producers"]}
+    assert worded == {(link["type"], link["producer"], link["fact"], link["consumer"])
+                      for link in data["links"]}
 
 
 def test_e_first_says_what_a_step_makes_possible_before_why_it_is_required() -> None:
@@ -110,8 +112,8 @@ def test_summary_in_json() -> None:
     assert summary["text"] == (EXAMPLES / "coke" / "expected-summary.txt").read_text() \
         .removeprefix("Summary\n").removesuffix("\n")
     repair = summary["sentences"][-1]
-    assert repair["links"] == [{"type": "D", "producer": 0, "fact": "(not (inFridge coke))",
-                                "consumer": 1}]
+    assert repair["links"] == [{"type": "D", "fact": "(not (inFridge coke))", "consumer": 1,
+                                "producers": [0]}]
 
 
 @pytest.mark.parametrize(("args", "message"), [

@@ -146,9 +146,11 @@ class Demander:
 class Sentence:
     """One sentence of an explanation, the links it words and the objects it mentions.
 
-    `links` are link groups (for the causal contrast, causal links), spelled out one link per
-    producer in JSON; `referents` are the objects of its fact(s) and steps, in the order they
-    first appear, so that a robot can point at them while it speaks.
+    `links` are the link groups it words (for the causal contrast, causal links), in JSON one
+    entry per group with its producers listed: a fact that many steps re-produce is said in
+    each producer's paragraph, and its links spelled out there would make JSON quadratic.
+    `referents` are the objects of its fact(s) and steps, in the order they first appear, so
+    that a robot can point at them while it speaks.
     """
 
     text: str
@@ -160,8 +162,11 @@ class Sentence:
         return name.lower() in (referent.lower() for referent in self.referents)
 
     def to_json(self) -> dict[str, Any]:
-        links = [link.to_json() for entry in self.links
-                 for link in (entry.links() if isinstance(entry, LinkGroup) else (entry,))]
+        links = [{"type": entry.kind, "fact": entry.fact, "consumer": entry.consumer,
+                  "producers": list(entry.producers)} if isinstance(entry, LinkGroup)
+                 else {"fact": entry.fact, "consumer": entry.consumer,
+                       "producers": [entry.producer]}
+                 for entry in self.links]
         return {"text": self.text, "links": links, "referents": list(self.referents)}
 
 

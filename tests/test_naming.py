@@ -83,6 +83,8 @@ def test_the_issues_examples() -> None:
     ("at_lander", 2, "{0} being at {1}", "{0} not being at {1}"),
     ("calibration_target", 2, "the calibration target of {0} being {1}",
      "the calibration target of {0} not being {1}"),
+    ("at", 1, "being at {0}", "not being at {0}"),  # termes
+    ("IS-DEPOT", 1, "{0} being a depot", "{0} not being a depot"),
     # miconic's names
     ("origin", 2, "the origin of {0} being {1}", "the origin of {0} not being {1}"),
     ("lift-at", 1, "lift being at {0}", "lift not being at {0}"),

@@ -24,10 +24,12 @@ The rules, in order (each a phrase template with `{0}`, `{1}` .. slots, as a lex
   - one word ending in "-ing", or a common verb (carry, hold, contain ..): the verb before its
     arguments (`holding b`, `not holding b`, `carrying ball1 left`); a first word in "-ing"
     before the rest (`going_up p1` -> `p1 going up`);
-  - one argument: `{0} being ..` (`coke being served`, `a being clear`, `coke not being
-    served`), with "a"/"an" before a one-word noun (`p1 being a package`); "at X" reads as X
-    located at the argument (`at-robby rooma` -> `robby being at rooma`), as IPC names it,
-    and so does a name ending in a preposition (`lift-at f1` -> `lift being at f1`);
+  - a leading "is" is dropped (`is-depot` as `depot`);
+  - one argument: a lone preposition puts whoever acts there (`at p1` -> `being at p1`);
+    otherwise `{0} being ..` (`coke being served`, `a being clear`, `coke not being
+    served`), with "a"/"an" before a one-word noun (`p1 being a package`); "at X" reads as
+    X located at the argument (`at-robby rooma` -> `robby being at rooma`), as IPC names
+    it, and so does a name ending in a preposition (`lift-at f1` -> `lift being at f1`);
   - two arguments, nouns: `the origin of p1 being f1`; a verb in "-s": `c1 supports m1`;
     "at X": `{0} being at {1}` (`at_lander ?x ?y`: X names the first argument's type);
   - otherwise `{0} being .. {1} ..` (`r1 being at l1`, `a being on b`, `c being in city d`).
@@ -156,6 +158,8 @@ def _nullary(parts: list[str], positive: bool) -> str:
 def predicate_template(name: str, arity: int, positive: bool = True) -> str:
     """A fact's default phrase: `served` 1 -> `{0} being served` (`{0} not being served`)."""
     parts = words(name)
+    if parts[0] in ("is", "are") and len(parts) > 1:  # `is-depot` reads as `depot`
+        parts = parts[1:]
     text = " ".join(parts)
     shown = _escape(text)
     rest = " ".join(_slots(1, arity))
@@ -173,6 +177,8 @@ def predicate_template(name: str, arity: int, positive: bool = True) -> str:
         return phrase if positive else f"not {phrase}"
     if len(parts) > 1 and is_gerund(parts[0]):
         return f"{{0}} {'' if positive else 'not '}{shown}{after}"
+    if arity == 1 and text in PREPOSITIONS:  # `at ?p`: whoever acts is at {0}
+        return f"{being} {text} {{0}}"
     if parts[0] == "at" and len(parts) > 1 and arity <= 2:
         if arity == 1:
             return f"{_escape(' '.join(parts[1:]))} {being} at {{0}}"

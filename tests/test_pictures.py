@@ -232,7 +232,7 @@ def test_report_slots_for_summary_and_notes_stay_hidden_until_given() -> None:
     assert "<p>Opening &amp; moving get the robot &lt;into&gt; the lab.</p>" in full
     assert ('<ul class="notes"><li>Had the lab door already been open, moving would have '
             "sufficed.</li></ul>") in full
-    assert "not lab open. Witness: step 1 alone.</title>" in full
+    assert "lab not being open. Witness: step 1 alone.</title>" in full
 
 
 def test_too_many_links_are_drawn_one_arc_per_group() -> None:

@@ -1,4 +1,5 @@
-"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
+"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`, and
+`aspexplain lexicon DOMAIN [PROBLEM]` (its options and those of the wording: `cli_words.py`).
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -177,6 +178,13 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                         help="stop deciding demanders after this long, as explain --timeout")
     report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+
+    from aspexplain import cli_words
+
+    cli_words.add_word_options(explain, _step_number)
+    cli_words.add_lexicon_command(
+        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
+        _limit("--max-input-mb", "MB"))
     return parser
 
 
@@ -217,6 +225,10 @@ def _step_number(text: str) -> int:
 
 def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain import cli_words
+
+    if cli_words.check_usage(arguments):
+        return
     command = arguments.command_parser
     inputs = arguments.inputs
     if len(inputs) not in (1, 3):
@@ -271,9 +283,16 @@ class _OutputError(Exception):
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain import cli_words
     from aspexplain.validate import validate
 
     command = arguments.command_parser
+    if arguments.command == "lexicon":
+        lexicon, warnings = cli_words.starter(arguments, sys.stdin)
+        for warning in warnings:
+            _say(f"warning: {warning}")
+        _write(lexicon)
+        return EXIT_OK
     loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
         _say(f"warning: {warning}")
@@ -281,6 +300,7 @@ def _run(arguments: argparse.Namespace) -> int:
     if getattr(arguments, "step", None) is not None and arguments.step >= steps:
         command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                       if steps else f"--step {arguments.step}: the plan has no steps")
+    cli_words.check_focus(arguments, loaded)
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
         _write("valid\n")
@@ -297,6 +317,7 @@ def _run(arguments: argparse.Namespace) -> int:
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
         superfluous_warnings,
@@ -314,10 +335,9 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
         _say(warning)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
-    if arguments.step is not None:
-        entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
+    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
     if arguments.format == "json":
-        output = to_json(explanation, entries)
+        output = to_json(explanation, entries, summary)
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)
     elif arguments.format == "dot":
@@ -326,6 +346,8 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
 
         output = to_dot(explanation, fact_phrases(loaded.task, lexicon),
                         causal=arguments.links == "causal")
+    elif summary is not None:
+        output = to_text([summary]) + undecided_text(explanation)
     else:
         output = to_text(entries) + undecided_text(explanation)
     _write(output)

@@ -303,3 +303,14 @@ def test_plans_of_up_to_7_steps_are_labelled_longer_ones_compact() -> None:
     from aspexplain.timeline import layout_of
 
     assert layout_of(7).labelled and not layout_of(8).labelled
+
+
+def test_report_shows_the_plan_summary_of_explain_summary() -> None:
+    summary = run_cli("explain", str(EXAMPLES / "coke"), "--summary")
+    assert summary.returncode == 0, summary.stderr
+    sentence = summary.stdout.strip().splitlines()[-1]
+    assert sentence.startswith("Serving coke")
+    report = run_cli("report", str(EXAMPLES / "coke"))
+    assert report.returncode == 0, report.stderr
+    shown = report.stdout.split('<section id="summary">', 1)[1].split("</section>", 1)[0]
+    assert f"<p>{sentence}</p>" in shown

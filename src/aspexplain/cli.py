@@ -366,7 +366,8 @@ def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.pictures import fact_phrases
     from aspexplain.progress import ProgressBar
     from aspexplain.render import superfluous_warnings
-    from aspexplain.report import to_html
+    from aspexplain.report import ReportExtras, to_html
+    from aspexplain.summary import summarize
 
     lexicon = find_lexicon(loaded, arguments.lexicon)
     with ProgressBar() as progress:
@@ -375,7 +376,8 @@ def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
     for warning in superfluous_warnings(explanation):
         _say(warning)
     title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
-    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title)
+    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text)
+    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
     if arguments.output == STDIN:
         _write(page)
     else:

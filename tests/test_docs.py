@@ -285,3 +285,25 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
             'negate(neg("(labOpen)"),0).', "kept(1)."]
     else:
         assert outputs[4].split() == ["in(1).", "superfluous(0).", "superfluous(2)."]
+def _shown_runs() -> list[tuple[str, str]]:
+    """The README's outputs shown after "(`aspexplain ...`):", with their commands."""
+    return re.findall(r"\(`(aspexplain [^`]+)`\):\n\n```\n(.*?)```", README, re.DOTALL)
+
+
+@pytest.mark.parametrize(("command", "shown"), _shown_runs(), ids=lambda c: c[:60])
+def test_readme_shows_what_those_commands_print(command: str, shown: str) -> None:
+    from conftest import CORPUS, corpus_triples
+
+    if "../shared/corpus/" in command and not corpus_triples():
+        pytest.skip(f"no IPC corpus at {CORPUS}")
+    args = command.replace("../shared/corpus/", f"{CORPUS}/").split()[1:]
+    result = run_cli(*args)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == shown
+
+
+def test_readme_door_without_lexicon_is_the_golden() -> None:
+    shown = re.search(r"and step 2 of the door without its lexicon:\n\n```\n(.*?)```", README,
+                      re.DOTALL)[1]
+    golden = (REPO / "tests" / "data" / "default-wording" / "door.txt").read_text()
+    assert shown == golden.split("\n\n")[2]

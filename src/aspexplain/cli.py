@@ -1,5 +1,7 @@
-"""The command line: `aspexplain COMMAND (DOMAIN PROBLEM PLAN | FOLDER)`, COMMAND one of explain,
-validate, facts, why (with a STEP after the inputs) and minimize.
+"""The command line: `aspexplain explain|validate|facts|report|minimize (DOMAIN PROBLEM PLAN |
+FOLDER)`, `aspexplain why (DOMAIN PROBLEM PLAN | FOLDER) STEP` (the options of why, minimize
+and explain --why: `cli_why.py`), and `aspexplain lexicon DOMAIN [PROBLEM]` (its options and
+those of the wording: `cli_words.py`).
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -107,6 +109,17 @@ _COMMANDS = {
         "minimized (the plan printed is proven shortest)",
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
     ),
+    "report": (
+        "write a self-contained HTML report of the plan's links",
+        "Write one HTML file to open in a browser, which loads nothing from anywhere: the plan "
+        "as a timeline (E-links as arcs above the steps, D-links below, causal links on "
+        "demand), each step's explanation below it; click or hover a step to highlight its "
+        "links and read its paragraph.",
+        ["aspexplain report examples/door -o door.html",
+         "aspexplain report domain.pddl problem.pddl sas_plan -o plan.html --timeout 30"],
+        "the report is written",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
 }
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
@@ -167,9 +180,11 @@ def build_parser() -> argparse.ArgumentParser:
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]
-    explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
-                         help="text (default), json, or the JSON of the paper's plan-explainer "
-                         "(not with --links causal: it holds D- and E-links)")
+    explain.add_argument("--format", choices=("text", "json", "plan-explainer", "dot"),
+                         default="text",
+                         help="text (default), json, the JSON of the paper's plan-explainer "
+                         "(not with --links causal: it holds D- and E-links), or a Graphviz "
+                         "graph of the links (dot; render it with 'dot -Tsvg')")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
                          "standard approach reads them, for contrast")
@@ -183,27 +198,22 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
-    explain.add_argument("--why", action="store_true",
-                         help="give each demander a witness (in JSON: \"witness\" in each "
-                         "demander and D-link) and say what would have happened otherwise")
-    explain.add_argument("--shortest-witness", action="store_true",
-                         help="as --why, with witnesses of the fewest steps (an ASP "
-                         "optimisation per demander)")
-    why = subparsers["why"]
-    why.add_argument("--format", choices=("text", "json"), default="text",
-                     help="text (default) or json")
-    why.add_argument("--lexicon", metavar="FILE",
-                     help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                     "domain, if there is one)")
-    why.add_argument("--shortest-witness", action="store_true",
-                     help="witnesses of the fewest steps (an ASP optimisation per demander)")
-    minimize = subparsers["minimize"]
-    minimize.add_argument("--format", choices=("text", "json"), default="text",
-                          help="the IPC plan file (default), or json: the plan, the minimized "
-                          "plan, the kept and removed steps, and whether it is proven shortest")
-    minimize.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
-                          help="stop the optimisation after this long and print the shortest "
-                          f"found so far; the exit code is then {EXIT_TIMEOUT}")
+    from aspexplain import cli_why
+
+    cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
+    report = subparsers["report"]
+    report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
+                        help="the HTML file to write (default: '-', standard output)")
+    report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
+                        help="stop deciding demanders after this long, as explain --timeout")
+    report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+
+    from aspexplain import cli_words
+
+    cli_words.add_word_options(explain, _step_number)
+    cli_words.add_lexicon_command(
+        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
+        _limit("--max-input-mb", "MB"))
     return parser
 
 
@@ -244,13 +254,13 @@ def _step_number(text: str) -> int:
 
 def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain import cli_why, cli_words
+
+    if cli_words.check_usage(arguments):
+        return
     command = arguments.command_parser
     inputs = arguments.inputs
-    if arguments.command == "why":
-        if len(inputs) not in (2, 4):
-            command.error("expected DOMAIN PROBLEM PLAN STEP or FOLDER STEP, given "
-                          f"{len(inputs)} arguments")
-        arguments.step_text = inputs.pop()
+    cli_why.take_step(arguments)
     if len(inputs) not in (1, 3):
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
     if inputs.count(STDIN) > 1:
@@ -260,6 +270,8 @@ def _check_usage(arguments: argparse.Namespace) -> None:
     if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
         command.error("--format plan-explainer holds D- and E-links, which --links causal does "
                       "not compute: use --format json or text with --links causal")
+    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
+        command.error("--format dot draws the whole plan: it does not go with --step")
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:
@@ -301,9 +313,16 @@ class _OutputError(Exception):
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain import cli_words
     from aspexplain.validate import validate
 
     command = arguments.command_parser
+    if arguments.command == "lexicon":
+        lexicon, warnings = cli_words.starter(arguments, sys.stdin)
+        for warning in warnings:
+            _say(f"warning: {warning}")
+        _write(lexicon)
+        return EXIT_OK
     loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
         _say(f"warning: {warning}")
@@ -311,6 +330,7 @@ def _run(arguments: argparse.Namespace) -> int:
     if getattr(arguments, "step", None) is not None and arguments.step >= steps:
         command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                       if steps else f"--step {arguments.step}: the plan has no steps")
+    cli_words.check_focus(arguments, loaded)
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
         _write("valid\n")
@@ -321,55 +341,22 @@ def _run(arguments: argparse.Namespace) -> int:
         _write(instance_facts(loaded.task))
         return EXIT_OK
     if arguments.command == "why":
-        return _why(arguments, loaded)
+        from aspexplain import cli_why
+
+        cli_why.why(arguments, loaded, _write, _say)
+        return EXIT_OK
     if arguments.command == "minimize":
-        return _minimize(arguments, loaded)
+        from aspexplain import cli_why
+
+        return EXIT_OK if cli_why.minimize(arguments, loaded, _write, _say) else EXIT_TIMEOUT
+    if arguments.command == "report":
+        return _report(arguments, loaded)
     return _explain(arguments, loaded)
-
-
-def _why(arguments: argparse.Namespace, loaded: Loaded) -> int:
-    import json
-
-    from aspexplain.api import explain_task, find_lexicon
-    from aspexplain.progress import ProgressBar
-    from aspexplain.render import superfluous_warnings
-    from aspexplain.why import answer, answer_text, demander_witnesses, step_number
-
-    step = step_number(loaded.task, arguments.step_text)
-    lexicon = find_lexicon(loaded, arguments.lexicon)
-    with ProgressBar() as progress:
-        explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress)
-    for warning in superfluous_warnings(explanation):
-        _say(warning)
-    found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness, step=step)
-    result = answer(explanation, loaded.task, lexicon, step, found)
-    if arguments.format == "json":
-        _write(json.dumps(result.to_json(), indent=2, ensure_ascii=False) + "\n")
-    else:
-        _write(answer_text(result, explanation.plan))
-    return EXIT_OK
-
-
-def _minimize(arguments: argparse.Namespace, loaded: Loaded) -> int:
-    import json
-
-    from aspexplain.minimize import minimize_task
-
-    minimized = minimize_task(loaded.task, arguments.timeout)
-    if arguments.format == "json":
-        _write(json.dumps(minimized.to_json(), indent=2, ensure_ascii=False) + "\n")
-    else:
-        _write(minimized.plan_file())
-    _say(minimized.removed_line())
-    if not minimized.optimal:
-        _say(f"the time limit of {arguments.timeout:g} s was reached before the subsequence "
-             "was proven shortest")
-        return EXIT_TIMEOUT
-    return EXIT_OK
 
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
         superfluous_warnings,
@@ -385,34 +372,66 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
                                    progress=progress, causal_only=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
         _say(warning)
-    found = None
-    if arguments.why or arguments.shortest_witness:
-        from aspexplain.why import (
-            counterfactuals,
-            demander_witnesses,
-            json_with_witnesses,
-            with_counterfactuals,
-        )
+    from aspexplain import cli_why
 
-        found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness)
-        explanation = with_counterfactuals(
-            explanation, counterfactuals(explanation, loaded.task, lexicon, found))
+    explanation, found = cli_why.with_why(arguments, loaded, explanation, lexicon)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
-    if arguments.step is not None:
-        entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
+    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
     if arguments.format == "json" and found is not None:
-        output = json_with_witnesses(explanation, entries, loaded.task, found)
+        output = cli_why.witness_json(explanation, entries, summary, loaded, found)
     elif arguments.format == "json":
-        output = to_json(explanation, entries)
+        output = to_json(explanation, entries, summary)
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)
+    elif arguments.format == "dot":
+        from aspexplain.dot import to_dot
+        from aspexplain.pictures import fact_phrases
+
+        output = to_dot(explanation, fact_phrases(loaded.task, lexicon),
+                        causal=arguments.links == "causal")
+    elif summary is not None:
+        output = to_text([summary]) + undecided_text(explanation)
     else:
         output = to_text(entries) + undecided_text(explanation)
     _write(output)
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    """The HTML report, to standard output or to the file of -o."""
+    from pathlib import Path
+
+    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.pictures import fact_phrases
+    from aspexplain.progress import ProgressBar
+    from aspexplain.render import superfluous_warnings
+    from aspexplain.report import ReportExtras, to_html
+    from aspexplain.summary import summarize
+
+    lexicon = find_lexicon(loaded, arguments.lexicon)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
+    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text)
+    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
+    if arguments.output == STDIN:
+        _write(page)
+    else:
+        try:
+            Path(arguments.output).write_text(page, encoding="utf-8")
+        except OSError as error:
+            raise _OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided in the report")
         return EXIT_TIMEOUT
     return EXIT_OK
 

@@ -12,7 +12,8 @@ such as "there being coke in the fridge": "X being Y" becomes "had X already bee
 "X not being Y" becomes "had X not been Y". "Already" says that e' would have held from the
 start (e came from Init), "still" that it would have held on (a step made e): "Had there
 still been coke in the fridge". A phrase without a subject, "being in the lab", is the
-robot's: "had the robot already been in the lab"; "that X is Y" reads "had X already been Y".
+robot's: "had the robot already been in the lab"; "that X is Y" reads "had X already been Y",
+and "having served coffee" "had the robot already served coffee".
 Any other phrase (the default wording from names) reads "had coke in fridge already held".
 
 W names its steps by their gerund phrases ("moving from the office to the lab"), with step
@@ -34,7 +35,9 @@ SUFFICED = "Had {condition}, {steps} would have sufficed."
 ROBOT = "the robot"  # the subject of a phrase that has none ("being in the lab")
 MOST_NAMED = 3  # a longer witness is named by its step numbers
 
-_BEING = re.compile(r"(?:(?P<subject>.+?) )?(?P<negative>not )?being (?P<rest>.+)")
+# the subject is tried last (`??`), so that "not being X" is a negation without a subject
+_BEING = re.compile(r"(?:(?P<subject>.+?) )??(?P<negative>not )?being (?P<rest>.+)")
+_HAVING = re.compile(r"(?:(?P<subject>.+?) )??(?P<negative>not )?having (?P<rest>.+)")
 _THAT = re.compile(r"that (?P<subject>.+?) (?:is|are) (?P<negative>not )?(?P<rest>.+)")
 
 
@@ -42,6 +45,10 @@ def condition(phrase: str, from_init: bool) -> str:
     """The counterfactual condition for a fact's phrase, to follow "Had": "there still been
     coke in the fridge"."""
     adverb = "already" if from_init else "still"
+    having = _HAVING.fullmatch(phrase)
+    if having is not None:  # "having served coffee": "the robot already served coffee"
+        subject = having["subject"] or ROBOT
+        return f"{subject} {'not' if having['negative'] else adverb} {having['rest']}"
     match = _BEING.fullmatch(phrase) or _THAT.fullmatch(phrase)
     if match is None:
         if phrase.startswith("not "):

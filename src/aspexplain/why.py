@@ -11,8 +11,6 @@ goal facts it serves through chains of E-links (src/aspexplain/chains.py).
 
 from __future__ import annotations
 
-import json
-from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -28,7 +26,7 @@ from aspexplain.explanation import (
     Explanation,
     LinkGroup,
     Producer,
-    StepExplanation,
+    Sentence,
 )
 from aspexplain.instance import instance_facts
 from aspexplain.lexicon import Lexicon
@@ -59,24 +57,30 @@ def _d_groups(explanation: Explanation, step: int) -> list[LinkGroup]:
 
 
 def counterfactuals(explanation: Explanation, task: Task, lexicon: Lexicon,
-                    found: Witnesses) -> dict[int, list[str]]:
-    """Each step's counterfactual sentences, one per demander that has a witness."""
+                    found: Witnesses) -> dict[int, list[Sentence]]:
+    """Each step's counterfactual sentences, one per demander that has a witness, each with
+    its D-link group and the objects of its fact and witness steps."""
     facts = fact_index(task)
-    sentences: dict[int, list[str]] = {}
+    sentences: dict[int, list[Sentence]] = {}
     for step in range(len(task.steps)):
         for group in _d_groups(explanation, step):
             fact = facts[group.fact]
-            if (fact, step) in found:
-                sentences.setdefault(step, []).append(
-                    counterfactual(task, lexicon, fact, step, found[fact, step], group.init))
+            if (fact, step) not in found:
+                continue
+            witness = found[fact, step]
+            text = counterfactual(task, lexicon, fact, step, witness, group.init)
+            objects = [*fact.atom.args, *(a for j in witness for a in task.steps[j].args)]
+            sentences.setdefault(step, []).append(
+                Sentence(text, (group,), tuple(dict.fromkeys(objects))))
     return sentences
 
 
-def with_counterfactuals(explanation: Explanation, sentences: dict[int, list[str]]
+def with_counterfactuals(explanation: Explanation, sentences: dict[int, list[Sentence]]
                          ) -> Explanation:
     """The explanation with each step's counterfactual sentences after its paragraph."""
     entries = tuple(
-        replace(entry, text=" ".join([entry.text, *sentences[entry.step]]))
+        replace(entry, text=" ".join([entry.text, *(s.text for s in sentences[entry.step])]),
+                sentences=(*entry.sentences, *sentences[entry.step]))
         if entry.action != "goal" and entry.step in sentences else entry
         for entry in explanation.explanations)
     return replace(explanation, explanations=entries)
@@ -101,14 +105,6 @@ def with_witnesses(data: dict[str, Any], task: Task, found: Witnesses) -> dict[s
 def _tokens(text: str) -> list[str]:
     """A step's text as case-insensitive tokens, however it is spaced: '( Serve  COKE)'."""
     return text.replace("(", " ( ").replace(")", " ) ").lower().split()
-
-
-def json_with_witnesses(explanation: Explanation, entries: Sequence[StepExplanation],
-                        task: Task, found: Witnesses) -> str:
-    """`--format json` (as render.to_json) with the witnesses."""
-    data = explanation.to_json()
-    data["explanations"] = [entry.to_json() for entry in entries]
-    return json.dumps(with_witnesses(data, task, found), indent=2, ensure_ascii=False) + "\n"
 
 
 def step_number(task: Task, text: str) -> int:

@@ -7,6 +7,9 @@
 - toggles(n): n repeated (toggle) steps that each make (on) true, then (finish), which needs
   it. Every toggle produces (on) for every later consumer: n*n links, and every toggle is
   superfluous.
+- grid(side, steps): visitall on a side x side grid (IPC layout: one object and one fact per
+  line), the robot walking `steps` cells along the first row; side 550 gives a 50 MB problem,
+  for the reader's speed and memory.
 - paper_demanders(task): the algorithm of the paper's own tool (existenzquantor/
   plan-explainer): negate the fact, then recursively try deleting each remaining step in turn,
   without memoisation.
@@ -68,6 +71,36 @@ def toggles(n: int) -> Problem:
 """
     problem = "(define (problem toggles) (:domain toggle) (:init) (:goal (done)))\n"
     return Problem(f"toggles-{n}", domain, problem, "(toggle)\n" * n + "(finish)\n")
+
+
+GRID_DOMAIN = """(define (domain grid-visit-all)
+(:requirements :typing :strips)
+(:types place - object)
+(:predicates (connected ?x ?y - place) (at-robot ?x - place) (visited ?x - place))
+(:action move
+:parameters (?curpos ?nextpos - place)
+:precondition (and (at-robot ?curpos) (connected ?curpos ?nextpos))
+:effect (and (at-robot ?nextpos) (not (at-robot ?curpos)) (visited ?nextpos))))
+"""
+
+
+def grid(side: int, steps: int) -> Problem:
+    def cell(x: int, y: int) -> str:
+        return f"loc-x{x}-y{y}"
+
+    lines = [f"(define (problem grid-{side})", "(:domain grid-visit-all)", "(:objects"]
+    lines += [f"\t{cell(x, y)}" for x in range(side) for y in range(side)]
+    lines += ["- place", ")", "(:init", f"\t(at-robot {cell(0, 0)})", f"\t(visited {cell(0, 0)})"]
+    for x in range(side):
+        for y in range(side):
+            for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                if 0 <= x + dx < side and 0 <= y + dy < side:
+                    lines.append(f"\t(connected {cell(x, y)} {cell(x + dx, y + dy)})")
+    lines += [")", "(:goal", "(and"]
+    lines += [f"\t(visited {cell(0, y)})" for y in range(steps + 1)]
+    lines += [")", ")", ")"]
+    plan = [f"(move {cell(0, y)} {cell(0, y + 1)})" for y in range(steps)]
+    return Problem(f"grid-{side}", GRID_DOMAIN, "\n".join(lines) + "\n", "\n".join(plan) + "\n")
 
 
 Clause = tuple[int, int, int]  # literals: +i is x_i, -i is not x_i (i from 1)

@@ -7,7 +7,6 @@ exits with `error.exit_code`. Anything else escaping is a bug of ours.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 # the exit codes were defined here first: keep them importable from here
 from aspexplain.exitcodes import EXIT_BAD_INPUT as EXIT_BAD_INPUT
@@ -15,20 +14,74 @@ from aspexplain.exitcodes import EXIT_INVALID_PLAN as EXIT_INVALID_PLAN
 from aspexplain.exitcodes import EXIT_OK as EXIT_OK
 from aspexplain.exitcodes import EXIT_TIMEOUT as EXIT_TIMEOUT
 
+TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
+if TYPE_CHECKING:
+    from typing import Protocol
 
-@dataclass(frozen=True)
+    class _Lines(Protocol):
+        """What turns an offset into line and column (sexpr.Source)."""
+
+        def line_column(self, offset: int) -> tuple[int, int]: ...
+
+
 class Location:
-    """A place in an input file: 1-based line and column; 0 means unknown."""
+    """A place in an input file: 1-based line and column; 0 means unknown.
 
-    file: str
-    line: int = 0
-    column: int = 0
+    A reader may give an offset into the text instead (`Location.at`): the line and column are
+    then counted when first asked for, since most places are never shown. Compared, hashed and
+    printed by file, line and column either way. (Not a dataclass: millions of these are made
+    for a large problem, and a class with slots is half the size.)"""
+
+    __slots__ = ("_column", "_line", "_source", "file")
+
+    def __init__(self, file: str, line: int = 0, column: int = 0) -> None:
+        self.file = file
+        self._line = line
+        self._column = column
+        self._source: _Lines | None = None
+
+    @classmethod
+    def at(cls, file: str, source: _Lines, offset: int) -> Location:
+        """The place at `offset` of `source`'s text, counted only when asked for."""
+        location = cls.__new__(cls)
+        location.file = file
+        location._line = 0
+        location._column = offset
+        location._source = source
+        return location
+
+    def _count(self) -> None:
+        if self._source is not None:
+            self._line, self._column = self._source.line_column(self._column)
+            self._source = None
+
+    @property
+    def line(self) -> int:
+        self._count()
+        return self._line
+
+    @property
+    def column(self) -> int:
+        self._count()
+        return self._column
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Location):
+            return NotImplemented
+        return (self.file, self.line, self.column) == (other.file, other.line, other.column)
+
+    def __hash__(self) -> int:
+        return hash((self.file, self.line, self.column))
+
+    def __repr__(self) -> str:
+        return f"Location(file={self.file!r}, line={self.line!r}, column={self.column!r})"
 
     def __str__(self) -> str:
-        if self.line and self.column:
-            return f"{self.file}:{self.line}:{self.column}"
-        if self.line:
-            return f"{self.file}:{self.line}"
+        line, column = self.line, self.column
+        if line and column:
+            return f"{self.file}:{line}:{column}"
+        if line:
+            return f"{self.file}:{line}"
         return self.file
 
 

@@ -6,7 +6,7 @@ Only the plan's own actions are grounded: each step's arguments are substituted 
 from __future__ import annotations
 
 from aspexplain.errors import InvalidPlanError, PlanError
-from aspexplain.pddl import AtomTemplate, Domain, Problem, TypedName
+from aspexplain.pddl import AtomTemplate, Domain, GroundLiteral, Problem, TypedName
 from aspexplain.plan import PlanStep
 from aspexplain.task import Atom, Fact, Step, Task
 
@@ -21,6 +21,14 @@ class _Names:
     def atom(self, predicate: str, args: tuple[str, ...]) -> Atom:
         name = self.domain.predicates[predicate].name.text
         return Atom(name, tuple(self.objects[a].name.text for a in args))
+
+    def init_atoms(self, literals: tuple[GroundLiteral, ...]) -> list[Atom]:
+        """`atom` for each of a problem's init facts (a million in a large problem), with
+        the spellings looked up in dicts made once."""
+        spelled = {key: obj.name.text for key, obj in self.objects.items()}.__getitem__
+        predicates = {key: p.name.text for key, p in self.domain.predicates.items()}
+        return [Atom(predicates[lit.predicate], tuple(map(spelled, lit.args)))
+                for lit in literals if lit.predicate != "="]
 
 
 def _ground_atom(template: AtomTemplate, binding: dict[str, str], names: _Names) -> Atom:
@@ -81,7 +89,7 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
 def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
     """Build the ground task: closed-world init, goal facts and the plan's steps."""
     names = _Names(domain, problem)
-    init = [names.atom(lit.predicate, lit.args) for lit in problem.init if lit.predicate != "="]
+    init = names.init_atoms(problem.init)
     goal: list[Fact] = []
     for lit in problem.goal:
         if lit.predicate != "=":

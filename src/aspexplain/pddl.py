@@ -12,11 +12,11 @@ model they produce is `pddl_model.py` (re-exported here, where the rest of aspex
 from __future__ import annotations
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.pddl_facts import GroundUses, read_init
 from aspexplain.pddl_forms import (
     declare,
     expect_list,
     expect_name,
-    read_atom,
     read_condition,
     read_define,
     read_effect,
@@ -39,7 +39,6 @@ from aspexplain.requirements import (
     UNSUPPORTED_SECTIONS,
     FeatureUses,
     read_requirements,
-    refuse_construct,
 )
 from aspexplain.sexpr import SList, Token
 
@@ -293,7 +292,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
     seen_goal = seen_init = False
-    ground_atoms: list[AtomTemplate] = []  # init and goal, in file order
+    unchecked: list[GroundLiteral] = []  # the init facts that _check_ground must see
+    ground_uses = GroundUses(domain, objects)
     uses = FeatureUses()
     requirements: set[str] = set(domain.requirements)
     for node in sections:
@@ -321,28 +321,14 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                 warnings.extend(_object_as_constant(entry, domain))
         elif head == ":init":
             seen_init = True
-            for item in section.items[1:]:
-                fact = expect_list(item, "an initial fact in parentheses")
-                if fact.head() == "=":
-                    # (= (total-cost) 0) under :action-costs: the cost fluent is ignored
-                    if len(fact.items) == 3 and isinstance(fact.items[1], SList):
-                        _check_numeric_fact(fact, fact.items[1], domain)
-                        continue
-                    raise UnsupportedError("equalities in :init are not supported",
-                                           fact.location)
-                refuse_construct(fact, ":init")
-                if fact.head() == "not":
-                    continue  # closed world: a negative initial fact says nothing new
-                atom = read_atom(fact, variables=False)
-                ground_atoms.append(atom)
-                init.append(GroundLiteral(atom.predicate, atom.terms, True, atom.location))
+            read_init(section, domain, ground_uses, init, unchecked)
         elif head == ":goal":
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
             seen_goal = True
             for literal in read_condition(section.items[1], variables=False, where="goals",
                                           uses=uses):
-                ground_atoms.append(literal.atom)
+                ground_uses.note(literal.atom)
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
@@ -360,15 +346,15 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                         "reading the initial state as empty")
     if domain.requirements_given:
         warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
-    for literal in (*init, *goal):
+    for literal in (*unchecked, *goal):
         _check_ground(literal, domain)
-    warnings.extend(_declare_undeclared(domain, objects, ground_atoms))
+    warnings.extend(_declare_undeclared(domain, objects, ground_uses))
     problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal))
     return problem, warnings
 
 
 def _declare_undeclared(
-    domain: Domain, objects: dict[str, TypedName], ground_atoms: list[AtomTemplate]
+    domain: Domain, objects: dict[str, TypedName], ground_uses: GroundUses
 ) -> list[str]:
     """Names that the domain's actions or the problem's init and goal use, but that neither
     file declares, become untyped objects, with one warning each at their first use.
@@ -379,10 +365,9 @@ def _declare_undeclared(
     names an object used nowhere stays an error (grounding.py)."""
     warnings: list[str] = []
     undeclared = dict(domain.undeclared_constants)
-    for atom in ground_atoms:
-        for term, written in zip(atom.terms, atom.written, strict=True):
-            if term not in domain.constants and term not in objects:
-                undeclared.setdefault(term, written)
+    for term, written in ground_uses.first.items():
+        if not ground_uses.declared(term):  # its first use may come before :objects
+            undeclared.setdefault(term, written)
     for key, first in undeclared.items():
         if key in objects:
             warnings.append(f"{first.location}: the domain uses '{objects[key].name.text}' as a "
@@ -415,19 +400,6 @@ def _object_as_constant(entry: TypedName, domain: Domain) -> list[str]:
 
 def _shown_types(entry: TypedName, domain: Domain) -> str:
     return " or ".join(domain.type_names.get(t, t) for t in entry.types)
-
-
-def _check_numeric_fact(fact: SList, function: SList, domain: Domain) -> None:
-    """A numeric fact is ignored, but only where the domain gives it a meaning: without
-    :functions or :action-costs other tools refuse the file, so it is a mistake here too."""
-    if domain.declares_functions or ":action-costs" in domain.requirements:
-        return
-    shown = " ".join(item.text if isinstance(item, Token) else "(...)" for item in function.items)
-    raise PDDLSemanticError(
-        f"'(= ({shown}) ...)' in :init gives a function a value, but the domain declares "
-        "neither :functions nor :action-costs",
-        fact.location,
-    )
 
 
 def _check_ground(literal: GroundLiteral, domain: Domain) -> None:

@@ -12,6 +12,7 @@ mistyped `p (2)/domain.pddl` says "no such file". A `Path` is always a file.
 from __future__ import annotations
 
 import errno
+import gc
 import os
 import re
 from dataclasses import dataclass
@@ -164,13 +165,22 @@ def load(
     blank string is the empty plan too); else it is a file that is missing. A `Text` was read
     already (standard input).
     """
-    domain_text = read_pddl(domain, "domain", max_mb)
-    problem_text = read_pddl(problem, "problem", max_mb)
-    parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
-    parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
-                                                     parsed_domain)
-    steps, plan_name = _plan_steps(plan, max_mb)
-    task = ground(parsed_domain, parsed_problem, steps)
+    # Reading makes millions of objects for a large problem and no reference cycles, so the
+    # cycle collector, which would walk them all again each time a generation fills, is off
+    # meanwhile (a third of the time on a 50 MB problem); reference counting still frees.
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        domain_text = read_pddl(domain, "domain", max_mb)
+        problem_text = read_pddl(problem, "problem", max_mb)
+        parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
+        parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
+                                                         parsed_domain)
+        steps, plan_name = _plan_steps(plan, max_mb)
+        task = ground(parsed_domain, parsed_problem, steps)
+    finally:
+        if collecting:
+            gc.enable()
     warnings = tuple(domain_warnings + problem_warnings)
     return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings)
 

@@ -83,15 +83,21 @@ class Task:
     @staticmethod
     def build(init: Iterable[Atom], goal: Iterable[Fact], steps: Iterable[Step]) -> Task:
         """Make a task whose fact universe is every atom in init, goal, or a step (design 2)."""
-        init = frozenset(init)
+        # the universe in the order atoms come (init in file order), each hashed once: files
+        # list facts in long sorted runs, which makes the sort below close to linear
+        universe = dict.fromkeys(init)
+        init = frozenset(universe)  # from a dict, the hashes are reused
         goal = tuple(dict.fromkeys(goal))
         steps = tuple(steps)
-        universe = set(init) | {f.atom for f in goal}
+        universe.update(dict.fromkeys(f.atom for f in goal))
         for step in steps:
-            universe.update(f.atom for f in step.precondition)
-            universe.update(step.add)
-            universe.update(step.delete)
-        return Task(init, goal, steps, tuple(sorted(universe)))
+            universe.update(dict.fromkeys(f.atom for f in step.precondition))
+            universe.update(dict.fromkeys(step.add))
+            universe.update(dict.fromkeys(step.delete))
+        # by Atom's fields as plain tuples: Atom's own __lt__ costs a Python call per comparison,
+        # seconds on a problem of a million facts
+        return Task(init, goal, steps,
+                    tuple(sorted(universe, key=lambda atom: (atom.predicate, atom.args))))
 
     def states(self) -> list[frozenset[Atom]]:
         """s_0 .. s_n of the plan as given, applying every step whether applicable or not."""

@@ -3,7 +3,8 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,large,doors,sat,repeats,timeout,startup]
+    python benchmarks/run.py [--corpus DIR]
+                             [--only corpus,large,doors,sat,repeats,timeout,startup,reading]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -17,6 +18,10 @@ then the fitted growth exponent of CPU time against steps per domain. `large` do
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
 `startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
+`reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
+problem of each corpus: the CPU time of `load` (tokenizing, building and grounding) in a fresh
+process, as MB/s of problem, and `aspexplain validate` by the CLI (CPU seconds, peak memory, and
+the peak over the problem's size).
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -40,6 +45,7 @@ from families import (
     Problem,
     doors,
     dpll,
+    grid,
     paper_demanders,
     random_3cnf,
     sat_reduction,
@@ -251,6 +257,35 @@ def startup(runs: int = 21) -> None:
           f"examples/coke {coke:.3f} s")
 
 
+def reading(corpora: list[Path]) -> None:
+    """How fast and how lean the reader is on large problems."""
+    print(f"{'problem':24} {'MB':>6} {'load s':>7} {'MB/s':>6} {'validate s':>10} {'peak MB':>7} "
+          f"{'peak/size':>9} {'exit':>4}")
+
+    def measure(name: str, paths: list[str]) -> None:
+        size = Path(paths[1]).stat().st_size / 2**20
+        result = subprocess.run([sys.executable, __file__, "--load", *paths],
+                                capture_output=True, text=True, check=True)
+        load_cpu = float(result.stdout)
+        _, memory, code, _ = run_cli("validate", *paths, "--max-input-mb", "1000")
+        print(f"{name:24} {size:6.1f} {load_cpu:7.2f} {size / load_cpu:6.1f} {_LAST_CPU[0]:10.2f} "
+              f"{memory:7d} {memory / size:9.1f} {code:4d}", flush=True)
+
+    for side in (180, 550):
+        with tempfile.TemporaryDirectory() as folder:
+            _folder(grid(side, 100), folder)
+            measure(f"grid-{side}", [str(Path(folder, name)) for name in
+                                     ("domain.pddl", "problem.pddl", "plan")])
+    for folder in corpora:
+        index = folder / "INDEX.tsv"
+        if not index.is_file():
+            continue
+        rows = [line.split("\t") for line in index.read_text().splitlines()[1:]]
+        domain, problem, plan, *_ = max(rows, key=lambda row: (folder / row[1]).stat().st_size)
+        measure(f"{folder.name}/{problem.removesuffix('.pddl')}",
+                [str(folder / domain / "domain.pddl"), str(folder / problem), str(folder / plan)])
+
+
 def _folder(problem: Problem, folder: str) -> str:
     for name, text in (("domain.pddl", problem.domain), ("problem.pddl", problem.problem),
                        ("plan", problem.plan)):
@@ -298,13 +333,19 @@ def main() -> int:
         cpu, share = _measure_share(paths, float(limit[0]) if limit else None)
         print(cpu, share)
         return 0
+    if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of load alone
+        started = time.process_time()
+        load(*sys.argv[2:5], max_mb=1000)
+        print(time.process_time() - started)
+        return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
     parser.add_argument("--corpus-large", type=Path,
                         default=REPO.parent / "shared" / "corpus-large")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
-    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout,startup",
+    parser.add_argument("--only",
+                        default="corpus,large,doors,sat,repeats,timeout,startup,reading",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -324,6 +365,8 @@ def main() -> int:
         overshoot()
     if "startup" in parts:
         startup()
+    if "reading" in parts:
+        reading([arguments.corpus, arguments.corpus_large])
     return 0
 
 

@@ -72,16 +72,12 @@ def test_nesting_100000_deep_is_one_line(tmp_path: Path) -> None:
     assert result.stderr.count("\n") == 1
 
 
-def test_a_50_mb_problem_is_refused_quickly(tmp_path: Path) -> None:
+def test_a_problem_over_the_limit_is_refused_unread(tmp_path: Path) -> None:
     problem = tmp_path / "problem.pddl"
-    filler = "(inFridge coke) " * 4 + "\n"
-    with problem.open("w") as out:
-        out.write("(define (problem big) (:domain coke) (:objects coke - drink) (:init\n")
-        for _ in range(50 * 2**20 // len(filler)):
-            out.write(filler)
-        out.write(") (:goal (served coke)))\n")
+    with problem.open("wb") as out:
+        out.truncate(250 * 2**20)  # sparse: only its size is looked at
     result = run_cli("explain", str(EXAMPLES / "coke" / "domain.pddl"), str(problem),
                      str(EXAMPLES / "coke" / "plan"))
     assert result.returncode == 2
-    assert result.stderr == (f"aspexplain: {problem}: is 50.0 MB, over the input limit of 20 MB "
+    assert result.stderr == (f"aspexplain: {problem}: is 250.0 MB, over the input limit of 200 MB "
                              "(--max-input-mb raises it)\n")

@@ -429,3 +429,59 @@ def test_plan_explainers_second_proxemics_example_gives_its_links() -> None:
         ("E", 0, "(at goal)", aspexplain.GOAL),
         ("E", 1, "(not (violation))", aspexplain.GOAL),
     }
+
+
+# The reader keeps a list of names only as a span of the text and reads :init facts from their
+# strings; a comment inside a section makes it take the general path, node by node. Both must say
+# the same, at the same file:line:col.
+INIT_CASES = [
+    "(inFridge coke)\r\n   (inFridge Pepsi) (inFridge coke)",
+    "(inFridge coke) (served sprite)\n(inFridge Fanta) (served SPRITE)",
+    "(inFridge coke)\n  (fridgeOpen coke)",
+    "(inFridge coke)\n  (inFridge)",
+    "(inFridge coke) (inFridge ?x)",
+    "(inFridge coke)\n ()",
+    "(inFridge coke) (not (inFridge coke)) (or (served coke))",
+    "(inFridge coke) (= coke coke)",
+    "(inFridge coke) ((inFridge) coke)",
+    "(INFRIDGE COKE) (inFridge coke)\r(served Coke)",
+    "(inFridge coke) inFridge",
+]
+
+
+def _read_init(init: str) -> tuple[str, ...] | str:
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", f"(:init {init})")
+    try:
+        loaded = load(COKE_DOMAIN, problem, "(Serve coke);(RefillFridge coke)")
+    except aspexplain.AspexplainError as error:
+        return f"{type(error).__name__}: {error}"
+    return (*loaded.warnings, *sorted(map(str, loaded.task.init)))
+
+
+@pytest.mark.parametrize("init", INIT_CASES)
+def test_init_reads_alike_on_the_fast_and_the_general_path(init: str) -> None:
+    fast = _read_init(init)
+    # the comment goes at the end of the last line, so no place before it moves
+    general = _read_init(init + " ; a comment\n")
+    assert fast == general
+
+
+def test_places_in_a_long_init_are_exact() -> None:
+    facts = "".join(f"(inFridge c{i})\n" if i % 3 else f"(inFridge c{i}) \r\n" for i in range(300))
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", f"(:init\n{facts}(inFridge ?x))")
+    line = 6 + 300  # (:init is line 5
+    with pytest.raises(PDDLSyntaxError) as error:
+        load(COKE_DOMAIN, problem, "(Serve coke)")
+    assert str(error.value) == f"<problem>:{line}:11: variable '?x' in a ground atom"
+    warnings = load(COKE_DOMAIN, problem.replace("(inFridge ?x)", ""), "(Serve coke)").warnings
+    assert warnings[0].startswith("<problem>:6:11: 'c0' is declared nowhere")
+    assert warnings[-1].startswith(f"<problem>:{line - 1}:11: 'c299' is declared nowhere")
+
+
+def test_a_problem_over_the_old_limit_of_20_mb_is_read(tmp_path) -> None:
+    problem = tmp_path / "problem.pddl"
+    with problem.open("wb") as out:
+        out.truncate(30 * 2**20)  # sparse zeros: refused as binary, after the size check
+    result = run_cli("validate", str(COKE / "domain.pddl"), str(problem), str(COKE / "plan"))
+    assert result.returncode == 2
+    assert result.stderr == f"aspexplain: {problem}: is a binary file, expected text\n"

@@ -27,8 +27,14 @@ class _Names:
         the spellings looked up in dicts made once."""
         spelled = {key: obj.name.text for key, obj in self.objects.items()}.__getitem__
         predicates = {key: p.name.text for key, p in self.domain.predicates.items()}
-        return [Atom(predicates[lit.predicate], tuple(map(spelled, lit.args)))
-                for lit in literals if lit.predicate != "="]
+        atoms = []
+        for literal in literals:
+            if literal.predicate != "=":
+                args = tuple(map(spelled, literal.args))
+                # a lower-case file spells each name as its key: share the tuple
+                atoms.append(Atom(predicates[literal.predicate],
+                                  literal.args if args == literal.args else args))
+        return atoms
 
 
 def _ground_atom(template: AtomTemplate, binding: dict[str, str], names: _Names) -> Atom:

@@ -13,7 +13,7 @@ ROOT_TYPE = "object"
 TOTAL_COST = "total-cost"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
 class Name:
     """A declared name: canonical spelling and where it was declared."""
 
@@ -21,7 +21,7 @@ class Name:
     location: Location
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
 class TypedName:
     """A parameter, constant or object with the types it may have (`either` gives several)."""
 
@@ -100,7 +100,7 @@ class Domain:
         return False
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
 class GroundLiteral:
     """A ground literal of the problem (init or goal), names lower-cased."""
 

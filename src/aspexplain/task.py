@@ -9,7 +9,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 
-@dataclass(frozen=True, order=True)
+@dataclass(frozen=True, order=True, slots=True)  # slots: a large problem has millions
 class Atom:
     """A ground atom, names in their canonical (declared) spelling: `(inFridge coke)`."""
 

@@ -217,3 +217,12 @@ def test_step_filters_only_the_explanations_in_json() -> None:
         {k: v for k, v in whole.items() if k != "explanations"}
     assert "only the explanations are filtered" in " ".join(run_cli("explain", "--help")
                                                              .stdout.split())
+
+
+def test_the_version_is_the_installed_packages() -> None:
+    from importlib.metadata import version
+
+    from aspexplain import _version
+
+    assert _version() == version("aspexplain")
+    assert run_cli("--version").stdout == f"aspexplain {version('aspexplain')}\n"

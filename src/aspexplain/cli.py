@@ -97,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     import argparse
     import textwrap
 
-    from aspexplain.sources import DEFAULT_MAX_INPUT_MB
+    from aspexplain.limits import DEFAULT_MAX_INPUT_MB
 
     class Version(argparse.Action):
         """--version, reading the installed version only when asked: importlib.metadata

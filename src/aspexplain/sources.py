@@ -21,6 +21,7 @@ from typing import BinaryIO
 
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
+from aspexplain.limits import DEFAULT_MAX_INPUT_MB as DEFAULT_MAX_INPUT_MB
 from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
 from aspexplain.plan import PlanStep, parse_compact, parse_plan_file
 from aspexplain.task import Task
@@ -34,10 +35,6 @@ _NUMBERED_PLAN = re.compile(r"sas_plan\.\d+")
 # how text starts, as opposed to a file name: a '(', a ';' comment, or a plan's `N:` prefix
 _TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
 STDIN_NAME = "<stdin>"
-# Reading costs about 0.1 s and 15 MB of memory per MB of PDDL (benchmarks/run.py's `reading`);
-# real domains and problems are far smaller (the largest IPC corpus problem has 159 KB), so a
-# file beyond a limit that keeps memory to a few GB is a mistake, refused before it is read.
-DEFAULT_MAX_INPUT_MB = 200
 
 
 @dataclass(frozen=True)

@@ -19,9 +19,9 @@ the seconds from the end of reading to the finished text, minus the limit, on th
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
 `startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
 `reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
-problem of each corpus: the CPU time of `load` (tokenizing, building and grounding) in a fresh
-process, as MB/s of problem, and `aspexplain validate` by the CLI (CPU seconds, peak memory, and
-the peak over the problem's size).
+problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
+problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
+problem; then `aspexplain validate` by the CLI (CPU seconds, peak memory, peak over size).
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -259,21 +259,23 @@ def startup(runs: int = 21) -> None:
 
 def reading(corpora: list[Path]) -> None:
     """How fast and how lean the reader is on large problems."""
-    print(f"{'problem':24} {'MB':>6} {'load s':>7} {'MB/s':>6} {'validate s':>10} {'peak MB':>7} "
-          f"{'peak/size':>9} {'exit':>4}")
+    print(f"{'problem':26} {'MB':>6} {'parse s':>7} {'MB/s':>7} {'load s':>6} {'MB/s':>6} "
+          f"{'validate s':>10} {'peak MB':>7} {'peak/size':>9} {'exit':>4}")
 
     def measure(name: str, paths: list[str]) -> None:
         size = Path(paths[1]).stat().st_size / 2**20
         result = subprocess.run([sys.executable, __file__, "--load", *paths],
                                 capture_output=True, text=True, check=True)
-        load_cpu = float(result.stdout)
+        parse_cpu, load_cpu = map(float, result.stdout.split())
         _, memory, code, _ = run_cli("validate", *paths, "--max-input-mb", "1000")
-        print(f"{name:24} {size:6.1f} {load_cpu:7.2f} {size / load_cpu:6.1f} {_LAST_CPU[0]:10.2f} "
-              f"{memory:7d} {memory / size:9.1f} {code:4d}", flush=True)
+        print(f"{name:26} {size:6.1f} {parse_cpu:7.2f} {size / parse_cpu:7.1f} {load_cpu:6.2f} "
+              f"{size / load_cpu:6.1f} {_LAST_CPU[0]:10.2f} {memory:7d} {memory / size:9.1f} "
+              f"{code:4d}", flush=True)
 
     for side in (180, 550):
         with tempfile.TemporaryDirectory() as folder:
-            _folder(grid(side, 100), folder)
+            # written by a child: a child forked from a large process reports its size as peak
+            subprocess.run([sys.executable, __file__, "--grid", str(side), folder], check=True)
             measure(f"grid-{side}", [str(Path(folder, name)) for name in
                                      ("domain.pddl", "problem.pddl", "plan")])
     for folder in corpora:
@@ -284,6 +286,29 @@ def reading(corpora: list[Path]) -> None:
         domain, problem, plan, *_ = max(rows, key=lambda row: (folder / row[1]).stat().st_size)
         measure(f"{folder.name}/{problem.removesuffix('.pddl')}",
                 [str(folder / domain / "domain.pddl"), str(folder / problem), str(folder / plan)])
+
+
+def _reading_cpu(domain: str, problem: str, plan: str) -> tuple[float, float]:
+    """CPU seconds of tokenizing and building the domain and problem (as `load` does it, without
+    cycle collection), and of the whole `load`: that, the plan, grounding and the task."""
+    import gc
+
+    from aspexplain.pddl import parse_domain, parse_problem
+    from aspexplain.sources import read_pddl
+
+    gc.disable()
+    started = time.process_time()
+    domain_text = read_pddl(Path(domain), "domain", 1000)
+    problem_text = read_pddl(Path(problem), "problem", 1000)
+    parsed, _ = parse_domain(domain_text.text, domain_text.name)
+    parse_problem(problem_text.text, problem_text.name, parsed)
+    parse_cpu = time.process_time() - started
+    gc.enable()
+    del domain_text, problem_text, parsed
+    gc.collect()
+    started = time.process_time()
+    load(domain, problem, plan, max_mb=1000)
+    return parse_cpu, time.process_time() - started
 
 
 def _folder(problem: Problem, folder: str) -> str:
@@ -333,10 +358,11 @@ def main() -> int:
         cpu, share = _measure_share(paths, float(limit[0]) if limit else None)
         print(cpu, share)
         return 0
-    if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of load alone
-        started = time.process_time()
-        load(*sys.argv[2:5], max_mb=1000)
-        print(time.process_time() - started)
+    if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of parsing, of load
+        print(*_reading_cpu(*sys.argv[2:5]))
+        return 0
+    if sys.argv[1:2] == ["--grid"]:  # the child of reading that writes a generated problem
+        _folder(grid(int(sys.argv[2]), 100), sys.argv[3])
         return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")

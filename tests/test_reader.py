@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import aspexplain
 from aspexplain.errors import (
@@ -16,6 +18,7 @@ from aspexplain.errors import (
     UnsupportedError,
 )
 from aspexplain.plan import parse_compact, parse_plan_file
+from aspexplain.sexpr import Source
 from aspexplain.sources import load
 from conftest import DATA, EXAMPLES, run_cli
 
@@ -485,3 +488,17 @@ def test_a_problem_over_the_old_limit_of_20_mb_is_read(tmp_path) -> None:
     result = run_cli("validate", str(COKE / "domain.pddl"), str(problem), str(COKE / "plan"))
     assert result.returncode == 2
     assert result.stderr == f"aspexplain: {problem}: is a binary file, expected text\n"
+
+
+@given(st.lists(st.sampled_from(["ab", "(", ")", " ", "\n", "\r", "\r\n", "\f", ";c"]),
+                max_size=40), st.randoms(use_true_random=False))
+def test_places_are_counted_as_a_scan_from_the_start_would(pieces: list[str], random) -> None:
+    text = "".join(pieces)
+    source = Source(text, "f")
+    offsets = [i for i, c in enumerate(text) if c in "ab();"]
+    random.shuffle(offsets)
+    for offset in offsets:
+        before = text[:offset]
+        line = 1 + before.count("\n") + before.count("\r") - before.count("\r\n")
+        column = offset - max(before.rfind("\n"), before.rfind("\r"))
+        assert source.line_column(offset) == (line, column)

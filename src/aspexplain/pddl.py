@@ -313,12 +313,16 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
         elif head == ":objects":
             entries = typed_list(section.items[1:], "object", variables=False, uses=uses)
             declare(objects, entries, "object")
+            known: set[tuple[str, ...]] = set()  # the types checked: often one for thousands
             for entry in entries:
-                for type_name in entry.types:
-                    if type_name != ROOT_TYPE and type_name not in domain.types:
-                        raise PDDLSemanticError(f"undefined type '{type_name}'",
-                                                entry.name.location)
-                warnings.extend(_object_as_constant(entry, domain))
+                if entry.types not in known:
+                    for type_name in entry.types:
+                        if type_name != ROOT_TYPE and type_name not in domain.types:
+                            raise PDDLSemanticError(f"undefined type '{type_name}'",
+                                                    entry.name.location)
+                    known.add(entry.types)
+                if domain.constants:
+                    warnings.extend(_object_as_constant(entry, domain))
         elif head == ":init":
             seen_init = True
             read_init(section, domain, ground_uses, init, unchecked)

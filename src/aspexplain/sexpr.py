@@ -41,13 +41,14 @@ class Source:
     Lines are counted from the nearest place counted before (kept in order), so reporting
     places in file order costs one pass over the text however many there are."""
 
-    __slots__ = ("_lines", "_offsets", "file", "text")
+    __slots__ = ("_counted", "_offsets", "file", "text")
 
     def __init__(self, text: str, file: str) -> None:
         self.text = text
         self.file = file
-        self._offsets = [0]  # places counted so far, ascending, and their line numbers
-        self._lines = [1]
+        # the places counted so far, ascending, and the line and line start of each
+        self._offsets = [0]
+        self._counted = [(1, 0)]
 
     def location(self, offset: int) -> Location:
         return Location.at(self.file, self, offset)
@@ -64,16 +65,19 @@ class Source:
         return self.location(next(names).start())
 
     def line_column(self, offset: int) -> tuple[int, int]:
-        """The 1-based line and column of `offset` (never between a \\r and its \\n)."""
+        """The 1-based line and column of `offset` (never between a \r and its \n)."""
         text = self.text
         nearest = bisect_right(self._offsets, offset) - 1
         start = self._offsets[nearest]
-        line = (self._lines[nearest] + text.count("\n", start, offset)
-                + text.count("\r", start, offset) - text.count("\r\n", start, offset))
+        line, line_start = self._counted[nearest]
+        breaks = (text.count("\n", start, offset) + text.count("\r", start, offset)
+                  - text.count("\r\n", start, offset))
+        if breaks:
+            line += breaks
+            line_start = max(text.rfind("\n", start, offset), text.rfind("\r", start, offset)) + 1
         if nearest == len(self._offsets) - 1:
             self._offsets.append(offset)
-            self._lines.append(line)
-        line_start = max(text.rfind("\n", 0, offset), text.rfind("\r", 0, offset)) + 1
+            self._counted.append((line, line_start))
         return line, offset - line_start + 1
 
 

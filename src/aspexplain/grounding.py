@@ -25,16 +25,14 @@ class _Names:
     def init_atoms(self, literals: tuple[GroundLiteral, ...]) -> list[Atom]:
         """`atom` for each of a problem's init facts (a million in a large problem), with
         the spellings looked up in dicts made once."""
-        spelled = {key: obj.name.text for key, obj in self.objects.items()}.__getitem__
         predicates = {key: p.name.text for key, p in self.domain.predicates.items()}
-        atoms = []
-        for literal in literals:
-            if literal.predicate != "=":
-                args = tuple(map(spelled, literal.args))
-                # a lower-case file spells each name as its key: share the tuple
-                atoms.append(Atom(predicates[literal.predicate],
-                                  literal.args if args == literal.args else args))
-        return atoms
+        if all(key == obj.name.text for key, obj in self.objects.items()):
+            # a lower-case file: every name is spelled as its key, so the keys can be shared
+            return [Atom(predicates[literal.predicate], literal.args)
+                    for literal in literals if literal.predicate != "="]
+        spelled = {key: obj.name.text for key, obj in self.objects.items()}.__getitem__
+        return [Atom(predicates[literal.predicate], tuple(map(spelled, literal.args)))
+                for literal in literals if literal.predicate != "="]
 
 
 def _ground_atom(template: AtomTemplate, binding: dict[str, str], names: _Names) -> Atom:

@@ -56,8 +56,10 @@ class GroundUses:
         return key in self.objects or key in self.domain.constants
 
     def note(self, atom: AtomTemplate) -> None:
+        """Note the first uses of `atom`'s names (a `?variable` is no name, such as the
+        variable of a quantifier in a goal)."""
         for term, written in zip(atom.terms, atom.written, strict=True):
-            if term not in self.first and not self.declared(term):
+            if term not in self.first and not term.startswith("?") and not self.declared(term):
                 self.first[term] = written
 
 

@@ -17,7 +17,8 @@ then the fitted growth exponent of CPU time against steps per domain. `large` do
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
-`startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
+`startup` times `aspexplain --version` and `aspexplain explain examples/coke` beside
+`python -c pass` (medians of 21).
 `reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
 problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
 problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
@@ -240,21 +241,25 @@ def sat_family() -> None:
 
 
 def startup(runs: int = 21) -> None:
-    """Wall time of the smallest job, side by side with a bare interpreter (medians)."""
+    """Wall time of the smallest jobs, side by side with a bare interpreter (medians). Byte code
+    may be cached as it is for users (this environment's PYTHONDONTWRITEBYTECODE is unset)."""
+    environment = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
     def median_wall(command: list[str]) -> float:
         walls = []
         for _ in range(runs):
             started = time.perf_counter()
             subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                           check=False)
+                           check=False, env=environment)
             walls.append(time.perf_counter() - started)
         return statistics.median(walls)
 
     bare = median_wall([sys.executable, "-c", "pass"])
+    version = median_wall([sys.executable, "-m", "aspexplain", "--version"])
     coke = median_wall([sys.executable, "-m", "aspexplain", "explain", str(REPO / "examples" /
                                                                             "coke")])
-    print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain explain "
-          f"examples/coke {coke:.3f} s")
+    print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain --version "
+          f"{version:.3f} s; aspexplain explain examples/coke {coke:.3f} s")
 
 
 def reading(corpora: list[Path]) -> None:

@@ -7,6 +7,7 @@ silently dropped. Grounding the plan's steps against these templates is `groundi
 This module checks what the files declare against each other; the forms both files share are
 read by `pddl_forms.py`, requirements and unsupported constructs are `requirements.py`'s, and the
 model they produce is `pddl_model.py` (re-exported here, where the rest of aspexplain imports it).
+A problem's `:init` facts, millions in a large problem, are read by `pddl_facts.py`.
 """
 
 from __future__ import annotations

@@ -86,7 +86,7 @@ def read_init(section: SList, domain: Domain, uses: GroundUses, init: list[Groun
                 if predicate not in _SPECIAL_HEADS:
                     keys.fact = item
                     args = tuple(map(key_of, names[1:]))
-                    if None not in args:
+                    if None not in args:  # else a variable, for the general path to refuse
                         literal = GroundLiteral(predicate, args, True,  # type: ignore[arg-type]
                                                 at(file, source, offset))  # type: ignore[arg-type]
                         add(literal)

@@ -55,7 +55,7 @@ class Source:
 
     def node_at(self, offset: int) -> SList:
         """The list of names only (as `flat_items` gives it) that opens at `offset`."""
-        return SList(None, self, offset, self.text.index(")", offset) + 1)  # type: ignore[arg-type]
+        return SList(None, self, offset, self.text.index(")", offset) + 1)
 
     def name_location(self, offset: int, index: int) -> Location:
         """Where the name `index` of the list of names only at `offset` stands."""
@@ -119,9 +119,9 @@ class SList:
 
     __slots__ = ("_end", "_items", "_offset", "_where")
 
-    def __init__(self, items: tuple[SExpr, ...], location: Location | Source, offset: int = -1,
-                 end: int = -1) -> None:
-        self._items: tuple[SExpr, ...] | None = items
+    def __init__(self, items: tuple[SExpr, ...] | None, location: Location | Source,
+                 offset: int = -1, end: int = -1) -> None:
+        self._items = items  # None: a span from offset to end of the Source's text
         self._where = location
         self._offset = offset
         self._end = end
@@ -141,7 +141,8 @@ class SList:
     def head(self) -> str:
         """The lower-cased first name, or '' when the list is empty or starts with a list."""
         if self._items is None:
-            first = _NEXT.match(self._where.text, self._offset + 1, self._end - 1)  # type: ignore[union-attr]
+            assert isinstance(self._where, Source)
+            first = _NEXT.match(self._where.text, self._offset + 1, self._end - 1)
             return first.group(3).lower() if first and first.group(3) else ""
         if self._items and isinstance(self._items[0], Token):
             return self._items[0].lower
@@ -197,7 +198,7 @@ def _span_items(source: Source, start: int, end: int) -> Iterator[SExpr]:
     """The items of a list read as a span: names, and lists of names (themselves spans)."""
     for match in _FLAT.finditer(source.text, start, end):
         if match.lastindex == 1:
-            yield SList(None, source, match.start(), match.end())  # type: ignore[arg-type]
+            yield SList(None, source, match.start(), match.end())
         else:
             yield Token(match.group(2), source, match.start())
 
@@ -215,7 +216,7 @@ def _read(source: Source, start: int, end: int) -> list[SExpr]:
         if match.lastindex is None:
             continue  # whitespace and comments up to the end
         if match.lastindex == 1:
-            items.append(SList(None, source, match.start(1), position))  # type: ignore[arg-type]
+            items.append(SList(None, source, match.start(1), position))
         elif match.lastindex == 3:
             items.append(Token(match.group(3), source, match.start(3)))
         elif match.group(2) == "(":

@@ -4,7 +4,8 @@ The parts: the IPC corpus; the doors-k family against the paper tool's algorithm
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
     python benchmarks/run.py [--corpus DIR]
-                             [--only corpus,large,doors,sat,repeats,timeout,startup,reading]
+                             [--only corpus,large,doors,sat,repeats,timeout,startup,report,
+                                     reading]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -19,6 +20,8 @@ the seconds from the end of reading to the finished text, minus the limit, on th
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
 `startup` times `aspexplain --version` and `aspexplain explain examples/coke` beside
 `python -c pass` (medians of 21).
+`report` times `aspexplain report` of visitall p06 (1,130 steps) against the text explanation
+of the same plan, and gives the HTML file's size.
 `reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
 problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
 problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
@@ -357,6 +360,22 @@ def overshoot() -> None:
               f"{after - limit:11.2f} {explanation.complete!s:>8}", flush=True)
 
 
+def report(folder: Path) -> None:
+    """The HTML report of the corpus's longest plan against its text explanation (CLI)."""
+    paths = [str(folder / "visitall" / name) for name in ("domain.pddl", "p06.pddl", "p06.plan")]
+    if not all(Path(path).is_file() for path in paths):
+        print(f"no visitall p06 in {folder}: skipped")
+        return
+    text_s, text_mb, text_code, _ = run_cli("explain", *paths)
+    with tempfile.TemporaryDirectory() as scratch:
+        page = Path(scratch) / "report.html"
+        report_s, report_mb, report_code, _ = run_cli("report", *paths, "-o", str(page))
+        size = page.stat().st_size if page.is_file() else 0
+    print(f"visitall p06 (1130 steps): text {text_s:.2f} s ({text_mb} MB, exit {text_code}); "
+          f"report {report_s:.2f} s ({report_mb} MB, exit {report_code}); ratio "
+          f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
+
+
 def main() -> int:
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
@@ -376,7 +395,7 @@ def main() -> int:
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
     parser.add_argument("--only",
-                        default="corpus,large,doors,sat,repeats,timeout,startup,reading",
+                        default="corpus,large,doors,sat,repeats,timeout,startup,report,reading",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -396,6 +415,8 @@ def main() -> int:
         overshoot()
     if "startup" in parts:
         startup()
+    if "report" in parts:
+        report(arguments.corpus)
     if "reading" in parts:
         reading([arguments.corpus, arguments.corpus_large])
     return 0

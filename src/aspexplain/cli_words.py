@@ -57,7 +57,7 @@ def add_lexicon_command(commands: argparse._SubParsersAction[argparse.ArgumentPa
     import argparse
     import textwrap
 
-    from aspexplain.sources import DEFAULT_MAX_INPUT_MB
+    from aspexplain.limits import DEFAULT_MAX_INPUT_MB
 
     sub = commands.add_parser(
         "lexicon", help="print a starter lexicon.toml of the default wording",

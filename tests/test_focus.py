@@ -8,7 +8,8 @@ import json
 import pytest
 
 import aspexplain
-from conftest import CORPUS, DATA, EXAMPLES, corpus_triples, run_cli
+from aspexplain.summary import NAMED
+from conftest import CORPUS, DATA, EXAMPLES, corpus_triples, needs_corpus, run_cli
 
 FOCUS = DATA / "focus"
 DOOR = str(EXAMPLES / "door")
@@ -143,3 +144,16 @@ def test_object_focuses_the_summary_too() -> None:
     focused = _json(*args, "--object", "ball1")["summary"]["sentences"]
     assert focused == [s for s in whole if "ball1" in s["referents"]]
     assert 0 < len(focused) < len(whole)
+
+
+@needs_corpus()
+def test_a_long_chain_makes_no_long_summary() -> None:
+    # visitall: every move serves every later cell through the chain of moves; the summary
+    # names the move that visits a cell and counts the earlier ones
+    folder = CORPUS / "visitall"
+    result = run_cli("explain", str(folder / "domain.pddl"), str(folder / "p01.pddl"),
+                     str(folder / "p01.plan"), "--summary")
+    assert result.returncode == 0, result.stderr
+    sentences = [s for s in result.stdout.splitlines()[-1].split(". ") if s]
+    assert all(s.count("oving") <= NAMED for s in sentences)
+    assert any("earlier steps (steps 0" in s for s in sentences)

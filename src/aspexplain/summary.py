@@ -8,7 +8,10 @@ project's answer:
   (`aspexplain.chains`). For each goal fact, in the problem's order, one sentence names every
   step that serves it, the intermediate ones folded in: "Asking a human to open the lab door
   and moving from the office to the lab lead to being in the lab." Goal facts served by the
-  same steps share a sentence; one that only Init gives "holds initially".
+  same steps share a sentence; one that only Init gives "holds initially". When more than
+  NAMED steps serve one, the sentence names the steps that give the fact to the goal and
+  counts the others by their step numbers ("Moving x y, with 31 earlier steps (steps 0-30),
+  leads to y being visited"), so that a long chain does not make a long summary.
 - A step B with a D-link from step A *repairs* what A did: A's effect made B necessary.
   "Refilling the fridge repairs what serving coke did: there not being coke in the fridge."
   D-links from Init are no repairs (nothing was done), and a D-link is never followed
@@ -23,9 +26,10 @@ from aspexplain.chains import goal_facts_served
 from aspexplain.explanation import GOAL, Explanation, LinkGroup, Sentence, StepExplanation
 from aspexplain.lexicon import Lexicon
 from aspexplain.task import Task
-from aspexplain.verbalize import _join, _sentence, _Words, steps_phrase
+from aspexplain.verbalize import _join, _sentence, _Words, step_ranges, steps_phrase
 
 SUMMARY = "summary"
+NAMED = 4  # at most this many steps serving a goal fact are named in its sentence
 
 
 def _steps_subject(words: _Words, steps: Sequence[int], numbered: bool = False) -> str:
@@ -53,8 +57,20 @@ def _goal_sentences(words: _Words, explanation: Explanation, task: Task) -> list
             initially.append(goal)
     sentences = []
     for steps, goals in by_steps.items():
-        subject = _steps_subject(words, steps)
-        verb = "leads" if len({words.step(s) for s in steps}) == 1 else "lead"
+        named = steps
+        if len(steps) > NAMED:
+            final_steps = {step for goal in goals for group in final.get(goal, ())
+                           for step in group.steps}
+            named = tuple(step for step in steps if step in final_steps)
+        subject = _steps_subject(words, named)
+        verb = "leads" if len({words.step(s) for s in named}) == 1 else "lead"
+        others = [step for step in steps if step not in set(named)]
+        if others:
+            runs = step_ranges(others)
+            where = (steps_phrase(others) if len(runs) <= 3
+                     else f"steps {others[0]} to {others[-1]}")
+            noun = "step" if len(others) == 1 else "steps"
+            subject = f"{subject}, with {len(others)} earlier {noun} ({where}),"
         text = _sentence(f"{subject} {verb} to {_join([words.fact(g) for g in goals])}")
         links = tuple(group for goal in goals for group in final.get(goal, ()))
         sentences.append(Sentence(text, links, words.referents(steps, goals, GOAL)))

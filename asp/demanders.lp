@@ -8,6 +8,8 @@ Shows: demander(F,T).
 #include "lib/states.lp".
 #include "lib/candidates.lp".
 #include "lib/run.lp".
+#include "lib/formulas.lp".
+#include "lib/conditions.lp".
 #include "lib/counterfactual.lp".
 #show.
 #show demander/2.

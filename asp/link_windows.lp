@@ -11,6 +11,9 @@ Shows: e_window(F,T,L), d_window(F,T,L), from_init(F,T), causal_link(P,F,T).
 #include "lib/producers.lp".
 #include "lib/causal_links.lp".
 #include "lib/link_windows.lp".
+#include "lib/formulas.lp".
+#include "lib/plan_run.lp".
+#include "lib/support.lp".
 #defined demander/2.
 #show.
 #show e_window/3.

@@ -10,6 +10,9 @@ Shows: e_link(P,F,T), d_link(P,F,T), causal_link(P,F,T).
 #include "lib/producer_list.lp".
 #include "lib/causal_links.lp".
 #include "lib/links.lp".
+#include "lib/formulas.lp".
+#include "lib/plan_run.lp".
+#include "lib/support.lp".
 #defined demander/2.
 #show.
 #show e_link/3.

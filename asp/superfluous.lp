@@ -6,6 +6,8 @@ Shows: superfluous(T).
 #include "lib/basics.lp".
 #include "lib/order.lp".
 #include "lib/run.lp".
+#include "lib/formulas.lp".
+#include "lib/conditions.lp".
 #include "lib/subsequence.lp".
 #defined candidate/2.
 #defined negate/2.

@@ -1,7 +1,10 @@
 """A tiny brute-force implementation of design.md section 3, to check the ASP against.
 
 It follows the definitions word for word: memoised search over subsequences, no ASP, no
-shortcuts. Results use the same typed values as `aspexplain.explanation`.
+shortcuts. Results use the same typed values as `aspexplain.explanation`. Beyond STRIPS it
+follows design-adl.md: steps apply with the conditional effects that fire in the state they
+read, a producer's effects are those that fired in the plan's run, and a consumer uses the
+support of its formulas (written out here, apart from aspexplain's own).
 """
 
 from __future__ import annotations
@@ -9,7 +12,16 @@ from __future__ import annotations
 from functools import cache
 
 from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Link
-from aspexplain.task import Atom, Fact, Task
+from aspexplain.task import Atom, Fact, Formula, Task
+
+
+def support(formula: Formula, state: frozenset[Atom]) -> set[Fact]:
+    """design-adl.md section 3: the literals that make a formula that holds true."""
+    if isinstance(formula, Fact):
+        return {formula}
+    parts = formula.parts if formula.kind == "and" else [
+        p for p in formula.parts if p.holds_in(state)]
+    return {fact for part in parts for fact in support(part, state)}
 
 
 class Reference:
@@ -20,7 +32,8 @@ class Reference:
         self.reaches = cache(self._reaches)
 
     def goal_holds(self, state: frozenset[Atom]) -> bool:
-        return all(f.holds_in(state) for f in self.task.goal)
+        return (all(f.holds_in(state) for f in self.task.goal)
+                and all(f.holds_in(state) for f in self.task.goal_formulas))
 
     def _reaches(self, state: frozenset[Atom], first: int, skip: int = -1) -> bool:
         """Some subsequence of steps first.. (never `skip`), run from state, reaches the goal."""
@@ -45,7 +58,13 @@ class Reference:
         return found
 
     def makes(self, j: int, fact: Fact) -> bool:
-        return fact in self.task.steps[j].effects()
+        """Whether step j makes `fact` in the plan's run: deletes first, then adds, with the
+        conditional effects whose condition holds in s_j."""
+        step, state = self.task.steps[j], self.states[j]
+        fired = [c for c in step.conditional if all(p.holds_in(state) for p in c.condition)]
+        adds = {*step.add, *(a for c in fired for a in c.add)}
+        deletes = {*step.delete, *(a for c in fired for a in c.delete)}
+        return fact.atom in adds if fact.positive else fact.atom in deletes - adds
 
     def producers(self, fact: Fact, t: int) -> list[int | str]:
         result: list[int | str] = []
@@ -60,9 +79,22 @@ class Reference:
                 result.append(j)
         return result
 
+    def uses(self, t: int) -> set[Fact]:
+        """What consumer t uses: the support of its precondition and of the conditions of
+        its effects that fire in the plan's run (the goal: of the goal)."""
+        state = self.states[t]
+        if t == self.n:
+            formulas: list[Formula] = [*self.task.goal, *self.task.goal_formulas]
+        else:
+            step = self.task.steps[t]
+            formulas = [*step.precondition, *step.formulas]
+            for effect in step.conditional:
+                if all(p.holds_in(state) for p in effect.condition):
+                    formulas += effect.condition
+        return {fact for formula in formulas for fact in support(formula, state)}
+
     def consumed(self) -> list[tuple[Fact, int]]:
-        pairs = [(f, s.index) for s in self.task.steps for f in s.precondition]
-        return pairs + [(f, self.n) for f in self.task.goal]
+        return [(f, t) for t in range(self.n + 1) for f in sorted(self.uses(t))]
 
     def consumer(self, t: int) -> int | str:
         return GOAL if t == self.n else t

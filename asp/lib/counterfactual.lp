@@ -1,11 +1,13 @@
 %*! DEMANDER (design 3) as a search: negate one candidate fact before its step, keep some
 later steps, and require the kept steps to be applicable and to reach the goal.
 Reads:   candidate/2 (lib/candidates.lp, or given by the front-end), step/2, pre/2, goal/1,
-         length/1, and lib/run.lp's run_holds/2.
+         pre_formula/2, goal_formula/1, atom/1, length/1, lib/run.lp's run_holds/2 and
+         lib/formulas.lp's fails/3.
 Defines: negate(F,T)    the one candidate this answer set tries (a choice).
                         negate(none,T) negates nothing: is step T droppable where it stands?
          kept(J)        step J, after the negated one, is in the shorter plan (a choice).
          in(J)          step J runs: the steps before T as planned, then the kept ones.
+         followed(A)    the run follows every atom.
          demander(F,T)  the kept steps, run from s_T with F negated, reach the goal.
          droppable(T)   the kept steps reach the goal from s_T itself.
 Each answer set is a witness for one candidate: brave reasoning (clingo --enum-mode=brave)
@@ -25,6 +27,9 @@ in(J) :- kept(J).
 
 :- kept(J), pre(F,J), not run_holds(F,J).
 :- goal(F), length(N), not run_holds(F,N).
+:- kept(J), pre_formula(X,J), fails(run,X,J).
+:- goal_formula(X), length(N), fails(run,X,N).
+followed(A) :- atom(A).
 
 demander(F,T) :- negate(F,T), F != none.
 droppable(T) :- negate(none,T).

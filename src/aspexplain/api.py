@@ -43,7 +43,7 @@ def _link_groups(task: Task, windows: solver.Windows, decided: Decisions) -> lis
     fact's achievers, shared, so a fact re-produced n times for n consumers stays linear."""
     achievers: dict[Fact, list[int]] = {}
     for step in task.steps:
-        for fact in step.effects():
+        for fact in task.made(step.index):
             achievers.setdefault(fact, []).append(step.index)
     shared = {fact: tuple(steps) for fact, steps in achievers.items()}
     groups = []

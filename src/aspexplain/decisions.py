@@ -30,6 +30,10 @@ question goes through sound tests that settle almost all of them in bulk:
 Literals are integers here: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The
 relaxed and greedy runs hold their literals as bits of one Python int, so that testing and
 applying a step are a few and/or operations.
+
+Beyond STRIPS (formulas, conditional effects), the task-level guard `task.adl` puts in the
+runs of decisions_adl.py, which says how each test is extended and why it stays sound; the
+necessity test is switched off there (`_Literals.adl`).
 """
 
 from __future__ import annotations
@@ -64,6 +68,8 @@ def _bits(literals: Iterable[int]) -> int:
 
 class _Literals:
     """The task with atoms numbered, so that states and runs are sets of small integers."""
+
+    adl = False  # decisions_adl.AdlLiterals: formulas and conditional effects
 
     def __init__(self, task: Task) -> None:
         self.task = task
@@ -279,7 +285,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     """Every demander of every step, and every superfluous step, into `decisions` (which the
     deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
-    lits = _Literals(task)
+    lits = _literals(task)
     decisions = Decisions() if decisions is None else decisions
     open_questions: list[Question] = []
     waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
@@ -295,7 +301,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             open_questions += [(lits.fact_of[e], t) for e in sorted(state)]
             consumed.update(lits.pre[t])
             continue
-        step = _Step(lits, bits, t)
+        step = _step(lits, bits, t)
         late = False
         for asked, negation in enumerate(n for n in consumed if n not in state):
             # a step can hold thousands of questions, each a run over the later steps: past
@@ -361,6 +367,24 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     return decisions
 
 
+def _literals(task: Task) -> _Literals:
+    """The numbered task, with the ADL runs when the task goes beyond STRIPS."""
+    if not task.adl:
+        return _Literals(task)
+    from aspexplain.decisions_adl import AdlLiterals  # it builds on _Literals
+
+    return AdlLiterals(task)
+
+
+def _step(lits: _Literals, bits: int, t: int) -> _Step:
+    if not lits.adl:
+        return _Step(lits, bits, t)
+    from aspexplain.decisions_adl import AdlLiterals, AdlStep
+
+    assert isinstance(lits, AdlLiterals)
+    return AdlStep(lits, bits, t)  # type: ignore[return-value]  # the same interface
+
+
 def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: list[int],
                     decisions: Decisions, deadline: Deadline) -> list[Question]:
     """Settle the facts relevance ties to a droppable step; return what needs search (and,
@@ -399,7 +423,13 @@ def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
     effect see a new "last step that makes it false", so only they are asked again. Every
     step added is necessary whatever is added later, so a deadline may stop the fixpoint
     early and leave a smaller, still sound, set.
+
+    Off for ADL tasks (the empty set, which is sound): a disjunctive precondition needs no
+    one literal, and a conditional effect that makes a literal false in the plan may not
+    fire in another subsequence.
     """
+    if lits.adl:
+        return set()
     achievers = lits.achievers
     # the readers of each literal: its consumers, and the goal (at n) for a goal literal
     readers = [[*consumers, lits.n] if literal in lits.goal_set else consumers

@@ -6,7 +6,9 @@ Only the plan's own actions are grounded: each step's arguments are substituted 
 from __future__ import annotations
 
 from aspexplain.errors import InvalidPlanError, PlanError
+from aspexplain.grounding_adl import FormulaGrounder, ground_effects, split
 from aspexplain.pddl import AtomTemplate, Domain, Problem, TypedName
+from aspexplain.pddl_model import Condition, LiteralTemplate
 from aspexplain.plan import PlanStep
 from aspexplain.task import Atom, Fact, Step, Task
 
@@ -17,6 +19,7 @@ class _Names:
     def __init__(self, domain: Domain, problem: Problem) -> None:
         self.domain = domain
         self.objects: dict[str, TypedName] = {**domain.constants, **problem.objects}
+        self.formulas = FormulaGrounder(domain, self.objects, self.atom)
 
     def atom(self, predicate: str, args: tuple[str, ...]) -> Atom:
         name = self.domain.predicates[predicate].name.text
@@ -64,8 +67,20 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
                 failed_equalities.append(shown if literal.positive else f"(not {shown})")
             continue
         precondition.append(Fact(_ground_atom(literal.atom, binding, names), literal.positive))
-    add = tuple(dict.fromkeys(_ground_atom(a, binding, names) for a in action.add))
-    delete = tuple(dict.fromkeys(_ground_atom(a, binding, names) for a in action.delete))
+    formulas = []
+    for template in action.formulas:
+        parts = names.formulas.conjuncts((template,), binding)
+        if parts is None:
+            failed_equalities.append(_shown(template, binding, names))
+            continue
+        facts, junctions = split(parts)
+        precondition += facts
+        formulas += junctions
+    add_atoms = [_ground_atom(a, binding, names) for a in action.add]
+    delete_atoms = [_ground_atom(a, binding, names) for a in action.delete]
+    more_add, more_delete, conditional = ground_effects(names.formulas, action.effects, binding)
+    add = tuple(dict.fromkeys(add_atoms + more_add))
+    delete = tuple(dict.fromkeys(delete_atoms + more_delete))
     return Step(
         index=index,
         action=action.name.text,
@@ -75,7 +90,24 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
         delete=delete,
         line=written.location.line,
         failed_equalities=tuple(failed_equalities),
+        formulas=tuple(dict.fromkeys(formulas)),
+        conditional=tuple(conditional),
     )
+
+
+def _shown(template: Condition, binding: dict[str, str], names: _Names) -> str:
+    """A precondition part as written, the step's arguments put in: for one that is false
+    whatever the state."""
+    if isinstance(template, LiteralTemplate):
+        terms = (binding.get(t, t) for t in template.atom.terms)
+        shown = " ".join(names.objects[t].name.text if t in names.objects else t for t in terms)
+        atom = f"({template.atom.predicate} {shown})" if shown else f"({template.atom.predicate})"
+        return atom if template.positive else f"(not {atom})"
+    inner = " ".join(_shown(part, binding, names) for part in template.parts)
+    if template.variables:
+        bound = " ".join(v.name.text for v in template.variables)
+        return f"({template.op} ({bound}) {inner})"
+    return f"({template.op} {inner})"
 
 
 def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
@@ -94,5 +126,12 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
                 f"the goal can never be reached: it asks for {shown}",
                 lit.location,
             )
+    parts = names.formulas.conjuncts(problem.goal_formulas, {})
+    if parts is None:
+        shown = " ".join(_shown(f, {}, names) for f in problem.goal_formulas)
+        raise InvalidPlanError(f"the goal can never be reached: it asks for {shown}",
+                               problem.goal_formulas[0].location)
+    facts, goal_formulas = split(parts)
+    goal += facts
     steps = [_ground_step(i, written, domain, names) for i, written in enumerate(plan)]
-    return Task.build(init, goal, steps)
+    return Task.build(init, goal, steps, goal_formulas)

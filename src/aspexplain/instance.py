@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from aspexplain.task import Atom, Fact, Task
+from aspexplain.task import Atom, Fact, Formula, Junction, Task
 
 
 def quote(text: str) -> str:
@@ -19,6 +19,26 @@ def atom_term(atom: Atom) -> str:
     return quote(str(atom))
 
 
+class _Nodes:
+    """Numbers the and/or nodes of formulas, each distinct node once, and writes them."""
+
+    def __init__(self, lines: list[str]) -> None:
+        self.lines = lines
+        self.numbers: dict[Junction, int] = {}
+
+    def term(self, formula: Formula) -> str:
+        """The term for a formula: a fact term, or its node's number (written first)."""
+        if isinstance(formula, Fact):
+            return fact_term(formula)
+        number = self.numbers.get(formula)
+        if number is None:
+            parts = [self.term(part) for part in formula.parts]
+            number = self.numbers[formula] = len(self.numbers)
+            self.lines.append(f"formula({number},{formula.kind}).")
+            self.lines += [f"part({number},{part})." for part in parts]
+        return str(number)
+
+
 def instance_facts(task: Task) -> str:
     """The instance: plan length, steps, fact universe, init, goal, preconditions and effects.
 
@@ -33,12 +53,25 @@ def instance_facts(task: Task) -> str:
     ]
     lines += [f"atom({atom_term(a)})." for a in task.atoms]
     lines += [f"init({atom_term(a)})." for a in sorted(task.init)]
+    if task.adl:
+        lines.insert(1, "% beyond STRIPS: formula/2, part/2, pre_formula/2, goal_formula/1, "
+                        "cond/2, cond_pre/3, cond_formula/3, cond_add/3, cond_del/3")
+    nodes = _Nodes(lines)
     lines += [f"goal({fact_term(f)})." for f in task.goal]
+    lines += [f"goal_formula({nodes.term(f)})." for f in task.goal_formulas]
     for step in task.steps:
         t = step.index
         lines.append(f"% step {t}")
         lines.append(f"step({t},{quote(str(step))}).")
         lines += [f"pre({fact_term(f)},{t})." for f in step.precondition]
+        lines += [f"pre_formula({nodes.term(f)},{t})." for f in step.formulas]
         lines += [f"add({atom_term(a)},{t})." for a in step.add]
         lines += [f"del({atom_term(a)},{t})." for a in step.delete]
+        for e, effect in enumerate(step.conditional):
+            lines.append(f"cond({e},{t}).")
+            for part in effect.condition:
+                kind = "cond_pre" if isinstance(part, Fact) else "cond_formula"
+                lines.append(f"{kind}({e},{nodes.term(part)},{t}).")
+            lines += [f"cond_add({e},{atom_term(a)},{t})." for a in effect.add]
+            lines += [f"cond_del({e},{atom_term(a)},{t})." for a in effect.delete]
     return "\n".join(lines) + "\n"

@@ -12,6 +12,12 @@ model they produce is `pddl_model.py` (re-exported here, where the rest of aspex
 from __future__ import annotations
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.pddl_adl import (
+    check_condition,
+    check_effect,
+    check_goal_formulas,
+    formula_atoms,
+)
 from aspexplain.pddl_forms import (
     declare,
     expect_list,
@@ -28,6 +34,8 @@ from aspexplain.pddl_model import (
     Action,
     AtomTemplate,
     Domain,
+    EffectTemplate,
+    FormulaTemplate,
     GroundLiteral,
     LiteralTemplate,
     Name,
@@ -206,8 +214,10 @@ def _action(
 ) -> Action:
     parameters: list[TypedName] = []
     precondition: list[LiteralTemplate] = []
+    formulas: list[FormulaTemplate] = []
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
+    effects: list[EffectTemplate] = []
     items = section.items[2:]
     seen: dict[str, Location] = {}
     if len(items) % 2:
@@ -231,10 +241,10 @@ def _action(
             declare({}, parameters, f"action '{name.text}': parameter")
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
         elif key == ":precondition":
-            precondition = read_condition(value, variables=True, where="preconditions",
-                                          uses=uses)
+            precondition, formulas = read_condition(value, variables=True,
+                                                    where="preconditions", uses=uses)
         elif key == ":effect":
-            add, delete = read_effect(value)
+            add, delete, effects = read_effect(value, uses)
         elif key in (":duration", ":condition"):
             raise UnsupportedError(f"durative actions ('{key}') are not supported",
                                    key_node.location)
@@ -249,8 +259,16 @@ def _action(
         if atom.predicate == "=":
             raise PDDLSemanticError("equality cannot be an effect", atom.location)
         _check_atom(atom, predicates, variables, constants, undeclared, f"action '{name.text}'")
+
+    def check(atom: AtomTemplate, scope: set[str]) -> None:
+        _check_atom(atom, predicates, scope, constants, undeclared, f"action '{name.text}'")
+
+    for formula in formulas:
+        check_condition(formula, variables, check, type_uses)
+    for effect in effects:
+        check_effect(effect, variables, check, type_uses)
     return Action(Name(name.text, name.location), tuple(parameters), tuple(precondition),
-                  tuple(add), tuple(delete))
+                  tuple(add), tuple(delete), tuple(formulas), tuple(effects))
 
 
 def _check_atom(
@@ -292,6 +310,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     objects: dict[str, TypedName] = {}
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
+    goal_formulas: list[FormulaTemplate] = []
     seen_goal = seen_init = False
     ground_atoms: list[AtomTemplate] = []  # init and goal, in file order
     uses = FeatureUses()
@@ -340,8 +359,10 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
             seen_goal = True
-            for literal in read_condition(section.items[1], variables=False, where="goals",
-                                          uses=uses):
+            literals, formulas = read_condition(section.items[1], variables=False,
+                                                where="goals", uses=uses)
+            goal_formulas += formulas
+            for literal in literals:
                 ground_atoms.append(literal.atom)
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
@@ -362,8 +383,11 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
         warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
     for literal in (*init, *goal):
         _check_ground(literal, domain)
+    check_goal_formulas(goal_formulas, domain, _check_ground)
+    ground_atoms += formula_atoms(goal_formulas)
     warnings.extend(_declare_undeclared(domain, objects, ground_atoms))
-    problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal))
+    problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal),
+                      tuple(goal_formulas))
     return problem, warnings
 
 
@@ -381,6 +405,8 @@ def _declare_undeclared(
     undeclared = dict(domain.undeclared_constants)
     for atom in ground_atoms:
         for term, written in zip(atom.terms, atom.written, strict=True):
+            if term.startswith("?"):
+                continue  # a goal quantifier's variable
             if term not in domain.constants and term not in objects:
                 undeclared.setdefault(term, written)
     for key, first in undeclared.items():

@@ -11,6 +11,9 @@ from aspexplain.pddl_model import (
     ROOT_TYPE,
     TOTAL_COST,
     AtomTemplate,
+    Condition,
+    EffectTemplate,
+    FormulaTemplate,
     LiteralTemplate,
     Name,
     TypedName,
@@ -165,42 +168,102 @@ def conjuncts(node: SExpr, what: str) -> Iterator[SList]:
         yield current
 
 
+CONNECTIVES = ("and", "or", "not", "imply", "exists", "forall")
+# the feature of FeatureUses each connective is a use of
+CONNECTIVE_FEATURES = {"or": ("disjunction", "disjunction ('or')"),
+                       "imply": ("disjunction", "implication ('imply')"),
+                       "exists": ("existential", "existential quantifier ('exists')"),
+                       "forall": ("universal", "universal quantifier ('forall')")}
+
+
 def read_condition(
     node: SExpr, variables: bool, where: str, uses: FeatureUses | None = None
-) -> list[LiteralTemplate]:
-    """Read a conjunction of literals; `where` ("preconditions", "goals") is for messages.
-    Negations and equalities are noted in `uses`."""
+) -> tuple[list[LiteralTemplate], list[FormulaTemplate]]:
+    """Read a condition: the literals of its top conjunction, and the conjuncts that are
+    formulas (ADL); `where` ("preconditions", "goals") is for messages. Negations,
+    equalities, disjunctions and quantifiers are noted in `uses`."""
     literals: list[LiteralTemplate] = []
+    formulas: list[FormulaTemplate] = []
     for current in conjuncts(node, "a condition in parentheses"):
-        head = current.head()
-        refuse_construct(current, where)
-        if head == "not":
-            if len(current.items) != 2:
-                raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
-            inner = expect_list(current.items[1], "an atom after not")
-            refuse_construct(inner, where)
-            if inner.head() in ("not", "and"):
-                raise UnsupportedError(
-                    f"negated '{inner.head()}' is not supported: negate single atoms",
-                    inner.location,
-                )
-            literals.append(LiteralTemplate(read_atom(inner, variables), False))
-            if uses is not None:
-                negative = "negative goal" if where == "goals" else "negative precondition"
-                uses.note("negation", f"{negative} ('not')", current.location)
+        part = read_formula(current, variables, where, uses)
+        if isinstance(part, LiteralTemplate):
+            literals.append(part)
         else:
-            literals.append(LiteralTemplate(read_atom(current, variables), True))
-        if uses is not None and literals[-1].atom.predicate == "=":
-            uses.note("equality", "equality ('=')", literals[-1].atom.location)
-    return literals
+            formulas.append(part)
+    return literals, formulas
 
 
-def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
-    """Read a conjunction of effects into add and delete lists."""
+def read_formula(node: SExpr, variables: bool, where: str,
+                 uses: FeatureUses | None = None) -> Condition:
+    """A literal, or a formula of and, or, not, imply, exists, forall over literals."""
+    current = expect_list(node, "a condition in parentheses")
+    head = current.head()
+    if uses is not None and head in CONNECTIVE_FEATURES:
+        uses.note(*CONNECTIVE_FEATURES[head], current.location)
+    if head in ("and", "or"):
+        parts = tuple(read_formula(item, variables, where, uses) for item in current.items[1:])
+        return FormulaTemplate(head, parts, current.location)
+    if head == "imply":
+        if len(current.items) != 3:
+            raise PDDLSyntaxError("(imply ...) takes exactly two conditions", current.location)
+        parts = tuple(read_formula(item, variables, where, uses) for item in current.items[1:])
+        return FormulaTemplate(head, parts, current.location)
+    if head in ("exists", "forall"):
+        if len(current.items) != 3:
+            raise PDDLSyntaxError(f"expected ({head} (?x - type ...) CONDITION)",
+                                  current.location)
+        bound = expect_list(current.items[1], "a variable list (?x - type ...)")
+        params = typed_list(bound.items, "variable", variables=True, uses=uses)
+        body = read_formula(current.items[2], True, where, uses)
+        return FormulaTemplate(head, (body,), current.location, tuple(params))
+    refuse_construct(current, where)
+    if head == "not":
+        if len(current.items) != 2:
+            raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
+        inner = expect_list(current.items[1], "an atom after not")
+        if inner.head() in CONNECTIVES:
+            return FormulaTemplate("not", (read_formula(inner, variables, where, uses),),
+                                   current.location)
+        refuse_construct(inner, where)
+        literal = LiteralTemplate(read_atom(inner, variables), False)
+        if uses is not None:
+            negative = "negative goal" if where == "goals" else "negative precondition"
+            uses.note("negation", f"{negative} ('not')", current.location)
+    else:
+        literal = LiteralTemplate(read_atom(current, variables), True)
+    if uses is not None and literal.atom.predicate == "=":
+        uses.note("equality", "equality ('=')", literal.atom.location)
+    return literal
+
+
+def read_effect(node: SExpr, uses: FeatureUses | None = None
+                ) -> tuple[list[AtomTemplate], list[AtomTemplate], list[EffectTemplate]]:
+    """Read a conjunction of effects into add and delete lists, and the when and forall
+    effects (noted in `uses` as conditional effects)."""
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
+    nested: list[EffectTemplate] = []
     for current in conjuncts(node, "an effect in parentheses"):
         head = current.head()
+        if head in ("when", "forall"):
+            if uses is not None:
+                uses.note("conditional", f"conditional effect ('{head}')", current.location)
+            if len(current.items) != 3:
+                shape = "CONDITION" if head == "when" else "(?x - type ...)"
+                raise PDDLSyntaxError(f"expected ({head} {shape} EFFECT)", current.location)
+            inner_add, inner_delete, inner_nested = read_effect(current.items[2], uses)
+            if head == "when":
+                literals, formulas = read_condition(current.items[1], True, "conditions", uses)
+                condition: tuple[Condition, ...] = (*literals, *formulas)
+                variables: tuple[TypedName, ...] = ()
+            else:
+                bound = expect_list(current.items[1], "a variable list (?x - type ...)")
+                variables = tuple(typed_list(bound.items, "variable", variables=True, uses=uses))
+                condition = ()
+            nested.append(EffectTemplate(current.location, variables, condition,
+                                         tuple(inner_add), tuple(inner_delete),
+                                         tuple(inner_nested)))
+            continue
         if head in ("increase", "decrease"):
             target = current.items[1] if len(current.items) == 3 else None
             if isinstance(target, SList) and target.head() == TOTAL_COST:
@@ -217,4 +280,4 @@ def read_effect(node: SExpr) -> tuple[list[AtomTemplate], list[AtomTemplate]]:
             delete.append(read_atom(inner, True))
         else:
             add.append(read_atom(current, True))
-    return add, delete
+    return add, delete, nested

@@ -50,6 +50,34 @@ class LiteralTemplate:
 
 
 @dataclass(frozen=True)
+class FormulaTemplate:
+    """A condition beyond a literal (ADL): `op` is and, or, not, imply, exists or forall;
+    `parts` are literals and formulas; a quantifier binds `variables` over `parts[0]`."""
+
+    op: str
+    parts: tuple[LiteralTemplate | FormulaTemplate, ...]
+    location: Location
+    variables: tuple[TypedName, ...] = ()
+
+
+Condition = LiteralTemplate | FormulaTemplate
+
+
+@dataclass(frozen=True)
+class EffectTemplate:
+    """A `forall` effect (with `variables`) or a `when` (with a `condition`, a conjunction),
+    or both nested: the plain effects `add` and `delete` and the `nested` ones happen for
+    each binding of the variables, when the condition holds."""
+
+    location: Location
+    variables: tuple[TypedName, ...] = ()
+    condition: tuple[Condition, ...] = ()
+    add: tuple[AtomTemplate, ...] = ()
+    delete: tuple[AtomTemplate, ...] = ()
+    nested: tuple[EffectTemplate, ...] = ()
+
+
+@dataclass(frozen=True)
 class Predicate:
     name: Name
     parameters: tuple[TypedName, ...]
@@ -62,6 +90,9 @@ class Action:
     precondition: tuple[LiteralTemplate, ...]
     add: tuple[AtomTemplate, ...]
     delete: tuple[AtomTemplate, ...]
+    # beyond STRIPS: precondition conjuncts that are formulas, and when/forall effects
+    formulas: tuple[FormulaTemplate, ...] = ()
+    effects: tuple[EffectTemplate, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -118,3 +149,4 @@ class Problem:
     objects: dict[str, TypedName]
     init: tuple[GroundLiteral, ...]
     goal: tuple[GroundLiteral, ...]
+    goal_formulas: tuple[FormulaTemplate, ...] = ()

@@ -12,7 +12,7 @@ from aspexplain.sexpr import SList, Token
 SUPPORTED_REQUIREMENTS = frozenset(
     {":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs"}
 )
-# Requirements that only name constructs: accepted as declarations, refused where used.
+# The ADL requirements (design-adl.md): read where their constructs are used.
 CONSTRUCT_REQUIREMENTS = frozenset(
     {
         ":adl",
@@ -29,8 +29,16 @@ FEATURE_REQUIREMENTS = {
     "negation": ":negative-preconditions",
     "typing": ":typing",
     "equality": ":equality",
+    "disjunction": ":disjunctive-preconditions",
+    "existential": ":existential-preconditions",
+    "universal": ":universal-preconditions",
+    "conditional": ":conditional-effects",
 }
-IMPLIED_REQUIREMENTS = {":adl": (":negative-preconditions", ":typing", ":equality")}
+IMPLIED_REQUIREMENTS = {
+    ":adl": (":negative-preconditions", ":typing", ":equality", ":disjunctive-preconditions",
+             ":existential-preconditions", ":universal-preconditions", ":conditional-effects"),
+    ":quantified-preconditions": (":existential-preconditions", ":universal-preconditions"),
+}
 UNSUPPORTED_REQUIREMENTS = {
     ":numeric-fluents": "numeric fluents",
     ":fluents": "numeric fluents",
@@ -43,7 +51,9 @@ UNSUPPORTED_REQUIREMENTS = {
     ":preferences": "preferences",
     ":constraints": "state trajectory constraints",
 }
-# What each refused construct is called, in the plural ("... are not supported").
+# What each refused construct is called, in the plural ("... are not supported"). The
+# condition and effect readers take or, imply, exists, forall and when before asking here, so
+# these stay refused only where they mean nothing (such as :init).
 UNSUPPORTED_CONSTRUCTS = {
     "or": "disjunctions ('or')",
     "imply": "implications ('imply')",

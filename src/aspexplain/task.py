@@ -1,12 +1,15 @@
 """The ground planning task that everything after parsing works on: atoms, facts, steps, states.
 
-These are plain frozen values; nothing here knows about PDDL syntax or about clingo.
+These are plain frozen values; nothing here knows about PDDL syntax or about clingo. Beyond
+STRIPS (design-adl.md), a step may have precondition formulas (and/or trees over facts, in
+negation normal form) and conditional effects, and the goal may have formulas.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import cached_property
 
 
 @dataclass(frozen=True, order=True)
@@ -38,6 +41,81 @@ class Fact:
 
 
 @dataclass(frozen=True)
+class Junction:
+    """An `and` or `or` of formulas, in negation normal form, ground and free of constants.
+
+    `quantified` marks one that a quantifier expanded (its parts are the instances), so that
+    a message can name the first false instance of a `forall`.
+    """
+
+    kind: str  # "and" or "or"
+    parts: tuple[Formula, ...]
+    quantified: bool = field(default=False, compare=False)
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.kind, *(str(p) for p in self.parts))) + ")"
+
+    def holds_in(self, state: frozenset[Atom] | set[Atom]) -> bool:
+        if self.kind == "and":
+            return all(p.holds_in(state) for p in self.parts)
+        return any(p.holds_in(state) for p in self.parts)
+
+    def support(self, state: frozenset[Atom] | set[Atom]) -> Iterable[Fact]:
+        """The literals that make this formula true in `state` (design-adl 3): every part of
+        an `and`, every true part of an `or`. Only for a formula that holds."""
+        for part in self.parts:
+            if isinstance(part, Fact):
+                if self.kind == "and" or part.holds_in(state):
+                    yield part
+            elif self.kind == "and" or part.holds_in(state):
+                yield from part.support(state)
+
+    def literals(self) -> Iterable[Fact]:
+        """Every literal in the formula, in order, with repeats."""
+        for part in self.parts:
+            if isinstance(part, Fact):
+                yield part
+            else:
+                yield from part.literals()
+
+
+Formula = Fact | Junction
+FALSE = Junction("or", ())  # only ever a whole precondition, a step that can never run
+
+
+def _support(formulas: Iterable[Formula], state: frozenset[Atom] | set[Atom]) -> Iterable[Fact]:
+    for formula in formulas:
+        if isinstance(formula, Fact):
+            yield formula
+        else:
+            yield from formula.support(state)
+
+
+def _literals(formulas: Iterable[Formula]) -> Iterable[Fact]:
+    for formula in formulas:
+        if isinstance(formula, Fact):
+            yield formula
+        else:
+            yield from formula.literals()
+
+
+@dataclass(frozen=True)
+class Conditional:
+    """`(when condition add... (not delete)...)`, ground: the condition is a conjunction of
+    facts and formulas (never empty: an unconditional effect is a plain one)."""
+
+    condition: tuple[Formula, ...]
+    add: tuple[Atom, ...]
+    delete: tuple[Atom, ...]
+
+    def fires_in(self, state: frozenset[Atom] | set[Atom]) -> bool:
+        return all(part.holds_in(state) for part in self.condition)
+
+    def literals(self) -> Iterable[Fact]:
+        return _literals(self.condition)
+
+
+@dataclass(frozen=True)
 class Step:
     """Step `index` of the plan, its action grounded: precondition facts, add and delete atoms.
 
@@ -52,16 +130,57 @@ class Step:
     delete: tuple[Atom, ...]
     line: int = 0
     failed_equalities: tuple[str, ...] = ()
+    # beyond STRIPS: precondition conjuncts that are and/or formulas, and conditional effects
+    formulas: tuple[Junction, ...] = ()
+    conditional: tuple[Conditional, ...] = ()
 
     def __str__(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
 
     def applicable(self, state: frozenset[Atom]) -> bool:
-        return not self.failed_equalities and all(f.holds_in(state) for f in self.precondition)
+        return (not self.failed_equalities and all(f.holds_in(state) for f in self.precondition)
+                and all(f.holds_in(state) for f in self.formulas))
 
     def apply(self, state: frozenset[Atom]) -> frozenset[Atom]:
-        """Delete effects first, then add effects: an atom both deleted and added ends true."""
-        return (state - frozenset(self.delete)) | frozenset(self.add)
+        """Delete effects first, then add effects: an atom both deleted and added ends true.
+        Conditional effects fire by `state`, the state the step is applied to."""
+        if not self.conditional:
+            return (state - frozenset(self.delete)) | frozenset(self.add)
+        fired = [c for c in self.conditional if c.fires_in(state)]
+        delete = {*self.delete, *(a for c in fired for a in c.delete)}
+        add = {*self.add, *(a for c in fired for a in c.add)}
+        return (state - delete) | add
+
+    def effects_in(self, state: frozenset[Atom] | set[Atom]) -> tuple[Fact, ...]:
+        """The facts that hold after this step when it is applied to `state`, whatever held
+        before: effects() and those of the conditional effects that fire."""
+        if not self.conditional:
+            return self.effects()
+        fired = [c for c in self.conditional if c.fires_in(state)]
+        add = tuple(dict.fromkeys((*self.add, *(a for c in fired for a in c.add))))
+        added = set(add)
+        delete = dict.fromkeys((*self.delete, *(a for c in fired for a in c.delete)))
+        return tuple(Fact(a) for a in add) + tuple(Fact(a, False) for a in delete
+                                                   if a not in added)
+
+    def uses(self, state: frozenset[Atom] | set[Atom]) -> tuple[Fact, ...]:
+        """The facts step uses when it reads `state` (design-adl 3): the support of its
+        precondition and of the conditions of the effects that fire. STRIPS: the
+        precondition."""
+        if not self.formulas and not self.conditional:
+            return self.precondition
+        used = [*self.precondition, *_support(self.formulas, state)]
+        for effect in self.conditional:
+            if effect.fires_in(state):
+                used += _support(effect.condition, state)
+        return tuple(dict.fromkeys(used))
+
+    def literals(self) -> Iterable[Fact]:
+        """Every literal the step's precondition and conditions mention."""
+        yield from self.precondition
+        yield from _literals(self.formulas)
+        for effect in self.conditional:
+            yield from effect.literals()
 
     def effects(self) -> tuple[Fact, ...]:
         """The facts that hold after this step whatever held before."""
@@ -79,19 +198,64 @@ class Task:
     goal: tuple[Fact, ...]
     steps: tuple[Step, ...]
     atoms: tuple[Atom, ...] = field(default=())
+    goal_formulas: tuple[Junction, ...] = ()
 
     @staticmethod
-    def build(init: Iterable[Atom], goal: Iterable[Fact], steps: Iterable[Step]) -> Task:
+    def build(init: Iterable[Atom], goal: Iterable[Fact], steps: Iterable[Step],
+              goal_formulas: Iterable[Junction] = ()) -> Task:
         """Make a task whose fact universe is every atom in init, goal, or a step (design 2)."""
         init = frozenset(init)
         goal = tuple(dict.fromkeys(goal))
+        goal_formulas = tuple(dict.fromkeys(goal_formulas))
         steps = tuple(steps)
         universe = set(init) | {f.atom for f in goal}
+        universe.update(f.atom for f in _literals(goal_formulas))
         for step in steps:
-            universe.update(f.atom for f in step.precondition)
+            universe.update(f.atom for f in step.literals())
             universe.update(step.add)
             universe.update(step.delete)
-        return Task(init, goal, steps, tuple(sorted(universe)))
+            for effect in step.conditional:
+                universe.update(effect.add)
+                universe.update(effect.delete)
+        return Task(init, goal, steps, tuple(sorted(universe)), goal_formulas)
+
+    @property
+    def adl(self) -> bool:
+        """Whether anything goes beyond STRIPS: formulas or conditional effects."""
+        return bool(self.goal_formulas) or any(s.formulas or s.conditional for s in self.steps)
+
+    def goal_holds(self, state: frozenset[Atom] | set[Atom]) -> bool:
+        return (all(f.holds_in(state) for f in self.goal)
+                and all(f.holds_in(state) for f in self.goal_formulas))
+
+    def goal_uses(self, state: frozenset[Atom] | set[Atom]) -> tuple[Fact, ...]:
+        """The facts the goal uses in the final state `state`: the support of the goal."""
+        if not self.goal_formulas:
+            return self.goal
+        return tuple(dict.fromkeys((*self.goal, *_support(self.goal_formulas, state))))
+
+    def goal_literals(self) -> Iterable[Fact]:
+        yield from self.goal
+        yield from _literals(self.goal_formulas)
+
+    def made(self, index: int) -> tuple[Fact, ...]:
+        """The facts step `index` makes in the plan's run: its effects, with the conditional
+        ones that fire there (design-adl 4: the producers)."""
+        step = self.steps[index]
+        if not step.conditional:
+            return step.effects()
+        return self._fired_effects[index]
+
+    @cached_property
+    def _fired_effects(self) -> dict[int, tuple[Fact, ...]]:
+        """made() of the steps with conditional effects, from one run of the plan."""
+        fired: dict[int, tuple[Fact, ...]] = {}
+        state = self.init
+        for step in self.steps:
+            if step.conditional:
+                fired[step.index] = step.effects_in(state)
+            state = step.apply(state)
+        return fired
 
     def states(self) -> list[frozenset[Atom]]:
         """s_0 .. s_n of the plan as given, applying every step whether applicable or not."""

@@ -3,7 +3,22 @@
 from __future__ import annotations
 
 from aspexplain.errors import InvalidPlanError, Location
-from aspexplain.task import Atom, Task
+from aspexplain.task import Atom, Fact, Formula, Task
+
+
+def why_false(formula: Formula, state: set[Atom]) -> list[str]:
+    """The parts of a false formula that fail, as VAL names them: each false fact of an
+    `and`, the first false instance of a `forall`, and a whole `or` (every disjunct false)."""
+    if isinstance(formula, Fact):
+        return [] if formula.holds_in(state) else [str(formula)]
+    if formula.holds_in(state):
+        return []
+    if formula.kind == "or":
+        return [str(formula)]
+    failing = [part for part in formula.parts if not part.holds_in(state)]
+    if formula.quantified:
+        failing = failing[:1]
+    return [text for part in failing for text in why_false(part, state)]
 
 
 def validate(task: Task, plan_file: str) -> frozenset[Atom]:
@@ -16,16 +31,23 @@ def validate(task: Task, plan_file: str) -> frozenset[Atom]:
     for step in task.steps:
         unsatisfied = list(step.failed_equalities)
         unsatisfied += [str(f) for f in step.precondition if (f.atom in state) != f.positive]
+        unsatisfied += [text for f in step.formulas for text in why_false(f, state)]
         if unsatisfied:
             raise InvalidPlanError(
                 f"step {step.index} {step} is not applicable: unsatisfied "
                 + ", ".join(unsatisfied),
                 Location(plan_file, step.line),
             )
+        if step.conditional:
+            made = step.effects_in(state)
+            state.difference_update(f.atom for f in made if not f.positive)
+            state.update(f.atom for f in made if f.positive)
+            continue
         added = set(step.add)
         state.difference_update(a for a in step.delete if a not in added)
         state.update(added)
     unmet = [str(f) for f in task.goal if (f.atom in state) != f.positive]
+    unmet += [text for f in task.goal_formulas for text in why_false(f, state)]
     if unmet:
         raise InvalidPlanError(
             f"the goal is not reached after {len(task.steps)} step(s): unmet " + ", ".join(unmet),

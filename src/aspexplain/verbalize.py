@@ -181,7 +181,7 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon) -> list
         demanded = sorted((g for g in index.consumed(step) if g.kind == "D" and g.steps),
                           key=lambda g: (g.steps[0], g.fact))
         required += [_link_sentence(words, "D", g.steps, g.fact, step) for g in demanded]
-        made = [str(fact) for fact in task.steps[step].effects()]
+        made = [str(fact) for fact in task.made(step)]
         enabled = [_link_sentence(words, "E", [step], group.fact, group.consumer)
                    for group in index.e_produced(step, made)]
         enabled += _init_sentence(words, index, "E", step)
@@ -206,7 +206,7 @@ def causal_explanations(explanation: Explanation, task: Task,
                          f"achieve {words.fact(group.fact)}, which {target}")
 
     def sentences_of(step: int) -> list[str]:
-        made = [str(fact) for fact in task.steps[step].effects()]
+        made = [str(fact) for fact in task.made(step)]
         produced = [intended(step, group) for group in index.e_produced(step, made)]
         return produced + _init_sentence(words, index, "E", step)
 

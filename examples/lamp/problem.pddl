@@ -1,0 +1,4 @@
+(define (problem read-by-lamplight)
+  (:domain lamp)
+  (:init)
+  (:goal (read-done)))

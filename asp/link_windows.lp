@@ -1,7 +1,8 @@
 %*! Root for the front-end: the links of links.lp as producer windows, given the demanders.
 A fact that many steps re-produce for many consumers costs one atom per consumer here, where
 links.lp spells out one per producer.
-Run:  clingo asp/link_windows.lp INSTANCE DEMANDERS
+Beyond STRIPS it reads the plan's run as facts: fired/2 and uses/2, as plan_uses.lp shows them.
+Run:  clingo asp/link_windows.lp INSTANCE DEMANDERS [PLAN-USES]
 Shows: e_window(F,T,L), d_window(F,T,L), from_init(F,T), causal_link(P,F,T).
 *%
 #include "lib/input.lp".
@@ -11,9 +12,6 @@ Shows: e_window(F,T,L), d_window(F,T,L), from_init(F,T), causal_link(P,F,T).
 #include "lib/producers.lp".
 #include "lib/causal_links.lp".
 #include "lib/link_windows.lp".
-#include "lib/formulas.lp".
-#include "lib/plan_run.lp".
-#include "lib/support.lp".
 #defined demander/2.
 #show.
 #show e_window/3.

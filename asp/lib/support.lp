@@ -6,7 +6,8 @@ Defines: used(X,T)      fact or node X is in the support that consumer T uses: i
                         precondition formulas, the goal's, and the conditions of the
                         effects that fired; every part of an `and`, every true part of an
                         `or` (all of them, whatever their order).
-         consumes(F,T)  (with lib/causal_links.lp) T uses fact F.
+         uses(F,T)      consumer T uses fact F through a formula or a fired condition
+                        (lib/causal_links.lp makes it a consumes/2).
 *%
 used(N,T) :- pre_formula(N,T).
 used(N,L) :- goal_formula(N), length(L).
@@ -15,5 +16,5 @@ used(F,T) :- cond_pre(E,F,T), fired(E,T).
 used(X,T) :- used(N,T), formula(N,and), part(N,X).
 used(F,T) :- used(N,T), formula(N,or), fact_part(N,F), value(plan,F,T).
 used(M,T) :- used(N,T), formula(N,or), node_part(N,M), not fails(plan,M,T).
-consumes(pos(A),T) :- used(pos(A),T).
-consumes(neg(A),T) :- used(neg(A),T).
+uses(pos(A),T) :- used(pos(A),T).
+uses(neg(A),T) :- used(neg(A),T).

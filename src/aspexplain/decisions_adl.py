@@ -94,6 +94,10 @@ class AdlLiterals(_Literals):
             for atom in self._atoms_of(written):
                 self.writers[atom].append(j)
         self.goal_atoms = {literal >> 1 for literal in goal_literals}
+        # what a step does depends only on the literals it reads: its results, memoised by
+        # those literals, serve every run that reaches the step with the same ones
+        self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
+        self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
 
     @staticmethod
     def _unbits(bits: int) -> tuple[int, ...]:
@@ -133,29 +137,43 @@ class AdlLiterals(_Literals):
         action = self.actions[j]
         return bits & action.mask == action.mask and all(_holds(n, bits) for n in action.nodes)
 
-    def apply(self, j: int, bits: int) -> tuple[int, int]:
-        """The state after step j in state `bits`, and the literals of the atoms it wrote."""
+    def result(self, j: int, bits: int) -> tuple[bool, int, int]:
+        """Whether step j is applicable in state `bits`, and if so the literals it clears and
+        sets (deletes first, then adds, with the conditional effects that fire)."""
+        key = bits & self.actions[j].reads
+        known = self._results[j].get(key)
+        if known is not None:
+            return known
         action = self.actions[j]
-        pos, neg = action.pos, action.neg
-        for effect in action.effects:
-            if bits & effect.mask == effect.mask and all(_holds(n, bits) for n in effect.nodes):
-                pos |= effect.pos
-                neg |= effect.neg
-        neg &= ~(pos << 1)
-        clear = (pos << 1) | (neg >> 1)
-        return (bits & ~clear) | pos | neg, pos | neg | clear
+        if not self.applicable(j, bits):
+            answer = (False, 0, 0)
+        else:
+            pos, neg = action.pos, action.neg
+            for effect in action.effects:
+                if (bits & effect.mask == effect.mask
+                        and all(_holds(n, bits) for n in effect.nodes)):
+                    pos |= effect.pos
+                    neg |= effect.neg
+            neg &= ~(pos << 1)
+            answer = (True, (pos << 1) | (neg >> 1), pos | neg)
+        self._results[j][key] = answer
+        return answer
 
     def relax(self, j: int, literals: int) -> int:
         """The relaxed step: the literals after it, if it may fire (else unchanged)."""
-        if not self.applicable(j, literals):
-            return literals
-        action = self.actions[j]
-        literals |= action.pos | (action.neg & ~(action.pos << 1))
-        for effect in action.effects:
-            if (literals & effect.mask == effect.mask
-                    and all(_holds(n, literals) for n in effect.nodes)):
-                literals |= effect.pos | effect.neg
-        return literals
+        key = literals & self.actions[j].reads
+        added = self._relaxed_adds[j].get(key)
+        if added is None:
+            added = 0
+            if self.applicable(j, literals):
+                action = self.actions[j]
+                added = action.pos | (action.neg & ~(action.pos << 1))
+                for effect in action.effects:
+                    if (literals & effect.mask == effect.mask
+                            and all(_holds(n, literals) for n in effect.nodes)):
+                        added |= effect.pos | effect.neg
+            self._relaxed_adds[j][key] = added
+        return literals | added
 
     def reaches_goal(self, final: int) -> bool:
         return (final & self.goal_mask == self.goal_mask
@@ -171,8 +189,10 @@ class AdlLiterals(_Literals):
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
         state = start
         for j in range(first, self.n):
-            if j != skip and self.applicable(j, state):
-                state = self.apply(j, state)[0]
+            if j != skip:
+                applicable, clear, made = self.result(j, state)
+                if applicable:
+                    state = (state & ~clear) | made
         return self.reaches_goal(state)
 
     def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
@@ -180,10 +200,11 @@ class AdlLiterals(_Literals):
         them: the literals of the steps it ran, read as `reads` says."""
         state, written, read = start, 0, 0
         for j in range(first, self.n):
-            if self.applicable(j, state):
+            applicable, clear, made = self.result(j, state)
+            if applicable:
                 read |= self.actions[j].reads & ~written
-                state, wrote = self.apply(j, state)
-                written |= wrote
+                state = (state & ~clear) | made
+                written |= clear | made
         read |= _bits(self.goal) & ~written
         return self.reaches_goal(state), read
 
@@ -212,10 +233,10 @@ class AdlStep:
         self.wrote: list[int] = []
         for j in range(t + 1, lits.n):
             self.greedy_before.append(state)
-            wrote = 0
-            if lits.applicable(j, state):
-                state, wrote = lits.apply(j, state)
-            self.wrote.append(wrote)
+            applicable, clear, made = lits.result(j, state)
+            if applicable:
+                state = (state & ~clear) | made
+            self.wrote.append(clear | made)
         self.greedy = state
         if not lits.reaches_goal(self.relaxed):
             self.droppable: bool | None = False

@@ -169,7 +169,8 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
     """E-links, D-links (as producer windows) and causal links, given the demanders."""
     reader = _Reader(task)
     demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(demanders))
-    control = _control([], encoding("link_windows.lp"), instance + demander_facts)
+    control = _control([], encoding("link_windows.lp"),
+                       instance + demander_facts + _plan_uses(task, instance))
     windows: dict[str, dict[tuple[Fact, int], int | None]] = {"e_window": {}, "d_window": {}}
     from_init: set[tuple[Fact, int]] = set()
     causal: set[RawLink] = set()
@@ -186,6 +187,15 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
             windows[symbol.name][fact, consumer] = last
     return Windows(windows["e_window"], windows["d_window"], frozenset(from_init),
                    frozenset(causal))
+
+
+def _plan_uses(task: Task, instance: str) -> str:
+    """Beyond STRIPS: the conditional effects that fire in the plan's run and the facts its
+    formulas use (plan_uses.lp), as facts for link_windows.lp; nothing for a STRIPS task."""
+    if not task.adl:
+        return ""
+    control = _control([], encoding("plan_uses.lp"), instance)
+    return "".join(f"{symbol}.\n" for symbol in sorted(_single_model(control)))
 
 
 def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:

@@ -1,7 +1,7 @@
 ; The coke-serving robot of Lindner & Olz (RO-MAN 2022), Sect. IV-B.1.
 ; The fridge holds one coke at a time, so refilling needs an empty fridge.
 (define (domain coke)
-  (:requirements :strips :negative-preconditions :typing)
+  (:requirements :adl)
   (:types drink)
   (:predicates
     (inFridge ?d - drink)
@@ -9,7 +9,7 @@
 
   (:action Serve
     :parameters (?d - drink)
-    :precondition (forall (?x - drink) (inFridge ?x))
+    :precondition (and (inFridge ?d) (forall (?x - drink) (imply (served ?x) (inFridge ?x))))
     :effect (and (not (inFridge ?d)) (served ?d)))
 
   (:action RefillFridge

@@ -15,4 +15,4 @@
   (:action RefillFridge
     :parameters (?d - drink)
     :precondition (not (inFridge ?d))
-    :effect (when (served ?d) (inFridge ?d))))
+    :effect (when (served ?d) (and (inFridge ?d) (assign (stock ?d) 1)))))

@@ -1,6 +1,0 @@
-; Serve the coke, and make sure there is always coke in the fridge.
-(define (problem serve-coke)
-  (:domain coke)
-  (:objects coke - drink)
-  (:init (inFridge coke))
-  (:goal (or (served coke) (inFridge coke))))

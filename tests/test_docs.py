@@ -60,7 +60,7 @@ def _clingo_commands(folder: str) -> list[str]:
     return [command.replace("examples/coke", f"examples/{folder}") for command in commands]
 
 
-@pytest.mark.parametrize("folder", ["coke", "proxemics", "door"])
+@pytest.mark.parametrize("folder", ["coke", "proxemics", "door", "lamp", "tidy"])
 def test_asp_readme_clingo_commands_give_the_python_links(folder: str, tmp_path: Path) -> None:
     shutil.copytree(REPO / "asp", tmp_path / "asp")
     shutil.copytree(EXAMPLES, tmp_path / "examples")

@@ -1,4 +1,5 @@
-"""The four paper examples give exactly the links of design.md section 4, and their goldens."""
+"""The four paper examples give exactly the links of design.md section 4, and their goldens;
+so does the lamp of design-adl.md section 5, and the tidy robot (ADL) has its goldens too."""
 
 from __future__ import annotations
 
@@ -17,6 +18,8 @@ RUNS = {
     "chair-hallway": ("chair", "hallway.pddl", "expected-hallway"),
     "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office"),
     "door": ("door", "problem.pddl", "expected"),
+    "lamp": ("lamp", "problem.pddl", "expected"),
+    "tidy": ("tidy", "problem.pddl", "expected"),
 }
 
 # design.md section 4, written out with this project's argument names
@@ -52,6 +55,14 @@ LINKS = {
         ("E", 1, "(inLab)", GOAL),
         ("D", 0, "(not (soundProtected))", 2),
         ("E", 2, "(soundProtected)", GOAL),
+    },
+    # design-adl.md section 5: a conditional effect's condition is used, and demands
+    "lamp": {
+        ("D", INIT, "(not (on))", 0),
+        ("D", INIT, "(not (read-done))", 0),
+        ("D", INIT, "(not (read-done))", 1),
+        ("E", 0, "(on)", 1),
+        ("E", 1, "(read-done)", GOAL),
     },
 }
 

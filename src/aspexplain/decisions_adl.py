@@ -14,11 +14,12 @@ Which tests stay, and why they stay sound:
   holds over any superset of it. The cheaper bound on the last producer is left out.
 - Witness. The greedy run applies each applicable step with the effects that fire in its
   own state: a real run, so reaching the goal is a witness.
-- Shared prefixes. The runs with one fact negated run as the runs from s_t until the first
-  later step that reads the fact's atom in any precondition, formula or condition (for the
-  greedy run: or until a step it runs actually writes the atom, an effect that fired). The
-  relaxed run starts there from the run's literals, the fact kept unless no step before can
-  add it: a superset of the literals the negated run holds, so refutation stays sound.
+- Shared runs. A run with one fact negated is followed as its difference from the run from
+  s_t (kept before each later step): a step that reads no atom where the two differ (in a
+  precondition, formula or condition) is applicable in both or neither, fires the same
+  effects, and so only shrinks the difference (the relaxed run: by what it adds; the greedy
+  run: by the atoms it writes). Only the steps that read the difference are evaluated, and
+  the result is exactly that of the negated run.
 - Necessity is switched off: a disjunctive precondition does not need any one literal, and a
   conditional delete may not fire in another subsequence; no step is taken as necessary, and
   each step's superfluousness goes to the relaxed, greedy and ASP tests.
@@ -29,7 +30,7 @@ Which tests stay, and why they stay sound:
 
 from __future__ import annotations
 
-from bisect import bisect_right
+from bisect import bisect_left
 from dataclasses import dataclass
 
 from aspexplain.decisions import _bits, _Literals
@@ -82,18 +83,11 @@ class AdlLiterals(_Literals):
         self.goal_nodes = tuple(self._node(f) for f in task.goal_formulas)
         # the plan's run, with the conditional effects that fire there (states_backwards)
         self.eff = [tuple(self.literal_of[f] for f in task.made(j)) for j in range(self.n)]
-        # per atom: the steps that read it, and the steps that may write it, in plan order
+        # per atom: the steps that read it, in plan order
         self.readers: list[list[int]] = [[] for _ in self.atoms]
-        self.writers: list[list[int]] = [[] for _ in self.atoms]
         for j, action in enumerate(self.actions):
-            for atom in self._atoms_of(action.reads):
+            for atom in sorted(_atoms_of(action.reads)):
                 self.readers[atom].append(j)
-            written = action.pos | action.neg
-            for effect in action.effects:
-                written |= effect.pos | effect.neg
-            for atom in self._atoms_of(written):
-                self.writers[atom].append(j)
-        self.goal_atoms = {literal >> 1 for literal in goal_literals}
         # what a step does depends only on the literals it reads: its results, memoised by
         # those literals, serve every run that reaches the step with the same ones
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
@@ -103,8 +97,6 @@ class AdlLiterals(_Literals):
     def _unbits(bits: int) -> tuple[int, ...]:
         return tuple(i for i in range(bits.bit_length()) if bits >> i & 1)
 
-    def _atoms_of(self, bits: int) -> list[int]:
-        return sorted({literal >> 1 for literal in self._unbits(bits)})
 
     def _node(self, formula: Junction) -> _Node:
         facts = [p for p in formula.parts if isinstance(p, Fact)]
@@ -161,6 +153,10 @@ class AdlLiterals(_Literals):
 
     def relax(self, j: int, literals: int) -> int:
         """The relaxed step: the literals after it, if it may fire (else unchanged)."""
+        return literals | self.relaxed_adds(j, literals)
+
+    def relaxed_adds(self, j: int, literals: int) -> int:
+        """The literals the relaxed step j adds to `literals` (none if it may not fire)."""
         key = literals & self.actions[j].reads
         added = self._relaxed_adds[j].get(key)
         if added is None:
@@ -173,7 +169,7 @@ class AdlLiterals(_Literals):
                             and all(_holds(n, literals) for n in effect.nodes)):
                         added |= effect.pos | effect.neg
             self._relaxed_adds[j][key] = added
-        return literals | added
+        return added
 
     def reaches_goal(self, final: int) -> bool:
         return (final & self.goal_mask == self.goal_mask
@@ -208,65 +204,104 @@ class AdlLiterals(_Literals):
         read |= _bits(self.goal) & ~written
         return self.reaches_goal(state), read
 
-    def first_reader(self, atom: int, t: int) -> int:
-        """The first step after t that reads the atom (n: only the goal, n+1: nothing)."""
-        readers = self.readers[atom]
-        i = bisect_right(readers, t)
-        if i < len(readers):
-            return readers[i]
-        return self.n if atom in self.goal_atoms else self.n + 1
+    def next_reader(self, literals: int, j: int) -> int:
+        """The first step from j on that reads an atom of `literals` (n: none does)."""
+        first = self.n
+        for atom in _atoms_of(literals):
+            readers = self.readers[atom]
+            i = bisect_left(readers, j)
+            if i < len(readers) and readers[i] < first:
+                first = readers[i]
+        return first
+
+
+def _atoms_of(literals: int) -> set[int]:
+    atoms = set()
+    while literals:
+        low = literals & -literals
+        atoms.add((low.bit_length() - 1) >> 1)
+        literals ^= low
+    return atoms
 
 
 class AdlStep:
-    """What the tests need to know about one step t of an ADL task, computed once."""
+    """What the tests need to know about one step t of an ADL task, computed once: the
+    relaxed and greedy runs from s_t, kept before each later step, so that a run with one
+    fact negated is followed only through the steps that read where it differs."""
 
     def __init__(self, lits: AdlLiterals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
         literals = bits
         self.relaxed_before: list[int] = []
-        for j in range(t + 1, lits.n):
-            self.relaxed_before.append(literals)
-            literals = lits.relax(j, literals)
-        self.relaxed = literals
+        self.relaxed_added: list[int] = []
         state = bits
         self.greedy_before: list[int] = []
         self.wrote: list[int] = []
         for j in range(t + 1, lits.n):
+            self.relaxed_before.append(literals)
+            added = lits.relaxed_adds(j, literals)
+            self.relaxed_added.append(added)
+            literals |= added
             self.greedy_before.append(state)
             applicable, clear, made = lits.result(j, state)
             if applicable:
                 state = (state & ~clear) | made
             self.wrote.append(clear | made)
-        self.greedy = state
-        if not lits.reaches_goal(self.relaxed):
+        self.relaxed_before.append(literals)
+        self.greedy_before.append(state)
+        if not lits.reaches_goal(literals):
             self.droppable: bool | None = False
         else:
-            self.droppable = True if lits.reaches_goal(self.greedy) else None
+            self.droppable = True if lits.reaches_goal(state) else None
 
     def demands(self, negation: int) -> bool | None:
         """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
-        lits, t = self.lits, self.t
-        fact = negation ^ 1
-        atom = fact >> 1
-        first = min(lits.first_reader(atom, t), lits.n)
-        # relaxed, from the first reader; the fact stays unless nothing before can add it
-        literals = self.relaxed_before[first - t - 1] if first < lits.n else self.relaxed
-        writers = lits.writers[atom]
-        after = bisect_right(writers, t)
-        if after == len(writers) or writers[after] >= first:
-            literals &= ~(1 << fact)
-        literals |= 1 << negation
-        if not lits.reaches_goal(lits.relaxed_final(literals, first)):
+        if not self.flipped_relaxed_reaches(negation):
             return False
-        # greedy: equal to the run from s_t once a step it runs writes the atom
-        atom_bits = 3 << (2 * atom)
-        for j in writers[bisect_right(writers, t):]:
-            if j >= first:
-                break
-            if self.wrote[j - t - 1] & atom_bits:
-                return True if lits.reaches_goal(self.greedy) else None
-        state = self.greedy_before[first - t - 1] if first < lits.n else self.greedy
-        state = (state & ~(1 << fact)) | 1 << negation
-        if lits.greedy_reaches(state, first):
+        if self.flipped_greedy_reaches(negation):
             return True
         return None
+
+    def flipped_relaxed_reaches(self, negation: int) -> bool:
+        """The relaxed run from s_t with the fact negated, as the literals it has more
+        (`plus`) and fewer (`minus`) than the run from s_t: a step that reads neither does
+        the same in both runs, and only takes from `minus` what it adds."""
+        lits, t = self.lits, self.t
+        before, added = self.relaxed_before, self.relaxed_added
+        plus, minus = 1 << negation, 1 << (negation ^ 1)
+        j = t + 1
+        while True:
+            k = lits.next_reader(plus | minus, j)
+            plus &= ~before[k - t - 1]
+            for i in range(j - t - 1, k - t - 1):
+                minus &= ~added[i]
+                if not minus:
+                    break
+            if k >= lits.n or not plus | minus:
+                return lits.reaches_goal((before[-1] | plus) & ~minus)
+            after = lits.relax(k, (before[k - t - 1] | plus) & ~minus)
+            plus, minus = after & ~before[k - t], before[k - t] & ~after
+            j = k + 1
+
+    def flipped_greedy_reaches(self, negation: int) -> bool:
+        """The greedy run from s_t with the fact negated, as the atoms where its state
+        differs from the run from s_t: a step that reads none of them does the same in both
+        runs, and makes those it writes equal."""
+        lits, t = self.lits, self.t
+        before, wrote = self.greedy_before, self.wrote
+        differ = 1 << negation | 1 << (negation ^ 1)
+        j = t + 1
+        while True:
+            k = lits.next_reader(differ, j)
+            for i in range(j - t - 1, k - t - 1):
+                differ &= ~wrote[i]
+                if not differ:
+                    break
+            if k >= lits.n or not differ:
+                return lits.reaches_goal(before[-1] ^ differ)
+            state = before[k - t - 1] ^ differ
+            applicable, clear, made = lits.result(k, state)
+            if applicable:
+                state = (state & ~clear) | made
+            differ = state ^ before[k - t]
+            j = k + 1

@@ -3,7 +3,8 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--only corpus,large,doors,sat,repeats,timeout,startup]
+    python benchmarks/run.py [--corpus DIR]
+                             [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -12,6 +13,7 @@ summary gives the median, the p90 (nearest rank) and the maximum, and the median
 to causal time, the child's CPU time, and the share of CPU spent in clingo (measured in-process),
 then the fitted growth exponent of CPU time against steps per domain. `large` does the same for
 ../shared/corpus-large (1,500-10,000 steps), each with --timeout 60 (--large-timeout).
+`corpus-adl` does the same as `corpus` for ../shared/corpus-adl (IPC ADL domains).
 `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
@@ -302,9 +304,11 @@ def main() -> int:
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
     parser.add_argument("--corpus-large", type=Path,
                         default=REPO.parent / "shared" / "corpus-large")
+    parser.add_argument("--corpus-adl", type=Path, default=REPO.parent / "shared" / "corpus-adl")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
-    parser.add_argument("--only", default="corpus,large,doors,sat,repeats,timeout,startup",
+    parser.add_argument("--only",
+                        default="corpus,large,corpus-adl,doors,sat,repeats,timeout,startup",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -314,6 +318,8 @@ def main() -> int:
         corpus(arguments.corpus)
     if "large" in parts:
         corpus(arguments.corpus_large, timeout=arguments.large_timeout, causal=False)
+    if "corpus-adl" in parts:
+        corpus(arguments.corpus_adl)
     if "doors" in parts:
         doors_family(arguments.baseline_limit)
     if "sat" in parts:

@@ -18,6 +18,7 @@ DATA = Path(__file__).resolve().parent / "data"
 CORPUS = Path(os.environ.get("ASPEXPLAIN_CORPUS", REPO.parent / "shared" / "corpus"))
 CORPUS_LARGE = Path(os.environ.get("ASPEXPLAIN_CORPUS_LARGE",
                                    REPO.parent / "shared" / "corpus-large"))
+CORPUS_ADL = Path(os.environ.get("ASPEXPLAIN_CORPUS_ADL", REPO.parent / "shared" / "corpus-adl"))
 
 
 @dataclass(frozen=True)

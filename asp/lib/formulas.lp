@@ -7,6 +7,7 @@ Reads:   formula/2, part/2, cond_pre/3, cond_formula/3 (the instance),
 Defines: fact_part(N,F), node_part(N,M)  the parts of node N that are facts, and nodes.
          asked(C,N,T)      node N is evaluated for T in C: asked, or a part of one that is.
          reads_fact(C,F,T) C must say whether fact F holds for T.
+         satisfied(C,N,T)  `or` node N has a true part for T in C.
          fails(C,N,T)      node N is false for T in C: an `and` with a false part, an `or`
                            with no true part.
          cond_fails(C,E,T) the condition of step T's conditional effect E is false in C.

@@ -129,9 +129,11 @@ class AdlLiterals(_Literals):
         action = self.actions[j]
         return bits & action.mask == action.mask and all(_holds(n, bits) for n in action.nodes)
 
-    def result(self, j: int, bits: int) -> tuple[bool, int, int]:
+    def result(self, j: int, bits: int, memo: bool = True) -> tuple[bool, int, int]:
         """Whether step j is applicable in state `bits`, and if so the literals it clears and
-        sets (deletes first, then adds, with the conditional effects that fire)."""
+        sets (deletes first, then adds, with the conditional effects that fire). `memo`: the
+        runs from the plan's states meet the same literals again; a negated run seldom does,
+        and memoising its results would only hold memory."""
         key = bits & self.actions[j].reads
         known = self._results[j].get(key)
         if known is not None:
@@ -148,15 +150,17 @@ class AdlLiterals(_Literals):
                     neg |= effect.neg
             neg &= ~(pos << 1)
             answer = (True, (pos << 1) | (neg >> 1), pos | neg)
-        self._results[j][key] = answer
+        if memo:
+            self._results[j][key] = answer
         return answer
 
-    def relax(self, j: int, literals: int) -> int:
+    def relax(self, j: int, literals: int, memo: bool = True) -> int:
         """The relaxed step: the literals after it, if it may fire (else unchanged)."""
-        return literals | self.relaxed_adds(j, literals)
+        return literals | self.relaxed_adds(j, literals, memo)
 
-    def relaxed_adds(self, j: int, literals: int) -> int:
-        """The literals the relaxed step j adds to `literals` (none if it may not fire)."""
+    def relaxed_adds(self, j: int, literals: int, memo: bool = True) -> int:
+        """The literals the relaxed step j adds to `literals` (none if it may not fire);
+        `memo` as for result()."""
         key = literals & self.actions[j].reads
         added = self._relaxed_adds[j].get(key)
         if added is None:
@@ -168,7 +172,8 @@ class AdlLiterals(_Literals):
                     if (literals & effect.mask == effect.mask
                             and all(_holds(n, literals) for n in effect.nodes)):
                         added |= effect.pos | effect.neg
-            self._relaxed_adds[j][key] = added
+            if memo:
+                self._relaxed_adds[j][key] = added
         return added
 
     def reaches_goal(self, final: int) -> bool:
@@ -279,7 +284,7 @@ class AdlStep:
                     break
             if k >= lits.n or not plus | minus:
                 return lits.reaches_goal((before[-1] | plus) & ~minus)
-            after = lits.relax(k, (before[k - t - 1] | plus) & ~minus)
+            after = lits.relax(k, (before[k - t - 1] | plus) & ~minus, memo=False)
             plus, minus = after & ~before[k - t], before[k - t] & ~after
             j = k + 1
 
@@ -300,7 +305,7 @@ class AdlStep:
             if k >= lits.n or not differ:
                 return lits.reaches_goal(before[-1] ^ differ)
             state = before[k - t - 1] ^ differ
-            applicable, clear, made = lits.result(k, state)
+            applicable, clear, made = lits.result(k, state, memo=False)
             if applicable:
                 state = (state & ~clear) | made
             differ = state ^ before[k - t]

@@ -4,6 +4,8 @@ messages naming the failing part of a formula."""
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import aspexplain
@@ -11,7 +13,7 @@ from aspexplain import GOAL, INIT
 from aspexplain.errors import InvalidPlanError, UnsupportedError
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact, Junction
-from conftest import EXAMPLES
+from conftest import EXAMPLES, REPO, run_cli
 
 DOMAIN = """(define (domain d) (:requirements :adl) (:types thing ghost)
   (:constants a b - thing)
@@ -104,3 +106,12 @@ def test_tidy_carries_the_cup_and_closes_every_door() -> None:
     assert ("E", 0, "(holding cup)", 5) in links
     # the forall of closing the hall's doors closes the office door, for the goal's forall
     assert ("E", 3, "(not (open office-door))", GOAL) in links
+
+
+def test_asp_readme_shows_the_facts_of_the_adl_examples() -> None:
+    readme = (REPO / "asp" / "README.md").read_text()
+    section = readme.split("### Beyond STRIPS", 1)[1].split("| predicate |", 1)[0]
+    lamp, tidy = re.findall(r"\n\n```\n(.*?)```", section, flags=re.DOTALL)
+    for folder, shown in (("lamp", lamp), ("tidy", tidy)):
+        facts = run_cli("facts", f"examples/{folder}").stdout
+        assert shown in facts

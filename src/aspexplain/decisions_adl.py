@@ -31,20 +31,39 @@ Which tests stay, and why they stay sound:
 from __future__ import annotations
 
 from bisect import bisect_left
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from aspexplain.decisions import _bits, _Literals
 from aspexplain.task import Fact, Formula, Junction, Step, Task
 
-# a compiled formula node: (is_and, mask of its literal parts, its node parts)
-_Node = tuple[bool, int, tuple["_Node", ...]]
+# a formula node: (is_and, mask of its literal parts, its node parts)
+_Tree = tuple[bool, int, tuple["_Tree", ...]]
+# a formula compiled to a test of a state or set of literals (as bits)
+_Node = Callable[[int], bool]
 
 
-def _holds(node: _Node, bits: int) -> bool:
-    is_and, mask, children = node
-    if is_and:
-        return bits & mask == mask and all(_holds(c, bits) for c in children)
-    return bool(bits & mask) or any(_holds(c, bits) for c in children)
+def _compile(tree: _Tree) -> _Node:
+    """One Python expression for the whole tree: runs test thousands of formulas per
+    question, and a walk over the tree costs several times more."""
+    masks: dict[str, int] = {}
+
+    def expression(node: _Tree) -> str:
+        is_and, mask, children = node
+        parts = []
+        if mask:
+            name = f"m{len(masks)}"
+            masks[name] = mask
+            parts.append(f"b & {name} == {name}" if is_and else f"b & {name}")
+        parts += [f"({expression(child)})" for child in children]
+        if not parts:
+            return "True" if is_and else "False"
+        return (" and " if is_and else " or ").join(parts)
+
+    # the text is ours: masks by name, nothing from the input but integers
+    test: _Node = eval(f"lambda b: bool({expression(tree)})",
+                       {"__builtins__": {"bool": bool}, **masks})
+    return test
 
 
 @dataclass(frozen=True)
@@ -99,8 +118,11 @@ class AdlLiterals(_Literals):
 
 
     def _node(self, formula: Junction) -> _Node:
+        return _compile(self._tree(formula))
+
+    def _tree(self, formula: Junction) -> _Tree:
         facts = [p for p in formula.parts if isinstance(p, Fact)]
-        nodes = tuple(self._node(p) for p in formula.parts if isinstance(p, Junction))
+        nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
         return formula.kind == "and", _bits(self.literal_of[f] for f in facts), nodes
 
     def _condition(self, parts: tuple[Formula, ...]) -> tuple[int, tuple[_Node, ...]]:
@@ -127,7 +149,7 @@ class AdlLiterals(_Literals):
 
     def applicable(self, j: int, bits: int) -> bool:
         action = self.actions[j]
-        return bits & action.mask == action.mask and all(_holds(n, bits) for n in action.nodes)
+        return bits & action.mask == action.mask and all(n(bits) for n in action.nodes)
 
     def result(self, j: int, bits: int, memo: bool = True) -> tuple[bool, int, int]:
         """Whether step j is applicable in state `bits`, and if so the literals it clears and
@@ -145,7 +167,7 @@ class AdlLiterals(_Literals):
             pos, neg = action.pos, action.neg
             for effect in action.effects:
                 if (bits & effect.mask == effect.mask
-                        and all(_holds(n, bits) for n in effect.nodes)):
+                        and all(n(bits) for n in effect.nodes)):
                     pos |= effect.pos
                     neg |= effect.neg
             neg &= ~(pos << 1)
@@ -170,7 +192,7 @@ class AdlLiterals(_Literals):
                 added = action.pos | (action.neg & ~(action.pos << 1))
                 for effect in action.effects:
                     if (literals & effect.mask == effect.mask
-                            and all(_holds(n, literals) for n in effect.nodes)):
+                            and all(n(literals) for n in effect.nodes)):
                         added |= effect.pos | effect.neg
             if memo:
                 self._relaxed_adds[j][key] = added
@@ -178,7 +200,7 @@ class AdlLiterals(_Literals):
 
     def reaches_goal(self, final: int) -> bool:
         return (final & self.goal_mask == self.goal_mask
-                and all(_holds(n, final) for n in self.goal_nodes))
+                and all(n(final) for n in self.goal_nodes))
 
     def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
         literals = start

@@ -281,6 +281,12 @@ class AdlStep:
         else:
             self.droppable = True if lits.reaches_goal(state) else None
 
+    def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
+        """The negations (read later, false in s_t) to ask about: all of them, since the
+        bound on the last producer that lets a STRIPS step refute most of them in bulk is
+        left out here (a disjunctive goal has no one missing fact to bound by)."""
+        return [n for n in consumed if n not in state]
+
     def demands(self, negation: int) -> bool | None:
         """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
         if not self.flipped_relaxed_reaches(negation):

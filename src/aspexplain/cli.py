@@ -1,4 +1,5 @@
-"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`.
+"""The command line: `aspexplain explain|validate|facts (DOMAIN PROBLEM PLAN | FOLDER)`, and
+`aspexplain lexicon DOMAIN [PROBLEM]` (its options and those of the wording: `cli_words.py`).
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -82,6 +83,17 @@ _COMMANDS = {
         "the facts are written",
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
     ),
+    "report": (
+        "write a self-contained HTML report of the plan's links",
+        "Write one HTML file to open in a browser, which loads nothing from anywhere: the plan "
+        "as a timeline (E-links as arcs above the steps, D-links below, causal links on "
+        "demand), each step's explanation below it; click or hover a step to highlight its "
+        "links and read its paragraph.",
+        ["aspexplain report examples/door -o door.html",
+         "aspexplain report domain.pddl problem.pddl sas_plan -o plan.html --timeout 30"],
+        "the report is written",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
 }
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
@@ -142,9 +154,11 @@ def build_parser() -> argparse.ArgumentParser:
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]
-    explain.add_argument("--format", choices=("text", "json", "plan-explainer"), default="text",
-                         help="text (default), json, or the JSON of the paper's plan-explainer "
-                         "(not with --links causal: it holds D- and E-links)")
+    explain.add_argument("--format", choices=("text", "json", "plan-explainer", "dot"),
+                         default="text",
+                         help="text (default), json, the JSON of the paper's plan-explainer "
+                         "(not with --links causal: it holds D- and E-links), or a Graphviz "
+                         "graph of the links (dot; render it with 'dot -Tsvg')")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
                          "standard approach reads them, for contrast")
@@ -158,6 +172,19 @@ def build_parser() -> argparse.ArgumentParser:
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")
+    report = subparsers["report"]
+    report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
+                        help="the HTML file to write (default: '-', standard output)")
+    report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
+                        help="stop deciding demanders after this long, as explain --timeout")
+    report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+
+    from aspexplain import cli_words
+
+    cli_words.add_word_options(explain, _step_number)
+    cli_words.add_lexicon_command(
+        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
+        _limit("--max-input-mb", "MB"))
     return parser
 
 
@@ -198,6 +225,10 @@ def _step_number(text: str) -> int:
 
 def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain import cli_words
+
+    if cli_words.check_usage(arguments):
+        return
     command = arguments.command_parser
     inputs = arguments.inputs
     if len(inputs) not in (1, 3):
@@ -209,6 +240,8 @@ def _check_usage(arguments: argparse.Namespace) -> None:
     if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
         command.error("--format plan-explainer holds D- and E-links, which --links causal does "
                       "not compute: use --format json or text with --links causal")
+    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
+        command.error("--format dot draws the whole plan: it does not go with --step")
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:
@@ -250,9 +283,16 @@ class _OutputError(Exception):
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain import cli_words
     from aspexplain.validate import validate
 
     command = arguments.command_parser
+    if arguments.command == "lexicon":
+        lexicon, warnings = cli_words.starter(arguments, sys.stdin)
+        for warning in warnings:
+            _say(f"warning: {warning}")
+        _write(lexicon)
+        return EXIT_OK
     loaded = _load(arguments.inputs, arguments.max_input_mb)
     for warning in loaded.warnings:
         _say(f"warning: {warning}")
@@ -260,6 +300,7 @@ def _run(arguments: argparse.Namespace) -> int:
     if getattr(arguments, "step", None) is not None and arguments.step >= steps:
         command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                       if steps else f"--step {arguments.step}: the plan has no steps")
+    cli_words.check_focus(arguments, loaded)
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
         _write("valid\n")
@@ -269,11 +310,14 @@ def _run(arguments: argparse.Namespace) -> int:
 
         _write(instance_facts(loaded.task))
         return EXIT_OK
+    if arguments.command == "report":
+        return _report(arguments, loaded)
     return _explain(arguments, loaded)
 
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
         superfluous_warnings,
@@ -291,18 +335,59 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
         _say(warning)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
-    if arguments.step is not None:
-        entries = tuple(e for e in entries if e.step == arguments.step and e.action != "goal")
+    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
     if arguments.format == "json":
-        output = to_json(explanation, entries)
+        output = to_json(explanation, entries, summary)
     elif arguments.format == "plan-explainer":
         output = to_plan_explainer(explanation, entries)
+    elif arguments.format == "dot":
+        from aspexplain.dot import to_dot
+        from aspexplain.pictures import fact_phrases
+
+        output = to_dot(explanation, fact_phrases(loaded.task, lexicon),
+                        causal=arguments.links == "causal")
+    elif summary is not None:
+        output = to_text([summary]) + undecided_text(explanation)
     else:
         output = to_text(entries) + undecided_text(explanation)
     _write(output)
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
+    """The HTML report, to standard output or to the file of -o."""
+    from pathlib import Path
+
+    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain.pictures import fact_phrases
+    from aspexplain.progress import ProgressBar
+    from aspexplain.render import superfluous_warnings
+    from aspexplain.report import ReportExtras, to_html
+    from aspexplain.summary import summarize
+
+    lexicon = find_lexicon(loaded, arguments.lexicon)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
+    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text)
+    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
+    if arguments.output == STDIN:
+        _write(page)
+    else:
+        try:
+            Path(arguments.output).write_text(page, encoding="utf-8")
+        except OSError as error:
+            raise _OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided in the report")
         return EXIT_TIMEOUT
     return EXIT_OK
 

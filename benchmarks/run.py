@@ -4,7 +4,8 @@ The parts: the IPC corpus; the doors-k family against the paper tool's algorithm
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
     python benchmarks/run.py [--corpus DIR]
-                             [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,report]
+                             [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,
+                                     report]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full

@@ -67,6 +67,7 @@ LINKS = {
         ("E", 0, "(servedDrink)", GOAL),
         ("E", 1, "(servedDrink)", GOAL),
         ("E", 1, "(servedWater)", GOAL),
+    },
     # design-adl.md section 5: a conditional effect's condition is used, and demands
     "lamp": {
         ("D", INIT, "(not (on))", 0),

@@ -1,5 +1,6 @@
 """The paper's examples give exactly the links of design.md section 4 (and the drinks of its
-Sect. IV-B.2), and their goldens: step by step, and summarized."""
+Sect. IV-B.2), and their goldens: step by step, and summarized; so does the lamp of design-adl.md
+section 5, and the tidy robot (ADL) has its goldens too."""
 
 from __future__ import annotations
 
@@ -20,6 +21,8 @@ RUNS = {
     "chair-out-of-office": ("chair", "out-of-office.pddl", "expected-out-of-office"),
     "door": ("door", "problem.pddl", "expected"),
     "drinks": ("drinks", "problem.pddl", "expected"),
+    "lamp": ("lamp", "problem.pddl", "expected"),
+    "tidy": ("tidy", "problem.pddl", "expected"),
 }
 
 # design.md section 4, written out with this project's argument names
@@ -64,6 +67,14 @@ LINKS = {
         ("E", 0, "(servedDrink)", GOAL),
         ("E", 1, "(servedDrink)", GOAL),
         ("E", 1, "(servedWater)", GOAL),
+    },
+    # design-adl.md section 5: a conditional effect's condition is used, and demands
+    "lamp": {
+        ("D", INIT, "(not (on))", 0),
+        ("D", INIT, "(not (read-done))", 0),
+        ("D", INIT, "(not (read-done))", 1),
+        ("E", 0, "(on)", 1),
+        ("E", 1, "(read-done)", GOAL),
     },
 }
 

@@ -29,7 +29,7 @@ from aspexplain.task import Task
 from aspexplain.verbalize import _join, _sentence, _Words, step_ranges, steps_phrase
 
 SUMMARY = "summary"
-NAMED = 4  # at most this many steps serving a goal fact are named in its sentence
+NAMED = 8  # at most this many steps serving a goal fact are named in its sentence
 
 
 def _steps_subject(words: _Words, steps: Sequence[int], numbered: bool = False) -> str:

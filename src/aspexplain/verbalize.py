@@ -250,7 +250,7 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
         demanded = sorted((g for g in index.consumed(step) if g.kind == "D" and g.steps),
                           key=lambda g: (g.steps[0], g.fact))
         required += [_link_sentence(words, "D", g) for g in demanded]
-        made = [str(fact) for fact in task.steps[step].effects()]
+        made = [str(fact) for fact in task.made(step)]
         enabled = [enabled_by(group) for group in index.e_produced(step, made)]
         enabled += _init_sentence(words, index, "E", step)
         return required + enabled if order == "d-first" else enabled + required
@@ -280,7 +280,7 @@ def causal_explanations(explanation: Explanation, task: Task,
                                        for link in s.links), s.referents) for s in sentences]
 
     def sentences_of(step: int) -> list[Sentence]:
-        made = [str(fact) for fact in task.steps[step].effects()]
+        made = [str(fact) for fact in task.made(step)]
         produced = [intended(step, group) for group in index.e_produced(step, made)]
         return produced + as_causal(_init_sentence(words, index, "E", step))
 

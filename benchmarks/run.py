@@ -3,8 +3,10 @@
 The parts: the IPC corpus; the doors-k family against the paper tool's algorithm; the
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
-    python benchmarks/run.py [--corpus DIR] [--baseline-limit 300]
-        [--only corpus,large,doors,sat,repeats,timeout,startup,report,why,minimize]
+    python benchmarks/run.py [--corpus DIR]
+                             [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,
+                                     report,reading,why,minimize]
+                             [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
 and once with `--links causal`. The wall time and the child's peak memory are per run; the
@@ -12,15 +14,21 @@ summary gives the median, the p90 (nearest rank) and the maximum, and the median
 to causal time, the child's CPU time, and the share of CPU spent in clingo (measured in-process),
 then the fitted growth exponent of CPU time against steps per domain. `large` does the same for
 ../shared/corpus-large (1,500-10,000 steps), each with --timeout 60 (--large-timeout).
+`corpus-adl` does the same as `corpus` for ../shared/corpus-adl (IPC ADL domains).
 `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
 reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
-`startup` times `aspexplain explain examples/coke` beside `python -c pass` (medians of 21).
+`startup` times `aspexplain --version` and `aspexplain explain examples/coke` beside
+`python -c pass` (medians of 21).
 `why` times `explain --format json` with and without `--why` (witnesses) on the corpus, and
 `minimize` counts the steps `aspexplain minimize` removes per corpus domain.
 `report` times `aspexplain report` of visitall p06 (1,130 steps) against the text explanation
 of the same plan, and gives the HTML file's size.
+`reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
+problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
+problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
+problem; then `aspexplain validate` by the CLI (CPU seconds, peak memory, peak over size).
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -44,6 +52,7 @@ from families import (
     Problem,
     doors,
     dpll,
+    grid,
     paper_demanders,
     random_3cnf,
     sat_reduction,
@@ -238,21 +247,79 @@ def sat_family() -> None:
 
 
 def startup(runs: int = 21) -> None:
-    """Wall time of the smallest job, side by side with a bare interpreter (medians)."""
+    """Wall time of the smallest jobs, side by side with a bare interpreter (medians). Byte code
+    may be cached as it is for users (this environment's PYTHONDONTWRITEBYTECODE is unset)."""
+    environment = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
     def median_wall(command: list[str]) -> float:
         walls = []
         for _ in range(runs):
             started = time.perf_counter()
             subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                           check=False)
+                           check=False, env=environment)
             walls.append(time.perf_counter() - started)
         return statistics.median(walls)
 
     bare = median_wall([sys.executable, "-c", "pass"])
+    version = median_wall([sys.executable, "-m", "aspexplain", "--version"])
     coke = median_wall([sys.executable, "-m", "aspexplain", "explain", str(REPO / "examples" /
                                                                             "coke")])
-    print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain explain "
-          f"examples/coke {coke:.3f} s")
+    print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain --version "
+          f"{version:.3f} s; aspexplain explain examples/coke {coke:.3f} s")
+
+
+def reading(corpora: list[Path]) -> None:
+    """How fast and how lean the reader is on large problems."""
+    print(f"{'problem':26} {'MB':>6} {'parse s':>7} {'MB/s':>7} {'load s':>6} {'MB/s':>6} "
+          f"{'validate s':>10} {'peak MB':>7} {'peak/size':>9} {'exit':>4}")
+
+    def measure(name: str, paths: list[str]) -> None:
+        size = Path(paths[1]).stat().st_size / 2**20
+        result = subprocess.run([sys.executable, __file__, "--load", *paths],
+                                capture_output=True, text=True, check=True)
+        parse_cpu, load_cpu = map(float, result.stdout.split())
+        _, memory, code, _ = run_cli("validate", *paths, "--max-input-mb", "1000")
+        print(f"{name:26} {size:6.1f} {parse_cpu:7.2f} {size / parse_cpu:7.1f} {load_cpu:6.2f} "
+              f"{size / load_cpu:6.1f} {_LAST_CPU[0]:10.2f} {memory:7d} {memory / size:9.1f} "
+              f"{code:4d}", flush=True)
+
+    for side in (180, 550):
+        with tempfile.TemporaryDirectory() as folder:
+            # written by a child: a child forked from a large process reports its size as peak
+            subprocess.run([sys.executable, __file__, "--grid", str(side), folder], check=True)
+            measure(f"grid-{side}", [str(Path(folder, name)) for name in
+                                     ("domain.pddl", "problem.pddl", "plan")])
+    for folder in corpora:
+        index = folder / "INDEX.tsv"
+        if not index.is_file():
+            continue
+        rows = [line.split("\t") for line in index.read_text().splitlines()[1:]]
+        domain, problem, plan, *_ = max(rows, key=lambda row: (folder / row[1]).stat().st_size)
+        measure(f"{folder.name}/{problem.removesuffix('.pddl')}",
+                [str(folder / domain / "domain.pddl"), str(folder / problem), str(folder / plan)])
+
+
+def _reading_cpu(domain: str, problem: str, plan: str) -> tuple[float, float]:
+    """CPU seconds of tokenizing and building the domain and problem (as `load` does it, without
+    cycle collection), and of the whole `load`: that, the plan, grounding and the task."""
+    import gc
+
+    from aspexplain.pddl import parse_domain, parse_problem
+    from aspexplain.sources import read_pddl
+
+    gc.disable()
+    started = time.process_time()
+    domain_text = read_pddl(Path(domain), "domain", 1000)
+    problem_text = read_pddl(Path(problem), "problem", 1000)
+    parsed, _ = parse_domain(domain_text.text, domain_text.name)
+    parse_problem(problem_text.text, problem_text.name, parsed)
+    parse_cpu = time.process_time() - started
+    gc.enable()
+    del domain_text, problem_text, parsed
+    gc.collect()
+    started = time.process_time()
+    load(domain, problem, plan, max_mb=1000)
+    return parse_cpu, time.process_time() - started
 
 
 def _folder(problem: Problem, folder: str) -> str:
@@ -382,15 +449,22 @@ def main() -> int:
         cpu, share = _measure_share(paths, float(limit[0]) if limit else None)
         print(cpu, share)
         return 0
+    if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of parsing, of load
+        print(*_reading_cpu(*sys.argv[2:5]))
+        return 0
+    if sys.argv[1:2] == ["--grid"]:  # the child of reading that writes a generated problem
+        _folder(grid(int(sys.argv[2]), 100), sys.argv[3])
+        return 0
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--corpus", type=Path, default=REPO.parent / "shared" / "corpus")
     parser.add_argument("--corpus-large", type=Path,
                         default=REPO.parent / "shared" / "corpus-large")
+    parser.add_argument("--corpus-adl", type=Path, default=REPO.parent / "shared" / "corpus-adl")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
     parser.add_argument("--only",
-                        default="corpus,large,doors,sat,repeats,timeout,startup,report,why,"
-                        "minimize",
+                        default="corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,"
+                        "report,reading,why,minimize",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
@@ -400,6 +474,8 @@ def main() -> int:
         corpus(arguments.corpus)
     if "large" in parts:
         corpus(arguments.corpus_large, timeout=arguments.large_timeout, causal=False)
+    if "corpus-adl" in parts:
+        corpus(arguments.corpus_adl)
     if "doors" in parts:
         doors_family(arguments.baseline_limit)
     if "sat" in parts:
@@ -416,6 +492,8 @@ def main() -> int:
         minimize_part(arguments.corpus)
     if "report" in parts:
         report(arguments.corpus)
+    if "reading" in parts:
+        reading([arguments.corpus, arguments.corpus_large])
     return 0
 
 

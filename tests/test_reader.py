@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import aspexplain
 from aspexplain.errors import (
@@ -16,6 +18,7 @@ from aspexplain.errors import (
     UnsupportedError,
 )
 from aspexplain.plan import parse_compact, parse_plan_file
+from aspexplain.sexpr import Source
 from aspexplain.sources import load
 from conftest import DATA, EXAMPLES, run_cli
 
@@ -152,14 +155,16 @@ def test_unmet_goal_names_the_facts() -> None:
          PDDLSemanticError, "undefined variable '\\?y'"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters ()) (:action A :parameters ()))",
          PDDLSemanticError, r"action 'A' is declared twice \(first at <domain>:1:47\)"),
-        ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p))))",
-         UnsupportedError, r"disjunctions \('or'\) are not supported in preconditions$"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (< 1 0))))",
+         UnsupportedError, r"numeric comparisons \('<'\) are not supported in preconditions$"),
         ("(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (not (> 1 0))))",
          UnsupportedError, r"numeric comparisons \('>'\) are not supported in preconditions$"),
-        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (p))))",
-         UnsupportedError, r"conditional effects \('when'\) are not supported$"),
-        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (forall (?x) (p))))",
-         UnsupportedError, r"universal quantifiers \('forall'\) are not supported in effects$"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (assign (f) 1))))",
+         UnsupportedError, r"numeric effects \('assign'\) are not supported$"),
+        ("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (forall (?x) (p ?x))))",
+         PDDLSemanticError, r"predicate 'p' takes 0 argument\(s\), given 1"),
+        ("(define (domain d) (:predicates (p ?x)) (:action a :parameters () :precondition (exists (?x) (p ?y))))",
+         PDDLSemanticError, r"undefined variable '\?y'"),
         ("(define (domain d) (:durative-action a))", UnsupportedError, "durative actions"),
         ("(define (problem p) (:domain d))", PDDLSyntaxError, "this is a problem file, expected a domain"),
         ("", PDDLSyntaxError, "empty file"),
@@ -186,9 +191,10 @@ def test_a_file_without_define_says_what_it_found(text: str, found: str) -> None
 @pytest.mark.parametrize(
     ("goal", "message"),
     [
-        ("(or (inFridge coke) (served coke))", r"disjunctions \('or'\) are not supported in goals$"),
-        ("(not (exists (?d - drink) (served ?d)))",
-         r"existential quantifiers \('exists'\) are not supported in goals$"),
+        ("(or (inFridge coke) (preference p (served coke)))",
+         r"preferences \('preference'\) are not supported in goals$"),
+        ("(not (exists (?d - drink) (> (served ?d) 1)))",
+         r"numeric comparisons \('>'\) are not supported in goals$"),
     ],
 )
 def test_unsupported_goals_say_they_are_goals(goal: str, message: str) -> None:
@@ -429,3 +435,73 @@ def test_plan_explainers_second_proxemics_example_gives_its_links() -> None:
         ("E", 0, "(at goal)", aspexplain.GOAL),
         ("E", 1, "(not (violation))", aspexplain.GOAL),
     }
+
+
+# The reader keeps a list of names only as a span of the text and reads :init facts from their
+# strings; a comment inside a section makes it take the general path, node by node. Both must say
+# the same, at the same file:line:col.
+INIT_CASES = [
+    "(inFridge coke)\r\n   (inFridge Pepsi) (inFridge coke)",
+    "(inFridge coke) (served sprite)\n(inFridge Fanta) (served SPRITE)",
+    "(inFridge coke)\n  (fridgeOpen coke)",
+    "(inFridge coke)\n  (inFridge)",
+    "(inFridge coke) (inFridge ?x)",
+    "(inFridge coke)\n ()",
+    "(inFridge coke) (not (inFridge coke)) (or (served coke))",
+    "(inFridge coke) (= coke coke)",
+    "(inFridge coke) ((inFridge) coke)",
+    "(INFRIDGE COKE) (inFridge coke)\r(served Coke)",
+    "(inFridge coke) inFridge",
+]
+
+
+def _read_init(init: str) -> tuple[str, ...] | str:
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", f"(:init {init})")
+    try:
+        loaded = load(COKE_DOMAIN, problem, "(Serve coke);(RefillFridge coke)")
+    except aspexplain.AspexplainError as error:
+        return f"{type(error).__name__}: {error}"
+    return (*loaded.warnings, *sorted(map(str, loaded.task.init)))
+
+
+@pytest.mark.parametrize("init", INIT_CASES)
+def test_init_reads_alike_on_the_fast_and_the_general_path(init: str) -> None:
+    fast = _read_init(init)
+    # the comment goes at the end of the last line, so no place before it moves
+    general = _read_init(init + " ; a comment\n")
+    assert fast == general
+
+
+def test_places_in_a_long_init_are_exact() -> None:
+    facts = "".join(f"(inFridge c{i})\n" if i % 3 else f"(inFridge c{i}) \r\n" for i in range(300))
+    problem = COKE_PROBLEM.replace("(:init (inFridge coke))", f"(:init\n{facts}(inFridge ?x))")
+    line = 6 + 300  # (:init is line 5
+    with pytest.raises(PDDLSyntaxError) as error:
+        load(COKE_DOMAIN, problem, "(Serve coke)")
+    assert str(error.value) == f"<problem>:{line}:11: variable '?x' in a ground atom"
+    warnings = load(COKE_DOMAIN, problem.replace("(inFridge ?x)", ""), "(Serve coke)").warnings
+    assert warnings[0].startswith("<problem>:6:11: 'c0' is declared nowhere")
+    assert warnings[-1].startswith(f"<problem>:{line - 1}:11: 'c299' is declared nowhere")
+
+
+def test_a_problem_over_the_old_limit_of_20_mb_is_read(tmp_path) -> None:
+    problem = tmp_path / "problem.pddl"
+    with problem.open("wb") as out:
+        out.truncate(30 * 2**20)  # sparse zeros: refused as binary, after the size check
+    result = run_cli("validate", str(COKE / "domain.pddl"), str(problem), str(COKE / "plan"))
+    assert result.returncode == 2
+    assert result.stderr == f"aspexplain: {problem}: is a binary file, expected text\n"
+
+
+@given(st.lists(st.sampled_from(["ab", "(", ")", " ", "\n", "\r", "\r\n", "\f", ";c"]),
+                max_size=40), st.randoms(use_true_random=False))
+def test_places_are_counted_as_a_scan_from_the_start_would(pieces: list[str], random) -> None:
+    text = "".join(pieces)
+    source = Source(text, "f")
+    offsets = [i for i, c in enumerate(text) if c in "ab();"]
+    random.shuffle(offsets)
+    for offset in offsets:
+        before = text[:offset]
+        line = 1 + before.count("\n") + before.count("\r") - before.count("\r\n")
+        column = offset - max(before.rfind("\n"), before.rfind("\r"))
+        assert source.line_column(offset) == (line, column)

@@ -7,16 +7,23 @@ silently dropped. Grounding the plan's steps against these templates is `groundi
 This module checks what the files declare against each other; the forms both files share are
 read by `pddl_forms.py`, requirements and unsupported constructs are `requirements.py`'s, and the
 model they produce is `pddl_model.py` (re-exported here, where the rest of aspexplain imports it).
+A problem's `:init` facts, millions in a large problem, are read by `pddl_facts.py`.
 """
 
 from __future__ import annotations
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.pddl_adl import (
+    check_condition,
+    check_effect,
+    check_goal_formulas,
+    formula_atoms,
+)
+from aspexplain.pddl_facts import GroundUses, read_init
 from aspexplain.pddl_forms import (
     declare,
     expect_list,
     expect_name,
-    read_atom,
     read_condition,
     read_define,
     read_effect,
@@ -28,6 +35,8 @@ from aspexplain.pddl_model import (
     Action,
     AtomTemplate,
     Domain,
+    EffectTemplate,
+    FormulaTemplate,
     GroundLiteral,
     LiteralTemplate,
     Name,
@@ -39,7 +48,6 @@ from aspexplain.requirements import (
     UNSUPPORTED_SECTIONS,
     FeatureUses,
     read_requirements,
-    refuse_construct,
 )
 from aspexplain.sexpr import SList, Token
 
@@ -206,8 +214,10 @@ def _action(
 ) -> Action:
     parameters: list[TypedName] = []
     precondition: list[LiteralTemplate] = []
+    formulas: list[FormulaTemplate] = []
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
+    effects: list[EffectTemplate] = []
     items = section.items[2:]
     seen: dict[str, Location] = {}
     if len(items) % 2:
@@ -231,10 +241,10 @@ def _action(
             declare({}, parameters, f"action '{name.text}': parameter")
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
         elif key == ":precondition":
-            precondition = read_condition(value, variables=True, where="preconditions",
-                                          uses=uses)
+            precondition, formulas = read_condition(value, variables=True,
+                                                    where="preconditions", uses=uses)
         elif key == ":effect":
-            add, delete = read_effect(value)
+            add, delete, effects = read_effect(value, uses)
         elif key in (":duration", ":condition"):
             raise UnsupportedError(f"durative actions ('{key}') are not supported",
                                    key_node.location)
@@ -249,8 +259,16 @@ def _action(
         if atom.predicate == "=":
             raise PDDLSemanticError("equality cannot be an effect", atom.location)
         _check_atom(atom, predicates, variables, constants, undeclared, f"action '{name.text}'")
+
+    def check(atom: AtomTemplate, scope: set[str]) -> None:
+        _check_atom(atom, predicates, scope, constants, undeclared, f"action '{name.text}'")
+
+    for formula in formulas:
+        check_condition(formula, variables, check, type_uses)
+    for effect in effects:
+        check_effect(effect, variables, check, type_uses)
     return Action(Name(name.text, name.location), tuple(parameters), tuple(precondition),
-                  tuple(add), tuple(delete))
+                  tuple(add), tuple(delete), tuple(formulas), tuple(effects))
 
 
 def _check_atom(
@@ -292,8 +310,10 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
     objects: dict[str, TypedName] = {}
     init: list[GroundLiteral] = []
     goal: list[GroundLiteral] = []
+    goal_formulas: list[FormulaTemplate] = []
     seen_goal = seen_init = False
-    ground_atoms: list[AtomTemplate] = []  # init and goal, in file order
+    unchecked: list[GroundLiteral] = []  # the init facts that _check_ground must see
+    ground_uses = GroundUses(domain, objects)
     uses = FeatureUses()
     requirements: set[str] = set(domain.requirements)
     for node in sections:
@@ -313,36 +333,28 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
         elif head == ":objects":
             entries = typed_list(section.items[1:], "object", variables=False, uses=uses)
             declare(objects, entries, "object")
+            known: set[tuple[str, ...]] = set()  # the types checked: often one for thousands
             for entry in entries:
-                for type_name in entry.types:
-                    if type_name != ROOT_TYPE and type_name not in domain.types:
-                        raise PDDLSemanticError(f"undefined type '{type_name}'",
-                                                entry.name.location)
-                warnings.extend(_object_as_constant(entry, domain))
+                if entry.types not in known:
+                    for type_name in entry.types:
+                        if type_name != ROOT_TYPE and type_name not in domain.types:
+                            raise PDDLSemanticError(f"undefined type '{type_name}'",
+                                                    entry.name.location)
+                    known.add(entry.types)
+                if domain.constants:
+                    warnings.extend(_object_as_constant(entry, domain))
         elif head == ":init":
             seen_init = True
-            for item in section.items[1:]:
-                fact = expect_list(item, "an initial fact in parentheses")
-                if fact.head() == "=":
-                    # (= (total-cost) 0) under :action-costs: the cost fluent is ignored
-                    if len(fact.items) == 3 and isinstance(fact.items[1], SList):
-                        _check_numeric_fact(fact, fact.items[1], domain)
-                        continue
-                    raise UnsupportedError("equalities in :init are not supported",
-                                           fact.location)
-                refuse_construct(fact, ":init")
-                if fact.head() == "not":
-                    continue  # closed world: a negative initial fact says nothing new
-                atom = read_atom(fact, variables=False)
-                ground_atoms.append(atom)
-                init.append(GroundLiteral(atom.predicate, atom.terms, True, atom.location))
+            read_init(section, domain, ground_uses, init, unchecked)
         elif head == ":goal":
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
             seen_goal = True
-            for literal in read_condition(section.items[1], variables=False, where="goals",
-                                          uses=uses):
-                ground_atoms.append(literal.atom)
+            literals, formulas = read_condition(section.items[1], variables=False,
+                                                where="goals", uses=uses)
+            goal_formulas += formulas
+            for literal in literals:
+                ground_uses.note(literal.atom)
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
@@ -360,15 +372,19 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                         "reading the initial state as empty")
     if domain.requirements_given:
         warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
-    for literal in (*init, *goal):
+    for literal in (*unchecked, *goal):
         _check_ground(literal, domain)
-    warnings.extend(_declare_undeclared(domain, objects, ground_atoms))
-    problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal))
+    check_goal_formulas(goal_formulas, domain, _check_ground)
+    for atom in formula_atoms(goal_formulas):
+        ground_uses.note(atom)
+    warnings.extend(_declare_undeclared(domain, objects, ground_uses))
+    problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal),
+                      tuple(goal_formulas))
     return problem, warnings
 
 
 def _declare_undeclared(
-    domain: Domain, objects: dict[str, TypedName], ground_atoms: list[AtomTemplate]
+    domain: Domain, objects: dict[str, TypedName], ground_uses: GroundUses
 ) -> list[str]:
     """Names that the domain's actions or the problem's init and goal use, but that neither
     file declares, become untyped objects, with one warning each at their first use.
@@ -379,10 +395,9 @@ def _declare_undeclared(
     names an object used nowhere stays an error (grounding.py)."""
     warnings: list[str] = []
     undeclared = dict(domain.undeclared_constants)
-    for atom in ground_atoms:
-        for term, written in zip(atom.terms, atom.written, strict=True):
-            if term not in domain.constants and term not in objects:
-                undeclared.setdefault(term, written)
+    for term, written in ground_uses.first.items():
+        if not ground_uses.declared(term):  # its first use may come before :objects
+            undeclared.setdefault(term, written)
     for key, first in undeclared.items():
         if key in objects:
             warnings.append(f"{first.location}: the domain uses '{objects[key].name.text}' as a "
@@ -415,19 +430,6 @@ def _object_as_constant(entry: TypedName, domain: Domain) -> list[str]:
 
 def _shown_types(entry: TypedName, domain: Domain) -> str:
     return " or ".join(domain.type_names.get(t, t) for t in entry.types)
-
-
-def _check_numeric_fact(fact: SList, function: SList, domain: Domain) -> None:
-    """A numeric fact is ignored, but only where the domain gives it a meaning: without
-    :functions or :action-costs other tools refuse the file, so it is a mistake here too."""
-    if domain.declares_functions or ":action-costs" in domain.requirements:
-        return
-    shown = " ".join(item.text if isinstance(item, Token) else "(...)" for item in function.items)
-    raise PDDLSemanticError(
-        f"'(= ({shown}) ...)' in :init gives a function a value, but the domain declares "
-        "neither :functions nor :action-costs",
-        fact.location,
-    )
 
 
 def _check_ground(literal: GroundLiteral, domain: Domain) -> None:

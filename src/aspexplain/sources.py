@@ -12,6 +12,7 @@ mistyped `p (2)/domain.pddl` says "no such file". A `Path` is always a file.
 from __future__ import annotations
 
 import errno
+import gc
 import os
 import re
 from dataclasses import dataclass
@@ -20,6 +21,7 @@ from typing import BinaryIO
 
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
+from aspexplain.limits import DEFAULT_MAX_INPUT_MB as DEFAULT_MAX_INPUT_MB
 from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
 from aspexplain.plan import PlanStep, parse_compact, parse_plan_file
 from aspexplain.task import Task
@@ -33,9 +35,6 @@ _NUMBERED_PLAN = re.compile(r"sas_plan\.\d+")
 # how text starts, as opposed to a file name: a '(', a ';' comment, or a plan's `N:` prefix
 _TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
 STDIN_NAME = "<stdin>"
-# Reading costs about 2 s and 70 MB of memory per MB of PDDL; real domains and problems are far
-# smaller (the largest IPC corpus problem has 159 KB), so larger files are refused up front.
-DEFAULT_MAX_INPUT_MB = 20
 
 
 @dataclass(frozen=True)
@@ -164,13 +163,22 @@ def load(
     blank string is the empty plan too); else it is a file that is missing. A `Text` was read
     already (standard input).
     """
-    domain_text = read_pddl(domain, "domain", max_mb)
-    problem_text = read_pddl(problem, "problem", max_mb)
-    parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
-    parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
-                                                     parsed_domain)
-    steps, plan_name = _plan_steps(plan, max_mb)
-    task = ground(parsed_domain, parsed_problem, steps)
+    # Reading makes millions of objects for a large problem and no reference cycles, so the
+    # cycle collector, which would walk them all again each time a generation fills, is off
+    # meanwhile (a third of the time on a 50 MB problem); reference counting still frees.
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        domain_text = read_pddl(domain, "domain", max_mb)
+        problem_text = read_pddl(problem, "problem", max_mb)
+        parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
+        parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
+                                                         parsed_domain)
+        steps, plan_name = _plan_steps(plan, max_mb)
+        task = ground(parsed_domain, parsed_problem, steps)
+    finally:
+        if collecting:
+            gc.enable()
     warnings = tuple(domain_warnings + problem_warnings)
     return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings)
 

@@ -7,6 +7,8 @@ Shows: in(J), the steps kept; superfluous(T), the steps this subsequence leaves 
 #include "lib/basics.lp".
 #include "lib/order.lp".
 #include "lib/run.lp".
+#include "lib/formulas.lp".
+#include "lib/conditions.lp".
 #include "lib/subsequence.lp".
 #include "lib/fewest_steps.lp".
 #defined candidate/2.

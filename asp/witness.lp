@@ -8,6 +8,8 @@ Shows: negate(F,T), kept(J).
 #include "lib/basics.lp".
 #include "lib/order.lp".
 #include "lib/run.lp".
+#include "lib/formulas.lp".
+#include "lib/conditions.lp".
 #include "lib/counterfactual.lp".
 #defined candidate/2.
 #project negate/2.

@@ -22,7 +22,7 @@ from aspexplain.task import Atom, Fact, Task
 from aspexplain.validate import validate
 from aspexplain.why import demander_witnesses, fact_index
 from aspexplain.witness import witnesses
-from conftest import EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
+from conftest import CORPUS_ADL, EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
 from reference import Reference
 from test_differential import RandomPlan, random_plans
 from test_examples import RUNS
@@ -98,6 +98,17 @@ def test_every_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
     if triple.length <= SHORTEST_MAX_STEPS:
         shortest = _check_witnesses(task, shortest=True)
         assert all(len(shortest[key]) <= len(steps) for key, steps in default.items())
+
+
+ADL_MAX_STEPS = 25  # the ADL corpus plans whose witnesses (all from the ASP) are checked
+
+
+@pytest.mark.skipif(not corpus_triples(CORPUS_ADL), reason=f"no ADL corpus at {CORPUS_ADL}")
+@pytest.mark.parametrize("triple", [t for t in corpus_triples(CORPUS_ADL)
+                                    if t.length <= ADL_MAX_STEPS], ids=lambda t: t.name)
+def test_every_adl_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
+    """Conditional effects and formulas: validate.py's ADL simulation checks each witness."""
+    _check_witnesses(load(triple.domain, triple.problem, triple.plan).task)
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -169,12 +169,12 @@ def test_readme_usage_commands_run_with_the_documented_exit_code(command: str, c
 
 
 def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
-    from aspexplain import cli, exitcodes
+    from aspexplain import cli_parser, exitcodes
     from test_bad_input import documented_exit_codes
 
     constants = {value for name, value in vars(exitcodes).items() if name.startswith("EXIT_")}
     assert documented_exit_codes() == constants
-    assert set(cli._EXIT_MEANINGS) == constants  # what each command's --help lists
+    assert set(cli_parser._EXIT_MEANINGS) == constants  # what each command's --help lists
     source = "\n".join((REPO / "src" / "aspexplain" / name).read_text()
                        for name in ("cli.py", "__main__.py"))
     assert not re.search(r"(return|exit\(|exit_code =)\s*\d", source), \

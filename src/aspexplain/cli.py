@@ -1,7 +1,7 @@
 """The command line: `aspexplain explain|validate|facts|report|minimize (DOMAIN PROBLEM PLAN |
 FOLDER)`, `aspexplain why (DOMAIN PROBLEM PLAN | FOLDER) STEP` (the options of why, minimize
 and explain --why: `cli_why.py`), and `aspexplain lexicon DOMAIN [PROBLEM]` (its options and
-those of the wording: `cli_words.py`).
+those of the wording: `cli_words.py`). The parser, its help and exit codes: `cli_parser.py`.
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import sys
 
+from aspexplain.cli_parser import STDIN, build_parser
 from aspexplain.exitcodes import (
     EXIT_BAD_INPUT,
     EXIT_BROKEN_PIPE,
     EXIT_INTERNAL,
     EXIT_INTERRUPTED,
-    EXIT_INVALID_PLAN,
     EXIT_IO,
     EXIT_OK,
     EXIT_TIMEOUT,
@@ -28,228 +28,12 @@ from aspexplain.exitcodes import (
 TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
 if TYPE_CHECKING:
     import argparse
-    from collections.abc import Callable, Sequence
-    from typing import NoReturn
+    from collections.abc import Sequence
 
     from aspexplain.sources import Loaded
 
 __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
 
-STDIN = "-"
-
-# what each exit code means, for the subcommands' --help (README.md's table says the same)
-_EXIT_MEANINGS = {
-    EXIT_OK: "done: explained, valid, or facts written",
-    EXIT_INVALID_PLAN: "the plan is invalid: a step is not applicable, or the goal is not reached",
-    EXIT_BAD_INPUT: "unreadable or unsupported input, or bad usage",
-    EXIT_TIMEOUT: "--timeout was reached: the output lists what is undecided",
-    EXIT_INTERNAL: "an internal error of aspexplain (please report it)",
-    EXIT_IO: "the output cannot be written (a full disk, ...)",
-    EXIT_INTERRUPTED: "interrupted (Ctrl-C)",
-    EXIT_BROKEN_PIPE: "the output's reader went away (as in '| head'); nothing is said",
-}
-
-_INPUTS_HELP = (
-    "DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one plan (plan, "
-    "plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that exists is a file. "
-    "Otherwise PLAN may be the plan itself, such as '(a x);(b y)', and DOMAIN or PROBLEM the "
-    "PDDL text. Any one of DOMAIN, PROBLEM and PLAN (at most one) may be '-' for standard input."
-)
-
-_COMMANDS = {
-    "explain": (
-        "explain each step of a valid plan",
-        "Explain each step of a valid plan, one paragraph per step: first why the step is "
-        "required (the D-links it consumes), then what it makes possible (the E-links it "
-        "produces, and the E-links from Init it consumes).",
-        ["aspexplain explain examples/coke",
-         "aspexplain explain examples/door --step 2 --format json",
-         "aspexplain explain domain.pddl problem.pddl sas_plan --timeout 30"],
-        "explained",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
-    ),
-    "validate": (
-        "check that a plan is valid",
-        "Check that the plan is applicable and reaches the goal, as VAL does: print 'valid', "
-        "or name the first step that is not applicable or the goal facts left unmet.",
-        ["aspexplain validate examples/coke",
-         "aspexplain validate domain.pddl problem.pddl - < sas_plan"],
-        "the plan is valid ('valid' is printed)",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
-    ),
-    "facts": (
-        "print the plan as ASP instance facts",
-        "Print a valid plan as the ASP instance the encodings in asp/ read (the format is in "
-        "asp/README.md), to run clingo on it by hand.",
-        ["aspexplain facts examples/coke > coke.lp"],
-        "the facts are written",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
-    ),
-    "why": (
-        "answer 'why this step?' for one step of a valid plan",
-        "Say everything about one step, the last argument STEP (a number from 0, or the "
-        "step's text such as '(RefillFridge coke)' when it names exactly one step): its D-links "
-        "with a witness and what would have happened otherwise, its E-links in and out, "
-        "whether it is superfluous (and then a valid plan without it), what fails when it "
-        "alone is removed, and the goal facts it serves through chains of E-links.",
-        ["aspexplain why examples/coke 1",
-         "aspexplain why examples/door '(MoveOfficeLab)' --format json",
-         "aspexplain why domain.pddl problem.pddl sas_plan 12"],
-        "answered",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT),
-    ),
-    "minimize": (
-        "print a shortest valid subsequence of a valid plan",
-        "Print a shortest valid subsequence of the plan as an IPC plan file on stdout (an ASP "
-        "optimisation), and the steps it removes on stderr. The plan it prints has no "
-        "superfluous step.",
-        ["aspexplain minimize examples/coke",
-         "aspexplain minimize domain.pddl problem.pddl sas_plan > sas_plan.min",
-         "aspexplain minimize domain.pddl problem.pddl sas_plan --timeout 30"],
-        "minimized (the plan printed is proven shortest)",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
-    ),
-    "report": (
-        "write a self-contained HTML report of the plan's links",
-        "Write one HTML file to open in a browser, which loads nothing from anywhere: the plan "
-        "as a timeline (E-links as arcs above the steps, D-links below, causal links on "
-        "demand), each step's explanation below it; click or hover a step to highlight its "
-        "links and read its paragraph.",
-        ["aspexplain report examples/door -o door.html",
-         "aspexplain report domain.pddl problem.pddl sas_plan -o plan.html --timeout 30"],
-        "the report is written",
-        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
-    ),
-}
-_ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
-
-
-def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
-    lines = ["examples:", *(f"  {example}" for example in examples), "", "exit codes:",
-             f"  {EXIT_OK:<4} {done}"]
-    lines += [f"  {code:<4} {_EXIT_MEANINGS[code]}" for code in (*codes, *_ALWAYS)]
-    return "\n".join(lines)
-
-
-def build_parser() -> argparse.ArgumentParser:
-    import argparse
-    import textwrap
-
-    from aspexplain.limits import DEFAULT_MAX_INPUT_MB
-
-    class Version(argparse.Action):
-        """--version, reading the installed version only when asked: importlib.metadata
-        costs more start-up time than the rest of the command line together."""
-
-        def __init__(self, option_strings: Sequence[str], dest: str, **_: object) -> None:
-            super().__init__(option_strings, dest, nargs=0,
-                             help="show the version number and exit")
-
-        def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
-            from aspexplain import __version__
-
-            _write(f"aspexplain {__version__}\n")
-            parser.exit()
-
-    class Parser(argparse.ArgumentParser):
-        def error(self, message: str) -> NoReturn:
-            """One line instead of argparse's usage block, pointing to this command's help
-            (`aspexplain explain --help` for an error in explain's options)."""
-            self.exit(EXIT_BAD_INPUT,
-                      f"aspexplain: error: {message} (see {self.prog} --help)\n")
-
-    parser = Parser(
-        prog="aspexplain",
-        description="Explain a task plan step by step: E-links (enables) and D-links (demands), "
-        "computed with counterfactual reasoning in ASP.",
-        epilog="'aspexplain COMMAND --help' shows each command's inputs, examples and exit codes.",
-    )
-    parser.add_argument("--version", action=Version)
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
-                                     parser_class=Parser)
-    subparsers = {}
-    for name, (summary, description, examples, done, codes) in _COMMANDS.items():
-        sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
-                                  epilog=_epilog(examples, done, codes),
-                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-        sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
-        sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
-                         default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                         help="refuse an input (a file or standard input) larger than this "
-                         f"(default: {DEFAULT_MAX_INPUT_MB})")
-        sub.set_defaults(command_parser=sub)
-        subparsers[name] = sub
-    explain = subparsers["explain"]
-    explain.add_argument("--format", choices=("text", "json", "plan-explainer", "dot"),
-                         default="text",
-                         help="text (default), json, the JSON of the paper's plan-explainer "
-                         "(not with --links causal: it holds D- and E-links), or a Graphviz "
-                         "graph of the links (dot; render it with 'dot -Tsvg')")
-    explain.add_argument("--links", choices=("ed", "causal"), default="ed",
-                         help="word the E- and D-links (default), or the causal links as the "
-                         "standard approach reads them, for contrast")
-    explain.add_argument("--step", type=_step_number, metavar="N",
-                         help="explain only step N (from 0); with --format json or "
-                         "plan-explainer only the explanations are filtered, the links, "
-                         "demanders and superfluous steps are always those of the whole plan")
-    explain.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
-                         help="stop deciding demanders after this long; what is left undecided "
-                         f"is listed, and the exit code is {EXIT_TIMEOUT}")
-    explain.add_argument("--lexicon", metavar="FILE",
-                         help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                         "domain, if there is one)")
-    from aspexplain import cli_why
-
-    cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
-    report = subparsers["report"]
-    report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
-                        help="the HTML file to write (default: '-', standard output)")
-    report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
-                        help="stop deciding demanders after this long, as explain --timeout")
-    report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
-
-    from aspexplain import cli_words
-
-    cli_words.add_word_options(explain, _step_number)
-    cli_words.add_lexicon_command(
-        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
-        _limit("--max-input-mb", "MB"))
-    return parser
-
-
-def _limit(name: str, unit: str) -> Callable[[str], float]:
-    """An argparse type: a finite number above 0, refused while parsing (before any input)."""
-    import argparse
-
-    from aspexplain.errors import UsageError, positive_limit
-
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(
-                f"'{text}' is not a number of {unit} above 0") from None
-        try:
-            return positive_limit(value, name, unit)
-        except UsageError:
-            raise argparse.ArgumentTypeError(
-                f"'{text}' is not a finite number of {unit} above 0") from None
-
-    return parse
-
-
-def _step_number(text: str) -> int:
-    """An argparse type: a step index, 0 or more (whether the plan has it is known later)."""
-    import argparse
-
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a step number (0, 1, ...)") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a step number: steps are counted "
-                                         "from 0")
-    return value
 
 
 def _check_usage(arguments: argparse.Namespace) -> None:

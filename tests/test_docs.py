@@ -176,7 +176,7 @@ def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
     assert documented_exit_codes() == constants
     assert set(cli_parser._EXIT_MEANINGS) == constants  # what each command's --help lists
     source = "\n".join((REPO / "src" / "aspexplain" / name).read_text()
-                       for name in ("cli.py", "__main__.py"))
+                       for name in ("cli.py", "cli_parser.py", "__main__.py"))
     assert not re.search(r"(return|exit\(|exit_code =)\s*\d", source), \
         "exit codes are written as EXIT_* constants only"
     errors = (REPO / "src" / "aspexplain" / "errors.py").read_text()

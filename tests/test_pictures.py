@@ -314,3 +314,16 @@ def test_report_shows_the_plan_summary_of_explain_summary() -> None:
     assert report.returncode == 0, report.stderr
     shown = report.stdout.split('<section id="summary">', 1)[1].split("</section>", 1)[0]
     assert f"<p>{sentence}</p>" in shown
+
+
+def test_report_why_lists_the_counterfactual_sentences_under_their_steps() -> None:
+    why = run_cli("explain", str(EXAMPLES / "door"), "--why", "--step", "0")
+    assert why.returncode == 0, why.stderr
+    sentence = "Had the lab door already been open, moving from the office to the lab would " \
+        "have sufficed."
+    assert sentence in why.stdout
+    plain = run_cli("report", str(EXAMPLES / "door")).stdout
+    assert sentence not in plain  # only asked for
+    page = run_cli("report", str(EXAMPLES / "door"), "--why").stdout
+    step0 = page.split('id="step-0"', 1)[1].split("</section>", 1)[0]
+    assert f"<li>{sentence}</li>" in step0

@@ -204,7 +204,15 @@ def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
     for warning in superfluous_warnings(explanation):
         _say(warning)
     title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
-    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text)
+    notes: dict[int, list[str]] = {}
+    if arguments.why:
+        from aspexplain.why import counterfactuals, demander_witnesses
+
+        found = demander_witnesses(loaded.task, explanation)
+        notes = {step: [sentence.text for sentence in sentences] for step, sentences in
+                 counterfactuals(explanation, loaded.task, lexicon, found).items()}
+    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text,
+                          step_notes=notes)
     page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
     if arguments.output == STDIN:
         _write(page)

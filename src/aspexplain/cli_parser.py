@@ -196,6 +196,10 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                         help="stop deciding demanders after this long, as explain --timeout")
     report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+    report.add_argument("--why", action="store_true",
+                        help="under each step, what would have happened had a demander not "
+                        "held (the counterfactual sentences of explain --why; on long plans "
+                        "the witnesses cost more than the rest of the report)")
 
     from aspexplain import cli_words
 

@@ -201,3 +201,13 @@ def test_readme_why_session_is_what_why_prints() -> None:
     result = run_cli("why", "examples/door", "0")
     assert result.returncode == 0
     assert result.stdout == shown
+
+
+def test_a_gerund_phrase_reads_as_a_counterfactual() -> None:
+    from aspexplain.counterfactual import condition
+
+    assert condition("the robot holding the cup", True) == "the robot already been holding the cup"
+    assert condition("the robot not holding the cup", False) == "the robot not been holding the cup"
+    assert condition("the robot holding the ring", False) == \
+        "the robot still been holding the ring"
+    assert condition("a ring", True) == "a ring already held"  # no verb: the plain fallback

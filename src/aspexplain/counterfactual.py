@@ -13,7 +13,8 @@ such as "there being coke in the fridge": "X being Y" becomes "had X already bee
 start (e came from Init), "still" that it would have held on (a step made e): "Had there
 still been coke in the fridge". A phrase without a subject, "being in the lab", is the
 robot's: "had the robot already been in the lab"; "that X is Y" reads "had X already been Y",
-and "having served coffee" "had the robot already served coffee".
+and "having served coffee" "had the robot already served coffee", "the robot holding the
+cup" "had the robot already been holding the cup".
 Any other phrase (the default wording from names) reads "had coke in fridge already held".
 
 W names its steps by their gerund phrases ("moving from the office to the lab"), with step
@@ -39,6 +40,9 @@ MOST_NAMED = 3  # a longer witness is named by its step numbers
 _BEING = re.compile(r"(?:(?P<subject>.+?) )??(?P<negative>not )?being (?P<rest>.+)")
 _HAVING = re.compile(r"(?:(?P<subject>.+?) )??(?P<negative>not )?having (?P<rest>.+)")
 _THAT = re.compile(r"that (?P<subject>.+?) (?:is|are) (?P<negative>not )?(?P<rest>.+)")
+# "the robot holding the cup": a subject, then a verb in -ing (six letters or more, so that
+# "ring" or "thing" are no verb) and what follows it
+_GERUND = re.compile(r"(?P<subject>.+?) (?P<negative>not )?(?P<rest>[a-z]{3,}ing(?: .+)?)")
 
 
 def condition(phrase: str, from_init: bool) -> str:
@@ -49,7 +53,8 @@ def condition(phrase: str, from_init: bool) -> str:
     if having is not None:  # "having served coffee": "the robot already served coffee"
         subject = having["subject"] or ROBOT
         return f"{subject} {'not' if having['negative'] else adverb} {having['rest']}"
-    match = _BEING.fullmatch(phrase) or _THAT.fullmatch(phrase)
+    match = (_BEING.fullmatch(phrase) or _THAT.fullmatch(phrase)
+             or _GERUND.fullmatch(phrase))  # "the robot already been holding the cup"
     if match is None:
         if phrase.startswith("not "):
             return f"{phrase} held"

@@ -13,7 +13,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.lexicon import _check_phrase
@@ -192,6 +192,8 @@ NAMES = st.from_regex(r"[A-Za-z][A-Za-z0-9]{0,7}([-_][A-Za-z0-9]{1,7}){0,3}", fu
 
 @settings(max_examples=300, deadline=None)
 @given(name=NAMES, arity=st.integers(0, 4), positive=st.booleans())
+@example(name="S", arity=2, positive=False)  # once "{0} does not  {1}"
+@example(name="has", arity=2, positive=False)  # once "{0} does not ha {1}"
 def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
                                                        positive: bool) -> None:
     """Whatever the name, a default phrase names every argument exactly once and is a phrase
@@ -201,3 +203,11 @@ def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
         assert sorted(slots) == [str(i) for i in range(arity)], template
         assert _check_phrase(template, arity, "phrase") == template
         assert template.strip() == template and "  " not in template
+
+
+def test_a_verb_in_the_third_person_negates_by_its_base_form() -> None:
+    from aspexplain.naming import predicate_template
+
+    assert predicate_template("owns", 2, False) == "{0} does not own {1}"
+    assert predicate_template("has", 2, False) == "{0} does not have {1}"
+    assert predicate_template("S", 2, False) == "the s of {0} not being {1}"

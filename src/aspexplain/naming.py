@@ -56,6 +56,7 @@ ADJECTIVES = frozenset((
     "heavy", "light", "low", "high", "new", "old", "same", "different"))
 _ADJECTIVE_ENDINGS = ("ed", "en", "able", "ible", "ful", "less", "ous", "ive")
 _VOWELS = "aeiou"
+_BASE_FORMS = {"has": "have", "does": "do", "goes": "go"}  # "does not have", not "ha"
 # a word glued to a leading preposition (ontable, infridge), as IPC domains often have
 _GLUED = re.compile(r"(on|in|at)([a-z]{5,})")
 # verbs whose fact reads best as the verb before its arguments (`carry ball1 left` -> `carrying
@@ -188,8 +189,10 @@ def predicate_template(name: str, arity: int, positive: bool = True) -> str:
     if len(parts) == 1 and _is_noun(text):
         if arity == 1:
             return f"{{0}} {being} {_article(text)} {shown}"
-        if arity == 2 and text.endswith("s") and not text.endswith("ss"):
-            verb = shown if positive else f"does not {shown[:-1]}"
+        if (arity == 2 and len(text) >= 3 and text.endswith("s")
+                and not text.endswith(("ss", "us", "is"))):  # `owns ?a ?b`, not `s` or `is`
+            base = _BASE_FORMS.get(text, shown[:-1])
+            verb = shown if positive else f"does not {base}"
             return f"{{0}} {verb} {{1}}"
     if arity == 2 and all(_is_noun(part) for part in parts):
         return f"the {shown} of {{0}} {being} {{1}}"

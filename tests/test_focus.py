@@ -157,3 +157,13 @@ def test_a_long_chain_makes_no_long_summary() -> None:
     sentences = [s for s in result.stdout.splitlines()[-1].split(". ") if s]
     assert all(s.count("oving") <= NAMED for s in sentences)
     assert any("earlier steps (steps 0" in s for s in sentences)
+
+
+def test_why_keeps_its_sentences_in_e_first_order() -> None:
+    d_first = run_cli("explain", str(EXAMPLES / "door"), "--why", "--step", "0").stdout
+    e_first = run_cli("explain", str(EXAMPLES / "door"), "--why", "--step", "0",
+                      "--order", "e-first").stdout
+    sentence = "Had the lab door already been open"
+    assert sentence in d_first
+    assert sentence in e_first
+    assert e_first != d_first

@@ -156,8 +156,9 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
                                    progress=progress, causal_only=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
         _say(warning)
-    from aspexplain import cli_why
+    from aspexplain import cli_why, cli_words
 
+    explanation = cli_words.ordered(arguments, explanation, loaded, lexicon)
     explanation, found = cli_why.with_why(arguments, loaded, explanation, lexicon)
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)

@@ -145,16 +145,27 @@ def starter(arguments: argparse.Namespace, stdin: TextIO | None) -> tuple[str, l
     return starter_lexicon(domain, problem), warnings
 
 
+def ordered(arguments: argparse.Namespace, explanation: Explanation, loaded: Loaded,
+            lexicon: Lexicon) -> Explanation:
+    """The explanation with its paragraphs in --order (before --why adds to them)."""
+    if arguments.order == "d-first" or arguments.links == "causal":
+        return explanation
+    from dataclasses import replace
+
+    from aspexplain.verbalize import explanations
+
+    return replace(explanation, explanations=tuple(
+        explanations(explanation, loaded.task, lexicon, arguments.order)))
+
+
 def chosen_words(arguments: argparse.Namespace, explanation: Explanation, loaded: Loaded,
                  lexicon: Lexicon, entries: Sequence[StepExplanation]
                  ) -> tuple[tuple[StepExplanation, ...], StepExplanation | None]:
-    """The paragraphs to print (in --order, cut down by --step, --steps and --object) and the
+    """The paragraphs to print (cut down by --step, --steps and --object) and the
     summary, when --summary asks for it (cut down by --object too)."""
-    from aspexplain.verbalize import explanations, focus_on
+    from aspexplain.verbalize import focus_on
 
     kept = tuple(entries)
-    if arguments.order != "d-first" and arguments.links != "causal":
-        kept = tuple(explanations(explanation, loaded.task, lexicon, arguments.order))
     if arguments.step is not None:
         kept = tuple(e for e in kept if e.step == arguments.step and e.action != "goal")
     if arguments.steps:

@@ -16,6 +16,7 @@ import clingo
 from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
+from aspexplain.plan_uses import plan_uses_facts
 from aspexplain.task import Atom, Fact, Task
 
 log = logging.getLogger("aspexplain.clingo")
@@ -191,11 +192,15 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
 
 def _plan_uses(task: Task, instance: str) -> str:
     """Beyond STRIPS: the conditional effects that fire in the plan's run and the facts its
-    formulas use (plan_uses.lp), as facts for link_windows.lp; nothing for a STRIPS task."""
-    if not task.adl:
-        return ""
+    formulas use, as facts for link_windows.lp; nothing for a STRIPS task. Computed in Python
+    (plan_uses.py); plan_uses_asp() is the same by asp/plan_uses.lp."""
+    return plan_uses_facts(task)
+
+
+def plan_uses_asp(instance: str) -> str:
+    """fired/2 and uses/2 of the plan's run by asp/plan_uses.lp, one fact a line, sorted."""
     control = _control([], encoding("plan_uses.lp"), instance)
-    return "".join(f"{symbol}.\n" for symbol in sorted(_single_model(control)))
+    return "".join(sorted(f"{symbol}.\n" for symbol in _single_model(control)))
 
 
 def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:

@@ -10,9 +10,9 @@ more than the rest of the links' program.
 
 from __future__ import annotations
 
-from aspexplain.instance import fact_term
 from collections.abc import Iterable
 
+from aspexplain.instance import fact_term
 from aspexplain.task import Atom, Fact, Formula, Task
 
 

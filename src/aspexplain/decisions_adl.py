@@ -102,6 +102,11 @@ class AdlLiterals(_Literals):
         self.goal_nodes = tuple(self._node(f) for f in task.goal_formulas)
         # the plan's run, with the conditional effects that fire there (states_backwards)
         self.eff = [tuple(self.literal_of[f] for f in task.made(j)) for j in range(self.n)]
+        # per step: both literals of every atom it reads (a run that differs from another
+        # only in atoms a step does not read sees that step do the same in both)
+        even = int("01" * len(self.atoms) or "0", 2)
+        self.read_atoms = [a.reads | (a.reads & even) << 1 | (a.reads >> 1) & even
+                           for a in self.actions]
         # per atom: the steps that read it, in plan order
         self.readers: list[list[int]] = [[] for _ in self.atoms]
         for j, action in enumerate(self.actions):
@@ -186,16 +191,20 @@ class AdlLiterals(_Literals):
         key = literals & self.actions[j].reads
         added = self._relaxed_adds[j].get(key)
         if added is None:
-            added = 0
-            if self.applicable(j, literals):
-                action = self.actions[j]
-                added = action.pos | (action.neg & ~(action.pos << 1))
-                for effect in action.effects:
-                    if (literals & effect.mask == effect.mask
-                            and all(n(literals) for n in effect.nodes)):
-                        added |= effect.pos | effect.neg
+            added = self.relaxed_effects(j, literals) if self.applicable(j, literals) else 0
             if memo:
                 self._relaxed_adds[j][key] = added
+        return added
+
+    def relaxed_effects(self, j: int, literals: int) -> int:
+        """What relaxed_adds gives when step j is applicable: its effects and those of the
+        conditional effects whose condition holds over `literals`."""
+        action = self.actions[j]
+        added = action.pos | (action.neg & ~(action.pos << 1))
+        for effect in action.effects:
+            if (literals & effect.mask == effect.mask
+                    and all(n(literals) for n in effect.nodes)):
+                added |= effect.pos | effect.neg
         return added
 
     def reaches_goal(self, final: int) -> bool:
@@ -264,9 +273,11 @@ class AdlStep:
         state = bits
         self.greedy_before: list[int] = []
         self.wrote: list[int] = []
+        self.relaxed_applicable: list[bool] = []
         for j in range(t + 1, lits.n):
             self.relaxed_before.append(literals)
             added = lits.relaxed_adds(j, literals)
+            self.relaxed_applicable.append(bool(added) or lits.applicable(j, literals))
             self.relaxed_added.append(added)
             literals |= added
             self.greedy_before.append(state)
@@ -297,24 +308,39 @@ class AdlStep:
 
     def flipped_relaxed_reaches(self, negation: int) -> bool:
         """The relaxed run from s_t with the fact negated, as the literals it has more
-        (`plus`) and fewer (`minus`) than the run from s_t: a step that reads neither does
-        the same in both runs, and only takes from `minus` what it adds."""
+        (`plus`) and fewer (`minus`) than the run from s_t: a step that reads the atom of
+        neither does the same in both runs, and only takes from `minus` what it adds. The
+        relaxed test is monotone in the literals, so a step that reads no literal of `minus`
+        is applicable if it was in the run from s_t (only its conditional effects are
+        evaluated), and one that reads none of `plus` stays inapplicable if it was."""
         lits, t = self.lits, self.t
-        before, added = self.relaxed_before, self.relaxed_added
+        before, added, applicable = self.relaxed_before, self.relaxed_added, self.relaxed_applicable
+        read_atoms, actions = lits.read_atoms, lits.actions
         plus, minus = 1 << negation, 1 << (negation ^ 1)
-        j = t + 1
-        while True:
-            k = lits.next_reader(plus | minus, j)
-            plus &= ~before[k - t - 1]
-            for i in range(j - t - 1, k - t - 1):
-                minus &= ~added[i]
-                if not minus:
-                    break
-            if k >= lits.n or not plus | minus:
-                return lits.reaches_goal((before[-1] | plus) & ~minus)
-            after = lits.relax(k, (before[k - t - 1] | plus) & ~minus, memo=False)
-            plus, minus = after & ~before[k - t], before[k - t] & ~after
-            j = k + 1
+        differ = plus | minus
+        for k in range(t + 1, lits.n):
+            i = k - t - 1
+            if not read_atoms[k] & differ:
+                if minus & added[i]:
+                    minus ^= minus & added[i]
+                    differ = plus | minus
+                    if not differ:
+                        break
+                continue
+            plus ^= plus & before[i]
+            literals = (before[i] | plus) & ~minus
+            reads = actions[k].reads
+            if applicable[i] and not minus & reads:
+                after = literals | lits.relaxed_effects(k, literals)
+            elif not applicable[i] and not plus & reads:
+                after = literals
+            else:
+                after = lits.relax(k, literals, memo=False)
+            plus, minus = after & ~before[i + 1], before[i + 1] & ~after
+            differ = plus | minus
+            if not differ:
+                break
+        return lits.reaches_goal((before[-1] | plus) & ~minus)
 
     def flipped_greedy_reaches(self, negation: int) -> bool:
         """The greedy run from s_t with the fact negated, as the atoms where its state

@@ -40,11 +40,17 @@ def _dump(data: dict[str, Any]) -> str:
 
 def to_json(explanation: Explanation, entries: Sequence[StepExplanation],
             summary: StepExplanation | None = None) -> str:
+    return _dump(to_json_data(explanation, entries, summary))
+
+
+def to_json_data(explanation: Explanation, entries: Sequence[StepExplanation],
+                 summary: StepExplanation | None = None) -> dict[str, Any]:
+    """What to_json prints, as a dict (`explain --why` adds the witnesses to it)."""
     data = explanation.to_json()
     data["explanations"] = [entry.to_json() for entry in entries]
     if summary is not None:
         data["summary"] = summary.to_json()
-    return _dump(data)
+    return data
 
 
 def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanation]) -> str:

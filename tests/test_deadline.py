@@ -16,8 +16,9 @@ from aspexplain import deadline as deadline_module
 from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.deadline import Deadline
-from aspexplain.decisions import _Literals, _necessary_steps
+from aspexplain.decisions import _Literals
 from aspexplain.instance import instance_facts
+from aspexplain.necessity import _necessary_steps
 from aspexplain.sources import load
 from aspexplain.task import Task
 from conftest import EXAMPLES, REPO

@@ -307,3 +307,18 @@ def test_readme_door_without_lexicon_is_the_golden() -> None:
                       re.DOTALL)[1]
     golden = (REPO / "tests" / "data" / "default-wording" / "door.txt").read_text()
     assert shown == golden.split("\n\n")[2]
+
+
+def test_no_file_holds_merge_conflict_markers() -> None:
+    import subprocess
+
+    listed = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout")
+    for name in listed.stdout.splitlines():
+        path = REPO / name
+        if path.suffix not in {".py", ".md", ".lp", ".toml", ".txt", ".json", ".pddl", ".html",
+                               ".css", ".js"} or not path.is_file():
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        assert not re.search(r"^(<<<<<<< |>>>>>>> )", text, re.MULTILINE), name

@@ -1,0 +1,112 @@
+"""Superfluous steps: which steps some valid subsequence of the whole plan leaves out.
+
+Split from decisions.py, which calls `_superfluous` once its questions are answered. The
+sound shortcuts it uses are decisions.py's (see its docstring): necessity, below, proves a
+step is in every valid subsequence; a step the search found droppable, or whose greedy run
+without it reaches the goal, is superfluous; the relaxed run without it refutes; the rest go
+to the ASP search (solver.omittable).
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left, bisect_right, insort
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+from aspexplain import solver
+from aspexplain.deadline import Deadline
+
+if TYPE_CHECKING:
+    from aspexplain.decisions import Decisions, _Literals
+
+
+def _bits(literals: Iterable[int]) -> int:
+    bits = 0
+    for literal in literals:
+        bits |= 1 << literal
+    return bits
+
+
+def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
+    """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint.
+
+    The queue holds (consumer, literal) pairs. For each literal, its achievers and its
+    necessary achievers are sorted lists, so that the last necessary step before a consumer
+    that makes the literal false, and the achievers after it, are two bisections. When a step
+    becomes necessary, only the readers between it and the next necessary step with the same
+    effect see a new "last step that makes it false", so only they are asked again. Every
+    step added is necessary whatever is added later, so a deadline may stop the fixpoint
+    early and leave a smaller, still sound, set.
+
+    Off for ADL tasks (the empty set, which is sound): a disjunctive precondition needs no
+    one literal, and a conditional effect that makes a literal false in the plan may not
+    fire in another subsequence.
+    """
+    if lits.adl:
+        return set()
+    achievers = lits.achievers
+    # the readers of each literal: its consumers, and the goal (at n) for a goal literal
+    readers = [[*consumers, lits.n] if literal in lits.goal_set else consumers
+               for literal, consumers in enumerate(lits.consumers)]
+    necessary_achievers: list[list[int]] = [[] for _ in range(2 * len(lits.atoms))]
+    necessary: set[int] = set()
+    queue = [(lits.n, literal) for literal in lits.goal]
+    polls = 0
+    while queue:
+        polls += 1
+        if polls % 1024 == 0 and deadline.passed():
+            break
+        consumer, literal = queue.pop()
+        falsifiers = necessary_achievers[literal ^ 1]
+        i = bisect_left(falsifiers, consumer)
+        after = falsifiers[i - 1] if i else -1
+        if after < 0 and literal in lits.init:
+            continue
+        options = achievers[literal]
+        first, last = bisect_right(options, after), bisect_left(options, consumer)
+        if last - first != 1 or options[first] in necessary:
+            continue
+        step = options[first]
+        necessary.add(step)
+        queue += [(step, p) for p in lits.pre[step]]
+        for effect in lits.eff[step]:
+            mine = necessary_achievers[effect]
+            insort(mine, step)
+            k = bisect_right(mine, step)
+            until = mine[k] if k < len(mine) else lits.n
+            # what the new step makes false may now need an achiever after it
+            affected = readers[effect ^ 1]
+            lo, hi = bisect_right(affected, step), bisect_right(affected, until)
+            queue += [(c, effect ^ 1) for c in affected[lo:hi]
+                      if c == lits.n or c in necessary]
+    return necessary
+
+
+def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
+                 decisions: Decisions, deadline: Deadline) -> None:
+    """Steps some valid subsequence of the whole plan leaves out."""
+    open_steps: list[int] = []
+    necessary = _necessary_steps(lits, deadline) if shortcuts else set()
+    init = _bits(lits.init)
+    for t in range(lits.n):
+        # what is settled without work is settled even after the deadline
+        if t in necessary:
+            continue
+        if shortcuts and droppable.get(t):
+            decisions.superfluous_steps.add(t)
+        elif deadline.passed():
+            decisions.undecided_steps.add(t)
+        elif not shortcuts:
+            open_steps.append(t)
+        elif not lits.reaches_goal(lits.relaxed_final(init, 0, skip=t)):
+            continue
+        elif lits.greedy_reaches(init, 0, skip=t):
+            decisions.superfluous_steps.add(t)
+        else:
+            open_steps.append(t)
+    answers = solver.omittable(instance, open_steps, deadline)
+    for t in open_steps:
+        if t not in answers:
+            decisions.undecided_steps.add(t)
+        elif answers[t]:
+            decisions.superfluous_steps.add(t)

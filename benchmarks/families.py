@@ -226,7 +226,15 @@ def dpll(clauses: list[Clause]) -> bool:
             formula = reduced
         if not formula:
             return True
-        literal = next(iter(formula[0]))
+        # branch on the literal most frequent in the shortest clauses (MOMS): the first
+        # literal of the first clause took over 7 minutes at 150 variables
+        shortest = min(len(c) for c in formula)
+        counts: dict[int, int] = {}
+        for clause in formula:
+            if len(clause) == shortest:
+                for lit in clause:
+                    counts[lit] = counts.get(lit, 0) + 1
+        literal = max(sorted(counts), key=lambda lit: counts[lit] + counts.get(-lit, 0))
         for choice in (literal, -literal):
             reduced = simplify(formula, choice)
             if reduced is not None and solve(reduced):

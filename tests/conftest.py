@@ -12,6 +12,9 @@ from pathlib import Path
 
 import pytest
 
+# reference.assert_agrees asserts for the tests: let pytest show what differs, as in a test
+pytest.register_assert_rewrite("reference")
+
 REPO = Path(__file__).resolve().parents[1]
 EXAMPLES = REPO / "examples"
 DATA = Path(__file__).resolve().parent / "data"

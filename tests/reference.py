@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from functools import cache
 
-from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Link
+from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Explanation, Link
 from aspexplain.task import Atom, Fact, Formula, Task
 
 
@@ -157,3 +157,13 @@ class Reference:
 
     def shortest_witness_length(self, fact: Fact, t: int) -> int | None:
         return self.fewest_steps(self.states[t] ^ {fact.atom}, t + 1)
+
+
+def assert_agrees(explanation: Explanation, task: Task) -> None:
+    """The links, causal links, demanders and superfluous steps of `explanation` are exactly
+    the brute force's for `task`."""
+    reference = Reference(task)
+    assert set(explanation.links) == reference.links()
+    assert set(explanation.causal_links) == reference.causal_links()
+    assert set(explanation.demanders) == reference.demander_records()
+    assert set(explanation.superfluous_steps) == reference.superfluous_steps()

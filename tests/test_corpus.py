@@ -8,7 +8,7 @@ from aspexplain.api import explain_task
 from aspexplain.sources import load
 from aspexplain.validate import validate
 from conftest import Triple, corpus_triples, needs_corpus
-from reference import Reference
+from reference import assert_agrees
 
 BRUTE_FORCE_MAX_STEPS = 25
 TRIPLES = corpus_triples()
@@ -29,8 +29,4 @@ def test_corpus_plan_validates(triple: Triple) -> None:
 def test_corpus_links_equal_brute_force(triple: Triple) -> None:
     task = load(triple.domain, triple.problem, triple.plan).task
     explanation = explain_task(task)
-    reference = Reference(task)
-    assert set(explanation.links) == reference.links()
-    assert set(explanation.causal_links) == reference.causal_links()
-    assert set(explanation.demanders) == reference.demander_records()
-    assert set(explanation.superfluous_steps) == reference.superfluous_steps()
+    assert_agrees(explanation, task)

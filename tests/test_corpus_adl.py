@@ -11,7 +11,7 @@ from aspexplain.api import explain_task
 from aspexplain.sources import load
 from aspexplain.validate import validate
 from conftest import CORPUS_ADL, Triple, corpus_triples
-from reference import Reference
+from reference import assert_agrees
 
 TRIPLES = corpus_triples(CORPUS_ADL)
 BRUTE_FORCE_MAX_STEPS = 10  # the reference searches subsequences; longer ones take minutes
@@ -34,11 +34,7 @@ def test_adl_corpus_plan_validates(triple: Triple) -> None:
 def test_adl_corpus_links_equal_brute_force(triple: Triple) -> None:
     task = load(triple.domain, triple.problem, triple.plan).task
     explanation = explain_task(task)
-    reference = Reference(task)
-    assert set(explanation.links) == reference.links()
-    assert set(explanation.causal_links) == reference.causal_links()
-    assert set(explanation.demanders) == reference.demander_records()
-    assert set(explanation.superfluous_steps) == reference.superfluous_steps()
+    assert_agrees(explanation, task)
 
 
 @needs_corpus_adl

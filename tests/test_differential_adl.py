@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 import aspexplain
 from aspexplain.api import explain_task
 from aspexplain.sources import load
-from reference import Reference
+from reference import assert_agrees
 
 THINGS = ("a", "b")  # type thing; type ghost has no objects
 ATOMS = ("(p a)", "(p b)", "(q)", "(r a b)", "(r b a)")
@@ -154,11 +154,7 @@ def random_plans(draw: st.DrawFn) -> RandomPlan:
 @given(random_plans())
 def test_asp_equals_brute_force_on_adl(example: RandomPlan) -> None:
     explanation = aspexplain.explain(example.domain, example.problem, example.plan)
-    reference = Reference(load(example.domain, example.problem, example.plan).task)
-    assert set(explanation.links) == reference.links()
-    assert set(explanation.causal_links) == reference.causal_links()
-    assert set(explanation.demanders) == reference.demander_records()
-    assert set(explanation.superfluous_steps) == reference.superfluous_steps()
+    assert_agrees(explanation, load(example.domain, example.problem, example.plan).task)
 
 
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -40,11 +40,7 @@ from aspexplain.pddl_model import (
     TypedName,
 )
 from aspexplain.pddl_problem import parse_problem
-from aspexplain.requirements import (
-    UNSUPPORTED_SECTIONS,
-    FeatureUses,
-    read_requirements,
-)
+from aspexplain.requirements import FeatureUses, read_requirements, refuse_section
 from aspexplain.sexpr import SList, Token
 
 __all__ = [
@@ -118,12 +114,8 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
             if len(section.items) < 2:
                 raise PDDLSyntaxError("expected an action name after :action", section.location)
             raw_actions.append((section, expect_name(section.items[1], "an action name")))
-        elif head in UNSUPPORTED_SECTIONS:
-            raise UnsupportedError(f"{UNSUPPORTED_SECTIONS[head]} ('{head}') are not supported",
-                                   section.location)
         else:
-            raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'",
-                                  section.location)
+            refuse_section(section)
     actions: dict[str, Action] = {}
     undeclared: dict[str, Name] = {}
     for section, action_name in raw_actions:

@@ -3,7 +3,7 @@ objects, init, goal, and the names the files use without declaring them."""
 
 from __future__ import annotations
 
-from aspexplain.errors import PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.errors import PDDLSemanticError, PDDLSyntaxError
 from aspexplain.pddl_adl import check_goal_formulas, formula_atoms
 from aspexplain.pddl_facts import GroundUses, read_init
 from aspexplain.pddl_forms import (
@@ -22,7 +22,7 @@ from aspexplain.pddl_model import (
     Problem,
     TypedName,
 )
-from aspexplain.requirements import UNSUPPORTED_SECTIONS, FeatureUses, read_requirements
+from aspexplain.requirements import FeatureUses, read_requirements, refuse_section
 
 
 def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[str]]:
@@ -82,12 +82,8 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
             continue  # plan quality plays no part in the explanation
-        elif head in UNSUPPORTED_SECTIONS:
-            raise UnsupportedError(f"{UNSUPPORTED_SECTIONS[head]} ('{head}') are not supported",
-                                   section.location)
         else:
-            raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'",
-                                  section.location)
+            refuse_section(section)
     if not seen_goal:
         raise PDDLSyntaxError("the problem has no (:goal ...) section", define_location)
     if not seen_init:

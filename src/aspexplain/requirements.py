@@ -6,6 +6,8 @@ nothing is dropped silently.
 
 from __future__ import annotations
 
+from typing import NoReturn
+
 from aspexplain.errors import Location, PDDLSyntaxError, UnsupportedError
 from aspexplain.sexpr import SList, Token
 
@@ -108,6 +110,16 @@ def refuse_construct(node: SList, where: str) -> None:
     place = "" if head in EFFECT_CONSTRUCTS and where == "effects" else f" in {where}"
     raise UnsupportedError(f"{UNSUPPORTED_CONSTRUCTS[head]} are not supported{place}",
                            node.location)
+
+
+def refuse_section(section: SList) -> NoReturn:
+    """A section a file may not hold here: refused by name when it is a known feature we do
+    not support (`:axioms`, ...), else as an unknown keyword."""
+    head = section.head()
+    if head in UNSUPPORTED_SECTIONS:
+        raise UnsupportedError(f"{UNSUPPORTED_SECTIONS[head]} ('{head}') are not supported",
+                               section.location)
+    raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'", section.location)
 
 
 class FeatureUses:

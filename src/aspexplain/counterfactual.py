@@ -29,7 +29,7 @@ from collections.abc import Sequence
 
 from aspexplain.lexicon import Lexicon
 from aspexplain.task import Fact, Task
-from aspexplain.verbalize import steps_phrase
+from aspexplain.verbalize import join_phrases, steps_phrase
 
 NO_STEP = "Had {condition}, no further step would have been needed."
 SUFFICED = "Had {condition}, {steps} would have sufficed."
@@ -65,12 +65,6 @@ def condition(phrase: str, from_init: bool) -> str:
     return f"{subject} {adverb} been {match['rest']}"
 
 
-def _join(phrases: Sequence[str]) -> str:
-    if len(phrases) <= 2:
-        return " and ".join(phrases)
-    return ", ".join(phrases[:-1]) + " and " + phrases[-1]
-
-
 def witness_phrase(task: Task, lexicon: Lexicon, step: int, witness: Sequence[int]) -> str:
     """The steps of a witness, for "... would have sufficed"."""
     if len(witness) > MOST_NAMED:
@@ -79,7 +73,7 @@ def witness_phrase(task: Task, lexicon: Lexicon, step: int, witness: Sequence[in
     taken = lexicon.action(task.steps[step])
     named = [f"{wording} (step {j})" if wordings.count(wording) > 1 or wording == taken
              else wording for j, wording in zip(witness, wordings, strict=True)]
-    return _join(named)
+    return join_phrases(named)
 
 
 def counterfactual(task: Task, lexicon: Lexicon, fact: Fact, step: int,

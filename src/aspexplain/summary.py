@@ -26,7 +26,7 @@ from aspexplain.chains import goal_facts_served
 from aspexplain.explanation import GOAL, Explanation, LinkGroup, Sentence, StepExplanation
 from aspexplain.lexicon import Lexicon
 from aspexplain.task import Task
-from aspexplain.verbalize import _join, _sentence, _Words, step_ranges, steps_phrase
+from aspexplain.verbalize import _sentence, _Words, join_phrases, step_ranges, steps_phrase
 
 SUMMARY = "summary"
 NAMED = 8  # at most this many steps serving a goal fact are named in its sentence
@@ -37,7 +37,7 @@ def _steps_subject(words: _Words, steps: Sequence[int], numbered: bool = False) 
     by_wording: dict[str, list[int]] = {}
     for step in steps:
         by_wording.setdefault(words.step(step), []).append(step)
-    return _join([f"{wording} ({steps_phrase(own)})" if numbered or len(own) > 1 else wording
+    return join_phrases([f"{wording} ({steps_phrase(own)})" if numbered or len(own) > 1 else wording
                   for wording, own in by_wording.items()])
 
 
@@ -71,12 +71,12 @@ def _goal_sentences(words: _Words, explanation: Explanation, task: Task) -> list
                      else f"steps {others[0]} to {others[-1]}")
             noun = "step" if len(others) == 1 else "steps"
             subject = f"{subject}, with {len(others)} earlier {noun} ({where}),"
-        text = _sentence(f"{subject} {verb} to {_join([words.fact(g) for g in goals])}")
+        text = _sentence(f"{subject} {verb} to {join_phrases([words.fact(g) for g in goals])}")
         links = tuple(group for goal in goals for group in final.get(goal, ()))
         sentences.append(Sentence(text, links, words.referents(steps, goals, GOAL)))
     if initially:
         verb = "holds" if len(initially) == 1 else "hold"
-        text = _sentence(f"{_join([words.fact(g) for g in initially])} {verb} initially")
+        text = _sentence(f"{join_phrases([words.fact(g) for g in initially])} {verb} initially")
         links = tuple(group for goal in initially for group in final[goal] if group.init)
         sentences.append(Sentence(text, links, words.referents((), initially, GOAL)))
     return sentences
@@ -95,7 +95,7 @@ def _repair_sentences(words: _Words, explanation: Explanation) -> list[Sentence]
             repairer = f"{repairer} ({steps_phrase([consumer])})"
         facts = [group.fact for group in groups]
         text = _sentence(f"{repairer} repairs what {_steps_subject(words, producers, same)} "
-                         f"did: {_join([words.fact(f) for f in facts])}")
+                         f"did: {join_phrases([words.fact(f) for f in facts])}")
         links = tuple(LinkGroup("D", g.fact, g.consumer, False, g.steps) for g in groups)
         sentences.append(Sentence(text, links, words.referents(producers, facts, consumer)))
     return sentences

@@ -40,7 +40,8 @@ def _sentence(text: str) -> str:
     return text[:1].upper() + text[1:] + "."
 
 
-def _join(phrases: Sequence[str]) -> str:
+def join_phrases(phrases: Sequence[str]) -> str:
+    """"a", "a and b", "a, b and c"."""
     if len(phrases) <= 2:
         return " and ".join(phrases)
     return ", ".join(phrases[:-1]) + " and " + phrases[-1]
@@ -61,7 +62,7 @@ def steps_phrase(steps: Sequence[int]) -> str:
     """"step 4", "steps 0-1999", "steps 0-3, 5 and 7-9", each range with an en dash."""
     runs = [str(a) if a == b else f"{a}{DASH}{b}" for a, b in step_ranges(steps)]
     noun = "step" if len(steps) == 1 else "steps"
-    return f"{noun} {_join(runs)}"
+    return f"{noun} {join_phrases(runs)}"
 
 
 class _Words:
@@ -100,7 +101,7 @@ def _initially(facts: Sequence[str], verb: str, consumer: str) -> str:
     """"A and B hold initially and require C": several Init links of one kind, one sentence."""
     if len(facts) == 1:
         return _sentence(f"{facts[0]} holds initially and {verb}s {consumer}")
-    return _sentence(f"{_join(facts)} hold initially and {verb} {consumer}")
+    return _sentence(f"{join_phrases(facts)} hold initially and {verb} {consumer}")
 
 
 def producers_subject(producers: Sequence[str], after: str = "") -> tuple[str, str]:
@@ -113,7 +114,7 @@ def producers_subject(producers: Sequence[str], after: str = "") -> tuple[str, s
         return producers[0] + after, "results"
     if len(producers) == 2:
         return f"both {producers[0]} and {producers[1]}{after}", "result"
-    return f"{_join(producers)}{after} all", "result"
+    return f"{join_phrases(producers)}{after} all", "result"
 
 
 def _link_sentence(words: _Words, kind: str, group: LinkGroup) -> Sentence:

@@ -64,7 +64,8 @@ def _goal_sentences(words: _Words, explanation: Explanation, task: Task) -> list
             named = tuple(step for step in steps if step in final_steps)
         subject = _steps_subject(words, named)
         verb = "leads" if len({words.step(s) for s in named}) == 1 else "lead"
-        others = [step for step in steps if step not in set(named)]
+        kept = set(named)
+        others = [step for step in steps if step not in kept]
         if others:
             runs = step_ranges(others)
             where = (steps_phrase(others) if len(runs) <= 3

@@ -106,3 +106,13 @@ def test_sigint_while_clingo_searches_is_one_line_exit_130(hook: Path, tmp_path:
         assert "Traceback" not in result.stderr
         if result.returncode != 0:
             assert (result.returncode, result.stderr) == (130, INTERRUPTED)
+
+
+def test_an_interrupt_python_cannot_raise_still_ends_the_run_in_one_line() -> None:
+    # a Ctrl-C inside an import lock's weakref callback reaches sys.unraisablehook instead of
+    # main; it must end the run the same way, not print "Exception ignored" and go on
+    check = ("import sys\nfrom types import SimpleNamespace\nfrom aspexplain import cli\n"
+             "cli._unraisable(SimpleNamespace(exc_value=KeyboardInterrupt()))\n"
+             "print('went on')\n")
+    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
+    assert (result.returncode, result.stdout, result.stderr) == (130, "", INTERRUPTED)

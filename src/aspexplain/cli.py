@@ -300,6 +300,18 @@ def _interrupt(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
+def _unraisable(unraisable: object) -> None:
+    """sys.unraisablehook for the program: a Ctrl-C that lands in code Python cannot raise
+    from (an import lock's weakref callback, a __del__) would be printed as "Exception
+    ignored" with a traceback, and the run would go on. End it as _interrupt meant to."""
+    import os
+
+    if isinstance(getattr(unraisable, "exc_value", None), KeyboardInterrupt):
+        _say("interrupted")
+        os._exit(EXIT_INTERRUPTED)
+    sys.__unraisablehook__(unraisable)  # type: ignore[arg-type]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return its exit code.
 
@@ -311,6 +323,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         import signal
 
+        if argv is None:  # the program itself: an in-process caller keeps its own hook
+            sys.unraisablehook = _unraisable
         previous = signal.signal(signal.SIGINT, _interrupt)
         code = _commands(argv)
         if argv is None:

@@ -22,6 +22,10 @@ question goes through sound tests that settle almost all of them in bulk:
   step it runs writes the atom, after which the two runs are equal). So the runs from s_t are
   made once per step, keeping the literals before each later step, and each question's runs
   start at that first reader: one run per step t, and per question only the part that differs.
+- Reused witnesses (reuse.py). What is left goes to the search, one step at a time, the
+  latest steps first; each witness it finds is tried, as a greedy run over its kept steps, on
+  the other questions of that step and of the steps asked after it. A run that reaches the
+  goal is itself a witness, so only yes answers are taken from it.
 - Necessity (superfluous steps, in necessity.py). A step is in every valid subsequence if it
   is the only step that can give a literal to a consumer that is itself in every valid
   subsequence (the goal, or such a step): the only achiever before the consumer, or after the
@@ -39,12 +43,13 @@ necessity test is switched off there (`_Literals.adl`).
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
 from aspexplain.necessity import _bits, _superfluous
+from aspexplain.reuse import WitnessPool
 from aspexplain.solver import Question
 from aspexplain.task import Fact, Task
 
@@ -133,32 +138,31 @@ class _Literals:
                 literals |= eff[j]
         return literals
 
-    def relaxed_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
-        """As relaxed_final, and which steps fired, and the literals before each step from
-        `first` on."""
+    def relaxed_trace(self, start: int, first: int) -> tuple[int, list[int]]:
+        """As relaxed_final, and the literals before each step from `first` on (step j fired
+        exactly when its preconditions are among those before it)."""
         literals = start
-        pre, eff = self.pre_bits, self.eff_bits
-        fired: set[int] = set()
         before: list[int] = []
-        for j in range(first, self.n):
-            before.append(literals)  # ints are immutable: this keeps a reference, no copy
-            if pre[j] & literals == pre[j]:
-                fired.add(j)
-                literals |= eff[j]
-        return literals, fired, before
+        keep = before.append  # ints are immutable: this keeps a reference, no copy
+        for pre, eff in zip(self.pre_bits[first:], self.eff_bits[first:], strict=True):
+            keep(literals)
+            if pre & literals == pre:
+                literals |= eff
+        return literals, before
 
     def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
         """The greedy run's final literals, the steps it ran, and the literals before each step
         from `first` on."""
         literals = start
-        pre, eff, keep = self.pre_bits, self.eff_bits, self.keep_bits
         ran: set[int] = set()
         before: list[int] = []
-        for j in range(first, self.n):
-            before.append(literals)
-            if pre[j] & literals == pre[j]:
+        keep = before.append
+        for j, pre, eff, kept in zip(range(first, self.n), self.pre_bits[first:],
+                                     self.eff_bits[first:], self.keep_bits[first:], strict=True):
+            keep(literals)
+            if pre & literals == pre:
                 ran.add(j)
-                literals = (literals & keep[j]) | eff[j]
+                literals = (literals & kept) | eff
         return literals, ran, before
 
     def first_reader_after(self, literal: int, t: int) -> int:
@@ -175,6 +179,29 @@ class _Literals:
             if j != skip and pre[j] & literals == pre[j]:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
+
+    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
+        """The greedy run over `steps` (in order): run(start, i) tells whether it reaches the
+        goal from `start` (bits), beginning at steps[i].
+
+        Every 16 steps it gives up when a goal literal is false and none of the steps left
+        makes it: no later step can put it back, so the run cannot end in the goal."""
+        pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
+        later = [0] * (len(steps) + 1)
+        for i in range(len(steps) - 1, -1, -1):
+            later[i] = later[i + 1] | eff[steps[i]]
+
+        def run(start: int, first: int) -> bool:
+            literals = start
+            for i in range(first, len(steps)):
+                if not i & 15 and goal & ~literals & ~later[i]:
+                    return False
+                j = steps[i]
+                if pre[j] & literals == pre[j]:
+                    literals = (literals & keep[j]) | eff[j]
+            return literals & goal == goal
+
+        return run
 
     def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
         """As greedy_reaches, and the start literals (as bits) the run read before anything
@@ -198,12 +225,11 @@ class _Step:
 
     def __init__(self, lits: _Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
-        relaxed, self.fired, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
+        relaxed, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
         self.relaxed = relaxed
         self._greedy: tuple[int, set[int], list[int]] | None = None
         # goal facts the relaxed run without step t misses, earliest last producer first
-        self.missing = sorted((lits.last_producer[g], g) for g in lits.goal
-                              if not relaxed >> g & 1)
+        self.missing = sorted((lits.last_producer[g], g) for g in _ones(lits.goal_bits & ~relaxed))
         if self.missing:
             self.droppable: bool | None = False
         else:
@@ -260,7 +286,8 @@ class _Step:
         first = min(lits.first_reader_after(fact, t), lits.n)
         literals = self.relaxed_before[first - t - 1] if first < lits.n else self.relaxed
         achievers = lits.achievers[fact]
-        back = any(j in self.fired for j in
+        pre, before = lits.pre_bits, self.relaxed_before
+        back = any(pre[j] & before[j - t - 1] == pre[j] for j in
                    achievers[bisect_right(achievers, t):bisect_left(achievers, first)])
         if not back:
             literals &= ~(1 << fact)
@@ -296,6 +323,16 @@ class _Step:
         return lits.greedy_reaches(literals, first)
 
 
+def _ones(bits: int) -> list[int]:
+    """The literals in `bits`, lowest first; the cost is per literal, not per bit of `bits`."""
+    literals = []
+    while bits:
+        low = bits & -bits
+        literals.append(low.bit_length() - 1)
+        bits ^= low
+    return literals
+
+
 def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,
                progress: Callable[[int, int], None] = lambda done, total: None,
                decisions: Decisions | None = None) -> Decisions:
@@ -303,6 +340,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
     lits = _literals(task)
+    pool = WitnessPool(lits) if shortcuts else None
     decisions = Decisions() if decisions is None else decisions
     open_questions: list[Question] = []
     waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
@@ -319,6 +357,8 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             consumed.update(lits.pre[t])
             continue
         step = _step(lits, bits, t)
+        if pool is not None:
+            pool.states[t] = bits
         late = False
         for asked, negation in enumerate(step.worth_asking(consumed, state)):
             # a step can hold thousands of questions, each a run over the later steps: past
@@ -353,7 +393,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         finished += 1
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
-    answers = solver.decide(instance, open_questions, deadline, solved)
+    answers = solver.decide(instance, open_questions, deadline, solved, pool)
     later: list[Question] = []
     for question in open_questions:
         fact, t = question
@@ -371,7 +411,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.undecided.add((fact, t))
         elif answer:
             decisions.demanders.add((fact, t))
-    answers = solver.decide(instance, later, deadline)
+    answers = solver.decide(instance, later, deadline, reuse=pool)
     for question in later:
         fact, t = question
         assert fact is not None

@@ -31,7 +31,7 @@ Which tests stay, and why they stay sound:
 from __future__ import annotations
 
 from bisect import bisect_left
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from aspexplain.decisions import _bits, _Literals
@@ -226,6 +226,17 @@ class AdlLiterals(_Literals):
                 if applicable:
                     state = (state & ~clear) | made
         return self.reaches_goal(state)
+
+    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
+        def run(start: int, first: int) -> bool:
+            state = start
+            for j in steps[first:]:
+                applicable, clear, made = self.result(j, state, memo=False)
+                if applicable:
+                    state = (state & ~clear) | made
+            return self.reaches_goal(state)
+
+        return run
 
     def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
         """As greedy_reaches, and the start literals the run read before anything overwrote

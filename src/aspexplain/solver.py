@@ -10,6 +10,7 @@ import logging
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import clingo
 
@@ -25,6 +26,16 @@ INIT_PRODUCER = -1  # how an Init producer comes back from the encodings
 
 # A demander question: does `fact` (None: nothing, i.e. is the step droppable) demand `step`?
 Question = tuple[Fact | None, int]
+
+
+class Reuse(Protocol):
+    """Witnesses tried on other questions (reuse.WitnessPool): `settle` gives the questions
+    (all of one step) a witness found earlier answers yes; `found` keeps the kept steps of a
+    witness the search found and gives which of `others` (of the same step) they witness."""
+
+    def settle(self, questions: Sequence[Question]) -> set[Question]: ...
+
+    def found(self, kept: tuple[int, ...], others: Iterable[Question]) -> set[Question]: ...
 
 
 @dataclass(frozen=True)
@@ -85,24 +96,34 @@ def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
 
 
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
-           progress: Callable[[], None] = lambda: None) -> dict[Question, bool]:
-    """Answer the questions, one brave-enumeration solve per step.
+           progress: Callable[[], None] = lambda: None,
+           reuse: Reuse | None = None) -> dict[Question, bool]:
+    """Answer the questions, one solve per step, the steps in the order first asked.
 
-    Under the assumption start(T), the brave consequences over negate/2 are exactly the
-    questions about step T whose answer is yes: each model witnesses at least one new one, and
-    the last call proves there are no more. When the deadline passes, a question already
-    witnessed is yes; the others of that step are missing from the result.
+    Without `reuse` (the plain search): under the assumption start(T), the brave consequences
+    over negate/2 are exactly the questions about step T whose answer is yes; each model
+    witnesses at least one new one, and the last call proves there are no more.
+
+    With `reuse`, a step's questions that an earlier witness settles are assumed false, and
+    each model found (asp/witness.lp: a question with its kept steps) is handed to `reuse`,
+    which says which other open questions of the step it witnesses too; those are added as
+    nogoods in the same solve, which ends when no open question is left that has a witness.
+
+    When the deadline passes, a question already witnessed is yes; the others of that step are
+    missing from the result.
     """
     if not questions:
         return {}
     facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
     if not deadline.affords(grounding_estimate(instance + facts)):
         return {}
-    control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
-                       instance + facts)
     by_step: dict[int, list[Question]] = {}
     for question in questions:
         by_step.setdefault(question[1], []).append(question)
+    if reuse is not None:
+        return _decide_reusing(instance + facts, by_step, deadline, progress, reuse)
+    control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
+                       instance + facts)
     answers: dict[Question, bool] = {}
     for step, asked in by_step.items():
         witnessed: set[str] = set()
@@ -110,8 +131,7 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
         def keep(model: clingo.Model, witnessed: set[str] = witnessed) -> None:
             witnessed.update(str(symbol) for symbol in model.symbols(shown=True))
 
-        finished = _enumerate(control, clingo.Function("start", [clingo.Number(step)]), keep,
-                              deadline)
+        finished = _enumerate(control, [(_start(step), True)], keep, deadline)
         for question in asked:
             yes = f"negate({_question_term(question)})" in witnessed
             if yes or finished:
@@ -122,17 +142,64 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     return answers
 
 
-def _enumerate(control: clingo.Control, assumption: clingo.Symbol,
+def _start(step: int) -> clingo.Symbol:
+    return clingo.Function("start", [clingo.Number(step)])
+
+
+def _decide_reusing(program: str, by_step: dict[int, list[Question]], deadline: Deadline,
+                    progress: Callable[[], None], reuse: Reuse) -> dict[Question, bool]:
+    """decide() with witnesses reused across questions (see there)."""
+    control = _control(["--models=0"], encoding("witness.lp"), program)
+    # reading a symbol's arguments is a call into clingo each; a model shows hundreds of kept/1
+    steps = {a.symbol: a.symbol.arguments[0].number
+             for a in control.symbolic_atoms.by_signature("kept", 1)}
+    answers: dict[Question, bool] = {}
+    for step, asked in by_step.items():
+        yes, finished = _step_reusing(control, step, asked, deadline, reuse, steps)
+        for question in asked:
+            if question in yes or finished:
+                answers[question] = question in yes
+        progress()
+        if not finished:
+            break
+    return answers
+
+
+def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
+                  deadline: Deadline, reuse: Reuse,
+                  steps: dict[clingo.Symbol, int]) -> tuple[set[Question], bool]:
+    """The questions of one step that are yes, and whether the search finished."""
+    yes = reuse.settle(asked)
+    open_questions = [q for q in asked if q not in yes]
+    if not open_questions:
+        return yes, True
+    terms = {clingo.parse_term(f"negate({_question_term(q)})"): q for q in asked}
+    negate = {q: term for term, q in terms.items()}
+
+    def keep(model: clingo.Model) -> None:
+        symbols = model.symbols(shown=True)
+        kept = tuple(sorted(steps[s] for s in symbols if s in steps))
+        question = next(terms[s] for s in symbols if s in terms)
+        others = (q for q in open_questions if q not in yes and q != question)
+        witnessed = {question} | reuse.found(kept, others)
+        yes.update(witnessed)
+        for q in witnessed:
+            model.context.add_nogood([(negate[q], True)])
+
+    assumptions = [(_start(step), True)] + [(negate[q], False) for q in yes]
+    return yes, _enumerate(control, assumptions, keep, deadline)
+
+
+def _enumerate(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, bool]],
                on_model: Callable[[clingo.Model], None], deadline: Deadline) -> bool:
-    """Enumerate under the assumption; False when the deadline cut it short."""
+    """Enumerate under the assumptions; False when the deadline cut it short."""
     left = deadline.left()
     if left is None:
-        control.solve(assumptions=[(assumption, True)], on_model=on_model)
+        control.solve(assumptions=assumptions, on_model=on_model)
         return True
     if left <= 0:
         return False
-    with control.solve(assumptions=[(assumption, True)], on_model=on_model,
-                       async_=True) as handle:
+    with control.solve(assumptions=assumptions, on_model=on_model, async_=True) as handle:
         if not handle.wait(left):
             handle.cancel()
             return False

@@ -1,0 +1,64 @@
+"""Witnesses reused across questions (reuse.py): sound against the brute force, and used."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from aspexplain import decisions, solver
+from aspexplain.decisions import _Literals, decide_all
+from aspexplain.instance import instance_facts
+from aspexplain.reuse import WitnessPool
+from aspexplain.sources import load
+from conftest import corpus_triples, needs_corpus
+from reference import Reference
+from test_differential import RandomPlan, random_plans
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_plans(), st.data())
+def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
+        example: RandomPlan, data: st.DataObject) -> None:
+    task = load(example.domain, example.problem, example.plan).task
+    reference = Reference(task)
+    lits = _Literals(task)
+    pool = WitnessPool(lits)
+    for t, _, bits in lits.states_backwards():
+        pool.states[t] = bits
+    steps = range(len(task.steps))
+    kept = tuple(data.draw(st.lists(st.sampled_from(steps), unique=True).map(sorted))
+                 if task.steps else ())
+    questions = [(fact, t) for t in steps for fact in [None, *reference.holding_facts(t)]]
+    for fact, t in pool.found(kept, questions):
+        state = reference.states[t] if fact is None else reference.states[t] ^ {fact.atom}
+        assert reference.reaches(state, t + 1, t), (fact, t, kept)
+
+
+TERMES = [t for t in corpus_triples() if t.name in ("termes/p01", "termes/p03")]
+
+
+@needs_corpus()
+def test_reused_witnesses_settle_termes_questions_as_the_search_alone_does(monkeypatch) -> None:
+    """On termes (where the greedy run seldom finds the witness) the pool settles questions
+    that would go to the search, and every answer is the search's own."""
+    settled = []
+    original = WitnessPool.settle
+    search_alone = solver.decide
+
+    def counting(self: WitnessPool, questions: list[solver.Question]) -> set[solver.Question]:
+        answer = original(self, questions)
+        settled.append(len(answer))
+        return answer
+
+    for triple in TERMES:
+        task = load(triple.domain, triple.problem, triple.plan).task
+        instance = instance_facts(task)
+        monkeypatch.setattr(WitnessPool, "settle", counting)
+        reusing = decide_all(task, instance)
+        monkeypatch.undo()
+        monkeypatch.setattr(decisions.solver, "decide",
+                            lambda i, q, d, p=lambda: None, reuse=None: search_alone(i, q, d, p))
+        searching = decide_all(task, instance)
+        monkeypatch.undo()
+        assert reusing == searching
+    assert sum(settled) > 0

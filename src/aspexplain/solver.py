@@ -18,7 +18,7 @@ from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
 from aspexplain.plan_uses import plan_uses_facts
-from aspexplain.task import Atom, Fact, Task
+from aspexplain.task import Fact, Task
 
 log = logging.getLogger("aspexplain.clingo")
 
@@ -61,18 +61,35 @@ def _control(arguments: list[str], root: Path, program: str) -> clingo.Control:
 
 
 class _Reader:
-    """Turns the encodings' symbols back into the task's typed values."""
+    """Turns the encodings' symbols back into the task's typed values.
+
+    It reads a symbol's text rather than its arguments: each argument, name and number is a
+    call into clingo, and a long plan's links are hundreds of thousands of them. A fact's
+    term text is what instance.py wrote (clingo prints a string term as it was quoted)."""
 
     def __init__(self, task: Task) -> None:
-        self.atoms: dict[str, Atom] = {str(a): a for a in task.atoms}
+        self.facts: dict[str, Fact] = {}
+        for atom in task.atoms:
+            for positive in (True, False):
+                fact = Fact(atom, positive)
+                self.facts[fact_term(fact)] = fact
 
-    def fact(self, symbol: clingo.Symbol) -> Fact:
-        return Fact(self.atoms[symbol.arguments[0].string], symbol.name == "pos")
+    def parts(self, symbol: clingo.Symbol, numbers: int) -> tuple[str, str, list[str]]:
+        """The symbol's name, the text of its fact argument, and the texts of the others
+        after it (`numbers` of them); for causal_link(P,F,T), of P and T."""
+        text = str(symbol)
+        name, _, inner = text.partition("(")
+        inner = inner[:-1]
+        if name == "causal_link":
+            producer, _, inner = inner.partition(",")
+            fact, consumer = inner.rsplit(",", 1)
+            return name, fact, [producer, consumer]
+        fact, *rest = inner.rsplit(",", numbers)
+        return name, fact, rest
 
-    def link(self, symbol: clingo.Symbol) -> RawLink:
-        producer, fact, consumer = symbol.arguments
-        number = INIT_PRODUCER if producer.type == clingo.SymbolType.Function else producer.number
-        return RawLink(number, self.fact(fact), consumer.number)
+    def link(self, producer: str, fact_text: str, consumer: str) -> RawLink:
+        number = INIT_PRODUCER if producer == "init" else int(producer)
+        return RawLink(number, self.facts[fact_text], int(consumer))
 
 
 def _question_term(question: Question) -> str:
@@ -243,16 +260,15 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
     from_init: set[tuple[Fact, int]] = set()
     causal: set[RawLink] = set()
     for symbol in _single_model(control):
-        if symbol.name == "causal_link":
-            causal.add(reader.link(symbol))
+        name, fact_text, rest = reader.parts(symbol, 2 if symbol.name.endswith("window") else 1)
+        if name == "causal_link":
+            causal.add(reader.link(fact_text=fact_text, producer=rest[0], consumer=rest[1]))
             continue
-        fact, consumer = reader.fact(symbol.arguments[0]), symbol.arguments[1].number
-        if symbol.name == "from_init":
+        fact, consumer = reader.facts[fact_text], int(rest[0])
+        if name == "from_init":
             from_init.add((fact, consumer))
         else:
-            bound = symbol.arguments[2]
-            last = None if bound.type == clingo.SymbolType.Infimum else bound.number
-            windows[symbol.name][fact, consumer] = last
+            windows[name][fact, consumer] = None if rest[1] == "#inf" else int(rest[1])
     return Windows(windows["e_window"], windows["d_window"], frozenset(from_init),
                    frozenset(causal))
 

@@ -14,6 +14,7 @@ import pytest
 from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term, instance_facts
 from aspexplain.sources import load
+from aspexplain.task import Atom, Fact
 from conftest import DATA, EXAMPLES, corpus_triples
 
 DENSE_MAX_STEPS = 60  # demanders.lp asks about every fact before every step
@@ -58,3 +59,11 @@ def test_encodings_ground_without_messages(name: str, domain: Path, problem: Pat
     assert _messages("superfluous.lp", instance) == []
     if len(task.steps) <= DENSE_MAX_STEPS:
         assert _messages("demanders.lp", instance) == []
+
+
+@pytest.mark.parametrize("name", ["a\\b", 'x"y', "l\nm", "é ü", "(at r1 l-1_2)", "tab\there"])
+def test_clingo_prints_a_fact_term_as_instance_py_writes_it(name: str) -> None:
+    """solver.py reads the links' facts back by their text (a dictionary of fact_term)."""
+    for positive in (True, False):
+        term = fact_term(Fact(Atom(name, ()), positive))
+        assert str(clingo.parse_term(term)) == term

@@ -57,9 +57,9 @@ def take_step(arguments: argparse.Namespace) -> None:
 
 
 def _dump(data: object) -> str:
-    import json
+    from aspexplain import jsontext
 
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+    return jsontext.dumps(data)
 
 
 def why(arguments: argparse.Namespace, loaded: Loaded, write: Callable[[str], None],

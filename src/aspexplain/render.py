@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from typing import Any
 
+from aspexplain import jsontext
 from aspexplain.explanation import GOAL, INIT, Explanation, Link, StepExplanation
 from aspexplain.verbalize import DASH
 
@@ -35,7 +35,7 @@ def undecided_text(explanation: Explanation) -> str:
 
 
 def _dump(data: dict[str, Any]) -> str:
-    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+    return jsontext.dumps(data)
 
 
 def to_json(explanation: Explanation, entries: Sequence[StepExplanation],

@@ -10,6 +10,7 @@ from aspexplain.decisions import _Literals, decide_all
 from aspexplain.instance import instance_facts
 from aspexplain.reuse import WitnessPool
 from aspexplain.sources import load
+from aspexplain.task import Atom, Fact
 from conftest import corpus_triples, needs_corpus
 from reference import Reference
 from test_differential import RandomPlan, random_plans
@@ -20,18 +21,31 @@ from test_differential import RandomPlan, random_plans
 def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
         example: RandomPlan, data: st.DataObject) -> None:
     task = load(example.domain, example.problem, example.plan).task
+    if not task.steps:
+        return
     reference = Reference(task)
     lits = _Literals(task)
     pool = WitnessPool(lits)
     for t, _, bits in lits.states_backwards():
         pool.states[t] = bits
-    steps = range(len(task.steps))
-    kept = tuple(data.draw(st.lists(st.sampled_from(steps), unique=True).map(sorted))
-                 if task.steps else ())
-    questions = [(fact, t) for t in steps for fact in [None, *reference.holding_facts(t)]]
-    for fact, t in pool.found(kept, questions):
-        state = reference.states[t] if fact is None else reference.states[t] ^ {fact.atom}
-        assert reference.reaches(state, t + 1, t), (fact, t, kept)
+
+    def start(fact: Fact | None, t: int) -> frozenset[Atom]:
+        return reference.states[t] if fact is None else reference.states[t] ^ {fact.atom}
+
+    def questions(t: int) -> list[solver.Question]:
+        return [(fact, t) for fact in [None, *reference.holding_facts(t)]]
+
+    every = [q for t in range(len(task.steps)) for q in questions(t)]
+    yes = {q for q in every if reference.reaches(start(*q), q[1] + 1)}
+    for _ in range(3):
+        question = data.draw(st.sampled_from(every))
+        later = range(question[1] + 1, len(task.steps))
+        kept = tuple(data.draw(st.lists(st.sampled_from(later), unique=True).map(sorted))
+                     if later else ())
+        if not reference.runs_to_goal(start(*question), kept):
+            continue  # the search only ever hands over witnesses
+        assert pool.found(question, kept, questions(question[1])) <= yes
+        assert pool.settle(every) <= yes
 
 
 TERMES = [t for t in corpus_triples() if t.name in ("termes/p01", "termes/p03")]

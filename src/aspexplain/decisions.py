@@ -101,6 +101,17 @@ class _Literals:
         self.touched_bits = [_bits(e for literal in eff for e in (literal, literal ^ 1))
                              for eff in self.eff]
         self.goal_bits = _bits(self.goal)
+        # the goal literals by their last producer: which are missing first, see _Step
+        self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
+        if self.adl:
+            return  # decisions_adl.py has its own runs
+        # per position j: what steps j.. can make true, and the plan's state s_j (early exits)
+        self.made_after = [0] * (self.n + 1)
+        for j in range(self.n - 1, -1, -1):
+            self.made_after[j] = self.made_after[j + 1] | self.eff_bits[j]
+        self.plan_bits = [_bits(self.init)]
+        for j in range(self.n):
+            self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
 
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
         """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
@@ -130,10 +141,20 @@ class _Literals:
         return self.n if literal in self.goal_set else self.n + 1
 
     def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
-        """The literals (as bits) the relaxed run from `start` holds after the last step."""
+        """The literals (as bits) the relaxed run from `start` holds after the last step, or,
+        when it stops early (every 16 steps), enough of them to tell whether it reaches the
+        goal: it stops when a goal literal is missing that no step left makes (it stays
+        missing), and when its literals hold the plan's state s_j with `skip` behind (every
+        step left fires, as in the plan, and the plan reaches the goal)."""
         literals = start
-        pre, eff = self.pre_bits, self.eff_bits
+        pre, eff, goal = self.pre_bits, self.eff_bits, self.goal_bits
+        made, plan = self.made_after, self.plan_bits
         for j in range(first, self.n):
+            if not j & 15:
+                if goal & ~literals & ~made[j]:
+                    return literals
+                if skip < j and not plan[j] & ~literals:
+                    return literals | made[j]
             if j != skip and pre[j] & literals == pre[j]:
                 literals |= eff[j]
         return literals
@@ -165,6 +186,21 @@ class _Literals:
                 literals = (literals & kept) | eff
         return literals, ran, before
 
+    def earliest_missing(self, missing: int) -> list[tuple[int, int]]:
+        """Of the goal literals in `missing` (bits), the two with the earliest last producers,
+        as (last producer, literal). A bit test of a big int costs its size, so with many
+        missing the bits are read as bytes once and the goal scanned in that order."""
+        if missing.bit_count() <= 2:
+            return sorted((self.last_producer[g], g) for g in _ones(missing))
+        view = missing.to_bytes((2 * len(self.atoms) + 7) // 8, "little")
+        earliest = []
+        for last, g in self.goal_by_last:
+            if view[g >> 3] >> (g & 7) & 1:
+                earliest.append((last, g))
+                if len(earliest) == 2:
+                    break
+        return earliest
+
     def first_reader_after(self, literal: int, t: int) -> int:
         """The first step after t that reads the atom of `literal` either way (n: the goal,
         n+1: nothing reads it)."""
@@ -172,10 +208,18 @@ class _Literals:
                    self.first_consumer_after(literal ^ 1, t))
 
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
-        """Whether the greedy run from `start` (bits) reaches the goal."""
+        """Whether the greedy run from `start` (bits) reaches the goal. Every 16 steps it
+        stops when a goal literal is false that no step left makes (no), and when it is in
+        the plan's state s_j with `skip` behind (it runs the rest of the plan: yes)."""
         literals = start
-        pre, eff, keep = self.pre_bits, self.eff_bits, self.keep_bits
+        pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
+        made, plan = self.made_after, self.plan_bits
         for j in range(first, self.n):
+            if not j & 15:
+                if goal & ~literals & ~made[j]:
+                    return False
+                if skip < j and literals == plan[j]:
+                    return True
             if j != skip and pre[j] & literals == pre[j]:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
@@ -203,12 +247,13 @@ class _Literals:
 
         return run
 
-    def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
-        """As greedy_reaches, and the start literals (as bits) the run read before anything
-        overwrote them."""
+    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
+        """Whether the greedy run over `steps` from `start` reaches the goal, and the start
+        literals (as bits) it read before anything overwrote them. From a start that agrees
+        with `start` on those, the steps it ran are applicable in turn and do the same."""
         literals, written, read = start, 0, 0
         pre, eff, keep, touched = self.pre_bits, self.eff_bits, self.keep_bits, self.touched_bits
-        for j in range(first, self.n):
+        for j in steps:
             if pre[j] & literals == pre[j]:
                 read |= pre[j] & ~written
                 literals = (literals & keep[j]) | eff[j]
@@ -228,8 +273,9 @@ class _Step:
         relaxed, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
         self.relaxed = relaxed
         self._greedy: tuple[int, set[int], list[int]] | None = None
-        # goal facts the relaxed run without step t misses, earliest last producer first
-        self.missing = sorted((lits.last_producer[g], g) for g in _ones(lits.goal_bits & ~relaxed))
+        # the (at most two) goal facts the relaxed run without step t misses whose last
+        # producers come first, with those producers
+        self.missing = lits.earliest_missing(lits.goal_bits & ~relaxed)
         if self.missing:
             self.droppable: bool | None = False
         else:
@@ -263,7 +309,7 @@ class _Step:
         lits, t = self.lits, self.t
         first = lits.first_consumer_after(negation, t)
         # facts that fire only thanks to `negation` come from steps >= first
-        for last_producer, goal in self.missing[:2]:
+        for last_producer, goal in self.missing:
             if goal != negation:
                 if last_producer < first:
                     return False
@@ -450,7 +496,7 @@ def _droppable_step(lits: _Literals, step: _Step, exact: list[int], only_if: lis
     decisions.demanders.update((lits.fact_of[e], t) for e in exact)
     if deadline.passed():
         return [(lits.fact_of[e], t) for e in only_if]
-    reached, read = lits.greedy_reads(step.bits, t + 1)
+    reached, read = lits.greedy_reads(step.bits, range(t + 1, lits.n))
     questions: list[Question] = []
     late = False
     for asked, e in enumerate(only_if):

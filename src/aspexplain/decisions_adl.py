@@ -31,7 +31,7 @@ Which tests stay, and why they stay sound:
 from __future__ import annotations
 
 from bisect import bisect_left
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 from aspexplain.decisions import _bits, _Literals
@@ -238,11 +238,11 @@ class AdlLiterals(_Literals):
 
         return run
 
-    def greedy_reads(self, start: int, first: int) -> tuple[bool, int]:
+    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
         """As greedy_reaches, and the start literals the run read before anything overwrote
         them: the literals of the steps it ran, read as `reads` says."""
         state, written, read = start, 0, 0
-        for j in range(first, self.n):
+        for j in steps:
             applicable, clear, made = self.result(j, state)
             if applicable:
                 read |= self.actions[j].reads & ~written

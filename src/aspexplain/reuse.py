@@ -1,33 +1,41 @@
-"""Witnesses reused: the kept steps of one answer, tried greedily on other questions.
+"""Witnesses reused: the kept steps of one answer, tried on other questions.
 
 Where the sound tests of decisions.py leave a question open, the search finds a witness for
 it: the kept steps, a subsequence of the steps after the question's step that reaches the
 goal. Questions of the same step, and of earlier steps, often have a witness close to one
 already found (termes: the same detour left out, from a state that differs in one fact). So
-before and during the search, a witness K found for one question is tried on the others:
+before and during the search, a witness K found for one question q is tried on others:
 
-- The greedy run over K runs the steps of K after the question's step in order, skipping any
-  that is not applicable, from the question's start (s_t with the fact negated; s_t itself
-  for the droppability question). If it reaches the goal, the steps it ran are a subsequence
-  of the steps after t that does: the answer is yes, exactly as the search would have said.
-- A question that no tried witness settles goes to the search as before, so a no is still
-  only ever said by the search (or by the sound refutations before it).
+- Same reads. The run of K from q's start reads some start literals before any step of K
+  writes them (the preconditions of its steps, and the goal). A question whose start agrees
+  with q's on all of those runs K the same way, step by step, to the goal: yes. This costs one
+  and/or per question, so it is tried on every open question of q's step.
+- Greedy run. The greedy run over K runs the steps of K after the question's step in order,
+  skipping any that is not applicable, from the question's start (s_t with the fact negated;
+  s_t itself for the droppability question). If it reaches the goal, the steps it ran are a
+  subsequence of the steps after t that does: yes. It costs a run over K, so it is tried on at
+  most `TRIED` questions per witness found, and with the `RECENT` latest witnesses on the
+  questions of each step before the search starts on it.
 
-Only a few of the latest witnesses are tried (`RECENT`): on termes p04 trying 4 left 420 of
-1,639 yes answers to the search, trying 8 left 382 but cost more Python time than the 38
-models it saved.
+A question that no tried witness settles goes to the search as before, so a no is still only
+ever said by the search (or by the sound refutations before it). On termes p04 the greedy run
+tried with the 4 latest witnesses left 420 of 1,639 yes answers to the search, with 8 it left
+382 but cost more Python time than the 38 models it saved; same reads alone finds 85% of what
+the greedy run finds among one step's questions.
 """
 
 from __future__ import annotations
 
 from bisect import bisect_right
 from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
 from typing import Protocol
 
 from aspexplain.solver import Question
 from aspexplain.task import Fact
 
 RECENT = 4
+TRIED = 64
 
 
 class Runs(Protocol):
@@ -37,6 +45,16 @@ class Runs(Protocol):
 
     def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]: ...
 
+    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]: ...
+
+
+@dataclass(frozen=True)
+class _Witness:
+    kept: tuple[int, ...]
+    start: int  # the start it was found from
+    read: int  # the start literals its run reads before writing them
+    run: Callable[[int, int], bool]  # the greedy run over kept, from a start, at an index
+
 
 class WitnessPool:
     """The latest witnesses found, and the start state (as bits) of each step asked about."""
@@ -44,8 +62,7 @@ class WitnessPool:
     def __init__(self, lits: Runs) -> None:
         self.lits = lits
         self.states: dict[int, int] = {}
-        # each: the kept steps, and the greedy run over them (from a start, at an index)
-        self.recent: list[tuple[tuple[int, ...], Callable[[int, int], bool]]] = []
+        self.recent: list[_Witness] = []
 
     def start(self, question: Question) -> int:
         fact, t = question
@@ -55,21 +72,31 @@ class WitnessPool:
         literal = self.lits.literal_of[fact]
         return (bits & ~(1 << literal)) | 1 << (literal ^ 1)
 
-    def witnesses(self, question: Question,
-                  witness: tuple[tuple[int, ...], Callable[[int, int], bool]]) -> bool:
+    def greedy(self, question: Question, witness: _Witness) -> bool:
         """Whether the greedy run over a witness's kept steps (those after the question's
         step) reaches the goal from the question's start."""
-        kept, run = witness
-        return run(self.start(question), bisect_right(kept, question[1]))
+        return witness.run(self.start(question), bisect_right(witness.kept, question[1]))
 
     def settle(self, questions: Sequence[Question]) -> set[Question]:
         """The questions (of one step) that one of the latest witnesses settles as yes."""
         recent = self.recent[::-1]
-        return {q for q in questions if any(self.witnesses(q, w) for w in recent)}
+        return {q for q in questions if any(self.greedy(q, w) for w in recent)}
 
-    def found(self, kept: tuple[int, ...], others: Iterable[Question]) -> set[Question]:
-        """Keep a witness the search found; return which of `others` it witnesses too."""
-        witness = (kept, self.lits.greedy_over(kept))
+    def found(self, question: Question, kept: tuple[int, ...],
+              others: Iterable[Question]) -> set[Question]:
+        """Keep the witness the search found for `question`; return which of `others` (of
+        the same step) it witnesses too."""
+        start = self.start(question)
+        witness = _Witness(kept, start, self.lits.greedy_reads(start, kept)[1],
+                           self.lits.greedy_over(kept))
         self.recent.append(witness)
         del self.recent[:-RECENT]
-        return {q for q in others if self.witnesses(q, witness)}
+        yes, tried = set(), 0
+        for other in others:
+            if not (self.start(other) ^ start) & witness.read:
+                yes.add(other)
+            elif tried < TRIED:
+                tried += 1
+                if self.greedy(other, witness):
+                    yes.add(other)
+        return yes

@@ -31,11 +31,13 @@ Question = tuple[Fact | None, int]
 class Reuse(Protocol):
     """Witnesses tried on other questions (reuse.WitnessPool): `settle` gives the questions
     (all of one step) a witness found earlier answers yes; `found` keeps the kept steps of a
-    witness the search found and gives which of `others` (of the same step) they witness."""
+    witness the search found for a question and gives which of `others` (of the same step)
+    they witness too."""
 
     def settle(self, questions: Sequence[Question]) -> set[Question]: ...
 
-    def found(self, kept: tuple[int, ...], others: Iterable[Question]) -> set[Question]: ...
+    def found(self, question: Question, kept: tuple[int, ...],
+              others: Iterable[Question]) -> set[Question]: ...
 
 
 @dataclass(frozen=True)
@@ -198,7 +200,7 @@ def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
         kept = tuple(sorted(steps[s] for s in symbols if s in steps))
         question = next(terms[s] for s in symbols if s in terms)
         others = (q for q in open_questions if q not in yes and q != question)
-        witnessed = {question} | reuse.found(kept, others)
+        witnessed = {question} | reuse.found(question, kept, others)
         yes.update(witnessed)
         for q in witnessed:
             model.context.add_nogood([(negate[q], True)])

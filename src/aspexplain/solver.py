@@ -255,7 +255,8 @@ class Windows:
 def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]]) -> Windows:
     """E-links, D-links (as producer windows) and causal links, given the demanders."""
     reader = _Reader(task)
-    demander_facts = "".join(f"demander({fact_term(f)},{t}).\n" for f, t in sorted(demanders))
+    # sorted as text: comparing Facts field by field took 1.4 s for 54k demanders
+    demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
     control = _control([], encoding("link_windows.lp"),
                        instance + demander_facts + _plan_uses(task, instance))
     windows: dict[str, dict[tuple[Fact, int], int | None]] = {"e_window": {}, "d_window": {}}

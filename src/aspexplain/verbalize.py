@@ -71,10 +71,14 @@ class _Words:
         self.lexicon = lexicon
         self.facts = {str(Fact(a, p)): Fact(a, p) for a in task.atoms for p in (True, False)}
         self.steps: dict[int, str] = {}
+        self.fact_words: dict[str, str] = {}
         self.args = [step.args for step in task.steps]
 
     def fact(self, fact: str) -> str:
-        return self.lexicon.fact(self.facts[fact])
+        words = self.fact_words.get(fact)
+        if words is None:  # a fact is worded once: a long plan names it thousands of times
+            words = self.fact_words[fact] = self.lexicon.fact(self.facts[fact])
+        return words
 
     def step(self, index: int) -> str:
         if index not in self.steps:

@@ -5,14 +5,15 @@ appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout o
 
     python benchmarks/run.py [--corpus DIR]
                              [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,
-                                     report,reading,why,minimize]
+                                     report,reading,why,minimize,exactness]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
 and once with `--links causal`. The wall time and the child's peak memory are per run; the
 summary gives the median, the p90 (nearest rank) and the maximum, and the median ratio of full
-to causal time, the child's CPU time, and the share of CPU spent in clingo (measured in-process),
-then the fitted growth exponent of CPU time against steps per domain. `large` does the same for
+to causal time, the child's CPU time, and the share of CPU spent in clingo and the answer sets
+the search found (both measured in-process), then the fitted growth exponent of CPU time
+against steps per domain. `large` does the same for
 ../shared/corpus-large (1,500-10,000 steps), each with --timeout 60 (--large-timeout).
 `corpus-adl` does the same as `corpus` for ../shared/corpus-adl (IPC ADL domains).
 `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
@@ -29,6 +30,9 @@ of the same plan, and gives the HTML file's size.
 problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
 problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
 problem; then `aspexplain validate` by the CLI (CPU seconds, peak memory, peak over size).
+`exactness` explains every corpus triple with the plain ASP search (`shortcuts=False`, every
+question asked of clingo) under a 60 s limit (--plain-limit) and, where it finished, compares
+the whole explanation with the fast path's.
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -64,6 +68,7 @@ from aspexplain.api import explain_task
 from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
 from aspexplain.render import to_text
+from aspexplain.reuse import WitnessPool
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact
 
@@ -92,24 +97,28 @@ def p90(values: list[float]) -> float:
     return ordered[math.ceil(0.9 * len(ordered)) - 1]
 
 
-def clingo_share(paths: list[str], timeout: float | None = None) -> tuple[float, float]:
-    """CPU seconds of explaining in a fresh process, and the share of them spent in clingo.
+def clingo_share(paths: list[str], timeout: float | None = None) -> tuple[float, float, int]:
+    """CPU seconds of explaining in a fresh process, the share of them spent in clingo, and
+    how many answer sets the search handed to the witness pool (models found).
 
     The child measures itself (`--share`): measuring in this process would grow it, and every
     child forked from it afterwards would report this process's memory as its own peak."""
     limit = [] if timeout is None else [f"{timeout:g}"]
     result = subprocess.run([sys.executable, __file__, "--share", *paths, *limit],
                             capture_output=True, text=True, check=True)
-    cpu, share = result.stdout.split()
-    return float(cpu), float(share)
+    cpu, share, models = result.stdout.split()
+    return float(cpu), float(share), int(models)
 
 
-def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[float, float]:
-    """Explain in this process; return CPU seconds and the share of them spent in clingo
-    (grounding and solving: every call of the one module that imports it)."""
+def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[float, float, int]:
+    """Explain in this process; return CPU seconds, the share of them spent in clingo
+    (grounding and solving: every call of the one module that imports it, less the witness
+    pool's Python work that runs inside a solve, on each model), and the models found."""
     spent = [0.0]
+    models = [0]
     originals = {name: getattr(solver, name) for name in
                  ("_control", "_enumerate", "_solve", "_single_model")}
+    found = WitnessPool.found
 
     def timed(function: Any) -> Any:
         def call(*args: Any, **kwargs: Any) -> Any:
@@ -120,8 +129,17 @@ def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[floa
                 spent[0] += time.process_time() - started
         return call
 
+    def pool_found(*args: Any, **kwargs: Any) -> Any:
+        started = time.process_time()
+        try:
+            return found(*args, **kwargs)
+        finally:
+            spent[0] -= time.process_time() - started
+            models[0] += 1
+
     for name, function in originals.items():
         setattr(solver, name, timed(function))
+    WitnessPool.found = pool_found  # type: ignore[method-assign]
     try:
         task = load(*paths).task
         started = time.process_time()
@@ -130,7 +148,8 @@ def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[floa
     finally:
         for name, function in originals.items():
             setattr(solver, name, function)
-    return cpu, spent[0] / cpu if cpu else 0.0
+        WitnessPool.found = found  # type: ignore[method-assign]
+    return cpu, spent[0] / cpu if cpu else 0.0, models[0]
 
 
 def growth(rows: list[tuple[str, int, float]]) -> None:
@@ -160,7 +179,7 @@ def corpus(folder: Path, timeout: float | None = None, causal: bool = True) -> N
         print(f"no corpus at {folder}: skipped")
         return
     print(f"{'triple':16} {'steps':>5} {'candidates':>10} {'demanders':>9} {'full s':>7} "
-          f"{'CPU s':>6} {'MB':>5} {'causal s':>8} {'ratio':>6} {'clingo':>6}")
+          f"{'CPU s':>6} {'MB':>5} {'causal s':>8} {'ratio':>6} {'clingo':>6} {'models':>6}")
     times, memories, ratios, cpus, rows = [], [], [], [], []
     limit = ["--timeout", f"{timeout:g}"] if timeout else []
     for line in index.read_text().splitlines()[1:]:
@@ -176,7 +195,7 @@ def corpus(folder: Path, timeout: float | None = None, causal: bool = True) -> N
             demanders = f"exit {code}"
         causal_s = (run_cli("explain", *paths, "--format", "json", "--links", "causal")[0]
                     if causal else float("nan"))
-        _, share = clingo_share(paths, timeout)
+        _, share, models = clingo_share(paths, timeout)
         times.append(seconds)
         cpus.append(cpu)
         memories.append(memory)
@@ -184,7 +203,7 @@ def corpus(folder: Path, timeout: float | None = None, causal: bool = True) -> N
         rows.append((domain, int(steps), cpu))
         print(f"{problem.removesuffix('.pddl'):16} {steps:>5} {candidates:>10} {demanders!s:>9} "
               f"{seconds:7.2f} {cpu:6.2f} {memory:5d} {causal_s:8.2f} {seconds / causal_s:6.2f} "
-              f"{share:6.0%}", flush=True)
+              f"{share:6.0%} {models:6d}", flush=True)
     print(f"{folder.name}: {len(times)} triples; wall s: median {statistics.median(times):.2f}, "
           f"p90 {p90(times):.2f}, max {max(times):.2f}; CPU s: median "
           f"{statistics.median(cpus):.2f}, max {max(cpus):.2f}; peak MB max {max(memories)}"
@@ -235,7 +254,7 @@ def sat_family() -> None:
             _folder(problem, folder)
             seconds, _, code, stdout = run_cli("explain", folder, "--format", "json")
             cpu = _LAST_CPU[0]
-            _, share = clingo_share([str(Path(folder, name)) for name in
+            _, share, _ = clingo_share([str(Path(folder, name)) for name in
                                      ("domain.pddl", "problem.pddl", "plan")])
         demanders = json.loads(stdout)["demanders"] if code == 0 else []
         demands = {"fact": str(Fact(Atom("p"))), "step": 0} in demanders
@@ -443,11 +462,37 @@ def report(folder: Path) -> None:
           f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
 
 
+def exactness(folder: Path, limit: float) -> None:
+    """The fast path against the plain ASP search, wherever the plain search finishes."""
+    if not (folder / "INDEX.tsv").is_file():
+        print(f"no corpus at {folder}: skipped")
+        return
+    rows = _corpus_rows(folder)
+    print(f"{'triple':16} {'steps':>5} {'plain s':>7} {'fast s':>6}  result")
+    finished = equal = 0
+    for _, name, paths in rows:
+        task = load(*paths).task
+        started = time.process_time()
+        plain = explain_task(task, shortcuts=False, timeout=limit)
+        plain_s = time.process_time() - started
+        started = time.process_time()
+        fast = explain_task(task)
+        fast_s = time.process_time() - started
+        if not plain.complete:
+            result = f"plain search cut at {limit:g} s"
+        else:
+            finished += 1
+            equal += plain == fast
+            result = "equal" if plain == fast else "DIFFERENT"
+        print(f"{name:16} {len(task.steps):5d} {plain_s:7.2f} {fast_s:6.2f}  {result}", flush=True)
+    print(f"exactness: the plain search finished on {finished} of {len(rows)} triples; the fast "
+          f"path equals it on {equal} of those")
+
+
 def main() -> int:
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
-        cpu, share = _measure_share(paths, float(limit[0]) if limit else None)
-        print(cpu, share)
+        print(*_measure_share(paths, float(limit[0]) if limit else None))
         return 0
     if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of parsing, of load
         print(*_reading_cpu(*sys.argv[2:5]))
@@ -464,8 +509,10 @@ def main() -> int:
                         help="--timeout for each corpus-large triple (default: 60)")
     parser.add_argument("--only",
                         default="corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,"
-                        "report,reading,why,minimize",
+                        "report,reading,why,minimize,exactness",
                         help="comma-separated parts to run (default: all)")
+    parser.add_argument("--plain-limit", type=float, default=60.0,
+                        help="seconds the plain ASP search may take per triple (exactness)")
     parser.add_argument("--baseline-limit", type=float, default=300.0,
                         help="seconds the paper tool's algorithm may take per plan")
     arguments = parser.parse_args()
@@ -494,6 +541,8 @@ def main() -> int:
         report(arguments.corpus)
     if "reading" in parts:
         reading([arguments.corpus, arguments.corpus_large])
+    if "exactness" in parts:
+        exactness(arguments.corpus, arguments.plain_limit)
     return 0
 
 

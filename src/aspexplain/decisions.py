@@ -273,6 +273,7 @@ class _Step:
         relaxed, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
         self.relaxed = relaxed
         self._greedy: tuple[int, set[int], list[int]] | None = None
+        self._greedy_asked = False
         # the (at most two) goal facts the relaxed run without step t misses whose last
         # producers come first, with those producers
         self.missing = lits.earliest_missing(lits.goal_bits & ~relaxed)
@@ -345,10 +346,16 @@ class _Step:
 
         It runs as the greedy run from s_t until a step reads the atom, or one that runs
         writes it. A write first makes the two runs equal from there on; a read first is where
-        it starts, from that run's literals with the fact negated.
+        it starts, from that run's literals with the fact negated. The run from s_t is made
+        for the second question that gets here: for one alone, it would cost as much as the
+        question's own run (3SAT's steps ask one each).
         """
         lits, t = self.lits, self.t
         if self._greedy is None:
+            if not self._greedy_asked:
+                self._greedy_asked = True
+                fact = negation ^ 1
+                return lits.greedy_reaches((self.bits & ~(1 << fact)) | 1 << negation, t + 1)
             self._greedy = lits.greedy_trace(self.bits, t + 1)
         final, ran, before = self._greedy
         fact = negation ^ 1

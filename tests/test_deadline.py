@@ -16,8 +16,8 @@ from aspexplain import deadline as deadline_module
 from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.deadline import Deadline
-from aspexplain.decisions import _Literals
 from aspexplain.instance import instance_facts
+from aspexplain.literals import Literals
 from aspexplain.necessity import _necessary_steps
 from aspexplain.sources import load
 from aspexplain.task import Task
@@ -37,7 +37,7 @@ def _sat_task(variables: int) -> Task:
 
 
 def test_necessity_fixpoint_stops_at_the_deadline_with_a_sound_part() -> None:
-    lits = _Literals(_sat_task(40))
+    lits = Literals(_sat_task(40))
     full = _necessary_steps(lits, Deadline(None))
     cut = _necessary_steps(lits, _passed())
     assert cut < full  # stopped early, and what it found is necessary

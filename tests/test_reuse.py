@@ -6,8 +6,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aspexplain import decisions, solver
-from aspexplain.decisions import _Literals, decide_all
+from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
+from aspexplain.literals import Literals
 from aspexplain.reuse import WitnessPool
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact
@@ -24,7 +25,7 @@ def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
     if not task.steps:
         return
     reference = Reference(task)
-    lits = _Literals(task)
+    lits = Literals(task)
     pool = WitnessPool(lits)
     for t, _, bits in lits.states_backwards():
         pool.states[t] = bits

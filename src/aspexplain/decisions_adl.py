@@ -34,7 +34,7 @@ from bisect import bisect_left
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
-from aspexplain.decisions import _bits, _Literals
+from aspexplain.literals import Literals, bits_of
 from aspexplain.task import Fact, Formula, Junction, Step, Task
 
 # a formula node: (is_and, mask of its literal parts, its node parts)
@@ -86,7 +86,7 @@ class _Action:
     reads: int  # every literal the step reads (conditions' atoms both ways)
 
 
-class AdlLiterals(_Literals):
+class AdlLiterals(Literals):
     """The task with atoms numbered, its steps compiled to masks and formula nodes."""
 
     adl = True
@@ -98,7 +98,7 @@ class AdlLiterals(_Literals):
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
         self.goal = tuple(goal_literals)
         self.goal_set = frozenset(goal_literals)
-        self.goal_mask = _bits(self.literal_of[f] for f in task.goal)
+        self.goal_mask = bits_of(self.literal_of[f] for f in task.goal)
         self.goal_nodes = tuple(self._node(f) for f in task.goal_formulas)
         # the plan's run, with the conditional effects that fire there (states_backwards)
         self.eff = [tuple(self.literal_of[f] for f in task.made(j)) for j in range(self.n)]
@@ -128,27 +128,27 @@ class AdlLiterals(_Literals):
     def _tree(self, formula: Junction) -> _Tree:
         facts = [p for p in formula.parts if isinstance(p, Fact)]
         nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
-        return formula.kind == "and", _bits(self.literal_of[f] for f in facts), nodes
+        return formula.kind == "and", bits_of(self.literal_of[f] for f in facts), nodes
 
     def _condition(self, parts: tuple[Formula, ...]) -> tuple[int, tuple[_Node, ...]]:
-        mask = _bits(self.literal_of[p] for p in parts if isinstance(p, Fact))
+        mask = bits_of(self.literal_of[p] for p in parts if isinstance(p, Fact))
         return mask, tuple(self._node(p) for p in parts if isinstance(p, Junction))
 
     def _action(self, step: Step) -> _Action:
         index = self.literal_of
         effects = []
-        reads = _bits(index[f] for f in step.precondition)
-        reads |= _bits(index[f] for f in step.literals() if f not in step.precondition)
+        reads = bits_of(index[f] for f in step.precondition)
+        reads |= bits_of(index[f] for f in step.literals() if f not in step.precondition)
         for effect in step.conditional:
             mask, nodes = self._condition(effect.condition)
-            effects.append(_Effect(mask, nodes, _bits(index[Fact(a)] for a in effect.add),
-                                   _bits(index[Fact(a, False)] for a in effect.delete)))
-            both = _bits(i for f in effect.literals() for i in (index[f], index[f] ^ 1))
+            effects.append(_Effect(mask, nodes, bits_of(index[Fact(a)] for a in effect.add),
+                                   bits_of(index[Fact(a, False)] for a in effect.delete)))
+            both = bits_of(i for f in effect.literals() for i in (index[f], index[f] ^ 1))
             reads |= both
-        mask = _bits(index[f] for f in step.precondition)
+        mask = bits_of(index[f] for f in step.precondition)
         return _Action(mask, tuple(self._node(f) for f in step.formulas),
-                       _bits(index[Fact(a)] for a in step.add),
-                       _bits(index[Fact(a, False)] for a in step.delete), tuple(effects), reads)
+                       bits_of(index[Fact(a)] for a in step.add),
+                       bits_of(index[Fact(a, False)] for a in step.delete), tuple(effects), reads)
 
     # -- the runs --------------------------------------------------------------------------
 
@@ -248,7 +248,7 @@ class AdlLiterals(_Literals):
                 read |= self.actions[j].reads & ~written
                 state = (state & ~clear) | made
                 written |= clear | made
-        read |= _bits(self.goal) & ~written
+        read |= bits_of(self.goal) & ~written
         return self.reaches_goal(state), read
 
     def next_reader(self, literals: int, j: int) -> int:

@@ -10,24 +10,17 @@ to the ASP search (solver.omittable).
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right, insort
-from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
+from aspexplain.literals import Literals, bits_of
 
 if TYPE_CHECKING:
-    from aspexplain.decisions import Decisions, _Literals
+    from aspexplain.decisions import Decisions
 
 
-def _bits(literals: Iterable[int]) -> int:
-    bits = 0
-    for literal in literals:
-        bits |= 1 << literal
-    return bits
-
-
-def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
+def _necessary_steps(lits: Literals, deadline: Deadline) -> set[int]:
     """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint.
 
     The queue holds (consumer, literal) pairs. For each literal, its achievers and its
@@ -82,12 +75,12 @@ def _necessary_steps(lits: _Literals, deadline: Deadline) -> set[int]:
     return necessary
 
 
-def _superfluous(lits: _Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
+def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
                  decisions: Decisions, deadline: Deadline) -> None:
     """Steps some valid subsequence of the whole plan leaves out."""
     open_steps: list[int] = []
     necessary = _necessary_steps(lits, deadline) if shortcuts else set()
-    init = _bits(lits.init)
+    init = bits_of(lits.init)
     for t in range(lits.n):
         # what is settled without work is settled even after the deadline
         if t in necessary:

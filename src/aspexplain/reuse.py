@@ -39,7 +39,7 @@ TRIED = 64
 
 
 class Runs(Protocol):
-    """What the pool needs of the numbered task (decisions._Literals)."""
+    """What the pool needs of the numbered task (literals.Literals)."""
 
     literal_of: dict[Fact, int]
 

@@ -1,0 +1,230 @@
+"""The task with atoms numbered, and the runs over its steps that decisions.py's tests use.
+
+Literals are integers: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The relaxed
+and greedy runs hold their literals as bits of one Python int, so that testing and applying a
+step are a few and/or operations. decisions_adl.py extends the runs beyond STRIPS.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_right
+from collections.abc import Callable, Iterable, Sequence
+
+from aspexplain.task import Fact, Task
+
+
+def bits_of(literals: Iterable[int]) -> int:
+    bits = 0
+    for literal in literals:
+        bits |= 1 << literal
+    return bits
+
+
+def ones(bits: int) -> list[int]:
+    """The literals in `bits`, lowest first; the cost is per literal, not per bit of `bits`."""
+    literals = []
+    while bits:
+        low = bits & -bits
+        literals.append(low.bit_length() - 1)
+        bits ^= low
+    return literals
+
+
+class Literals:
+    """The task with atoms numbered, so that states and runs are sets of small integers."""
+
+    adl = False  # decisions_adl.AdlLiterals: formulas and conditional effects
+
+    def __init__(self, task: Task) -> None:
+        self.task = task
+        self.atoms = list(task.atoms)
+        index = {atom: i for i, atom in enumerate(self.atoms)}
+        self.fact_of = [Fact(a, positive) for a in self.atoms for positive in (True, False)]
+        self.literal_of = {fact: i for i, fact in enumerate(self.fact_of)}
+        self.pre = [tuple(self.literal_of[f] for f in s.precondition) for s in task.steps]
+        self.eff = [tuple(self.literal_of[f] for f in s.effects()) for s in task.steps]
+        self.undone = [tuple(literal ^ 1 for literal in eff) for eff in self.eff]
+        self.goal = tuple(self.literal_of[f] for f in task.goal)
+        self.goal_set = frozenset(self.goal)
+        self.n = len(task.steps)
+        self.last_producer = [-1] * (2 * len(self.atoms))
+        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        self.achievers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        for j in range(self.n):
+            for literal in self.eff[j]:
+                self.last_producer[literal] = j
+                self.achievers[literal].append(j)
+            for literal in self.pre[j]:
+                self.consumers[literal].append(j)
+        true = {index[a] for a in task.init}
+        self.init = {2 * i + (i not in true) for i in range(len(self.atoms))}
+        self.pre_bits = [bits_of(pre) for pre in self.pre]
+        self.eff_bits = [bits_of(eff) for eff in self.eff]
+        everything = (1 << 2 * len(self.atoms)) - 1
+        self.keep_bits = [everything ^ bits_of(undone) for undone in self.undone]
+        # both literals of every atom a step writes: what a run can no longer read from start
+        self.touched_bits = [bits_of(e for literal in eff for e in (literal, literal ^ 1))
+                             for eff in self.eff]
+        self.goal_bits = bits_of(self.goal)
+        # the goal literals by their last producer: which are missing first (decisions._Step)
+        self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
+        if self.adl:
+            return  # decisions_adl.py has its own runs
+        # per position j: what steps j.. can make true, and the plan's state s_j (early exits)
+        self.made_after = [0] * (self.n + 1)
+        for j in range(self.n - 1, -1, -1):
+            self.made_after[j] = self.made_after[j + 1] | self.eff_bits[j]
+        self.plan_bits = [bits_of(self.init)]
+        for j in range(self.n):
+            self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
+
+    def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
+        """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
+        keep."""
+        state = set(self.init)
+        changes: list[list[int]] = []
+        for j in range(self.n):
+            changed = [literal for literal in self.eff[j] if literal not in state]
+            for literal in changed:
+                state.discard(literal ^ 1)
+                state.add(literal)
+            changes.append(changed)
+        bits = bits_of(state)
+        for t in reversed(range(self.n)):
+            for literal in changes[t]:
+                state.discard(literal)
+                state.add(literal ^ 1)
+                bits ^= 1 << literal | 1 << (literal ^ 1)
+            yield t, state, bits
+
+    def first_consumer_after(self, literal: int, t: int) -> int:
+        """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
+        consumers = self.consumers[literal]  # sorted, as built in plan order
+        i = bisect_right(consumers, t)
+        if i < len(consumers):
+            return consumers[i]
+        return self.n if literal in self.goal_set else self.n + 1
+
+    def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
+        """The literals (as bits) the relaxed run from `start` holds after the last step, or,
+        when it stops early (every 16 steps), enough of them to tell whether it reaches the
+        goal: it stops when a goal literal is missing that no step left makes (it stays
+        missing), and when its literals hold the plan's state s_j with `skip` behind (every
+        step left fires, as in the plan, and the plan reaches the goal)."""
+        literals = start
+        pre, eff, goal = self.pre_bits, self.eff_bits, self.goal_bits
+        made, plan = self.made_after, self.plan_bits
+        for j in range(first, self.n):
+            if not j & 15:
+                if goal & ~literals & ~made[j]:
+                    return literals
+                if skip < j and not plan[j] & ~literals:
+                    return literals | made[j]
+            if j != skip and pre[j] & literals == pre[j]:
+                literals |= eff[j]
+        return literals
+
+    def relaxed_trace(self, start: int, first: int) -> tuple[int, list[int]]:
+        """As relaxed_final, and the literals before each step from `first` on (step j fired
+        exactly when its preconditions are among those before it)."""
+        literals = start
+        before: list[int] = []
+        keep = before.append  # ints are immutable: this keeps a reference, no copy
+        for pre, eff in zip(self.pre_bits[first:], self.eff_bits[first:], strict=True):
+            keep(literals)
+            if pre & literals == pre:
+                literals |= eff
+        return literals, before
+
+    def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
+        """The greedy run's final literals, the steps it ran, and the literals before each step
+        from `first` on."""
+        literals = start
+        ran: set[int] = set()
+        before: list[int] = []
+        keep = before.append
+        for j, pre, eff, kept in zip(range(first, self.n), self.pre_bits[first:],
+                                     self.eff_bits[first:], self.keep_bits[first:], strict=True):
+            keep(literals)
+            if pre & literals == pre:
+                ran.add(j)
+                literals = (literals & kept) | eff
+        return literals, ran, before
+
+    def earliest_missing(self, missing: int) -> list[tuple[int, int]]:
+        """Of the goal literals in `missing` (bits), the two with the earliest last producers,
+        as (last producer, literal). A bit test of a big int costs its size, so with many
+        missing the bits are read as bytes once and the goal scanned in that order."""
+        if missing.bit_count() <= 2:
+            return sorted((self.last_producer[g], g) for g in ones(missing))
+        view = missing.to_bytes((2 * len(self.atoms) + 7) // 8, "little")
+        earliest = []
+        for last, g in self.goal_by_last:
+            if view[g >> 3] >> (g & 7) & 1:
+                earliest.append((last, g))
+                if len(earliest) == 2:
+                    break
+        return earliest
+
+    def first_reader_after(self, literal: int, t: int) -> int:
+        """The first step after t that reads the atom of `literal` either way (n: the goal,
+        n+1: nothing reads it)."""
+        return min(self.first_consumer_after(literal, t),
+                   self.first_consumer_after(literal ^ 1, t))
+
+    def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
+        """Whether the greedy run from `start` (bits) reaches the goal. Every 16 steps it
+        stops when a goal literal is false that no step left makes (no), and when it is in
+        the plan's state s_j with `skip` behind (it runs the rest of the plan: yes)."""
+        literals = start
+        pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
+        made, plan = self.made_after, self.plan_bits
+        for j in range(first, self.n):
+            if not j & 15:
+                if goal & ~literals & ~made[j]:
+                    return False
+                if skip < j and literals == plan[j]:
+                    return True
+            if j != skip and pre[j] & literals == pre[j]:
+                literals = (literals & keep[j]) | eff[j]
+        return self.reaches_goal(literals)
+
+    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
+        """The greedy run over `steps` (in order): run(start, i) tells whether it reaches the
+        goal from `start` (bits), beginning at steps[i].
+
+        Every 16 steps it gives up when a goal literal is false and none of the steps left
+        makes it: no later step can put it back, so the run cannot end in the goal."""
+        pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
+        later = [0] * (len(steps) + 1)
+        for i in range(len(steps) - 1, -1, -1):
+            later[i] = later[i + 1] | eff[steps[i]]
+
+        def run(start: int, first: int) -> bool:
+            literals = start
+            for i in range(first, len(steps)):
+                if not i & 15 and goal & ~literals & ~later[i]:
+                    return False
+                j = steps[i]
+                if pre[j] & literals == pre[j]:
+                    literals = (literals & keep[j]) | eff[j]
+            return literals & goal == goal
+
+        return run
+
+    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
+        """Whether the greedy run over `steps` from `start` reaches the goal, and the start
+        literals (as bits) it read before anything overwrote them. From a start that agrees
+        with `start` on those, the steps it ran are applicable in turn and do the same."""
+        literals, written, read = start, 0, 0
+        pre, eff, keep, touched = self.pre_bits, self.eff_bits, self.keep_bits, self.touched_bits
+        for j in steps:
+            if pre[j] & literals == pre[j]:
+                read |= pre[j] & ~written
+                literals = (literals & keep[j]) | eff[j]
+                written |= touched[j]
+        read |= self.goal_bits & ~written
+        return self.reaches_goal(literals), read
+
+    def reaches_goal(self, final: int) -> bool:
+        return final & self.goal_bits == self.goal_bits

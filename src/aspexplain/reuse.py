@@ -18,10 +18,11 @@ before and during the search, a witness K found for one question q is tried on o
   questions of each step before the search starts on it.
 
 A question that no tried witness settles goes to the search as before, so a no is still only
-ever said by the search (or by the sound refutations before it). On termes p04 the greedy run
-tried with the 4 latest witnesses left 420 of 1,639 yes answers to the search, with 8 it left
-382 but cost more Python time than the 38 models it saved; same reads alone finds 85% of what
-the greedy run finds among one step's questions.
+ever said by the search (or by the sound refutations before it). On termes p04 the search
+finds 439 models for its 1,639 yes answers (`benchmarks/run.py`, the models column), where it
+found one per yes answer before. In trials on termes p04, trying the 8 latest witnesses
+instead of 4 saved about 40 models but cost more Python time than they did; same reads found
+85% of what the greedy run found among one step's questions.
 """
 
 from __future__ import annotations

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -60,8 +62,9 @@ def test_reused_witnesses_settle_termes_questions_as_the_search_alone_does(monke
     original = WitnessPool.settle
     search_alone = solver.decide
 
-    def counting(self: WitnessPool, questions: list[solver.Question]) -> set[solver.Question]:
-        answer = original(self, questions)
+    def counting(self: WitnessPool, questions: list[solver.Question],
+                 late: Callable[[], bool]) -> set[solver.Question]:
+        answer = original(self, questions, late)
         settled.append(len(answer))
         return answer
 

@@ -78,10 +78,18 @@ class WitnessPool:
         step) reaches the goal from the question's start."""
         return witness.run(self.start(question), bisect_right(witness.kept, question[1]))
 
-    def settle(self, questions: Sequence[Question]) -> set[Question]:
-        """The questions (of one step) that one of the latest witnesses settles as yes."""
+    def settle(self, questions: Sequence[Question],
+               late: Callable[[], bool] = lambda: False) -> set[Question]:
+        """The questions (of one step) that one of the latest witnesses settles as yes; once
+        `late()` says so (it is asked every 32 questions), the rest are left to the search."""
         recent = self.recent[::-1]
-        return {q for q in questions if any(self.greedy(q, w) for w in recent)}
+        yes = set()
+        for asked, question in enumerate(questions):
+            if asked % 32 == 31 and late():
+                break
+            if any(self.greedy(question, w) for w in recent):
+                yes.add(question)
+        return yes
 
     def found(self, question: Question, kept: tuple[int, ...],
               others: Iterable[Question]) -> set[Question]:

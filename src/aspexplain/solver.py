@@ -34,7 +34,8 @@ class Reuse(Protocol):
     witness the search found for a question and gives which of `others` (of the same step)
     they witness too."""
 
-    def settle(self, questions: Sequence[Question]) -> set[Question]: ...
+    def settle(self, questions: Sequence[Question],
+               late: Callable[[], bool] = lambda: False) -> set[Question]: ...
 
     def found(self, question: Question, kept: tuple[int, ...],
               others: Iterable[Question]) -> set[Question]: ...
@@ -188,7 +189,9 @@ def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
                   deadline: Deadline, reuse: Reuse,
                   steps: dict[clingo.Symbol, int]) -> tuple[set[Question], bool]:
     """The questions of one step that are yes, and whether the search finished."""
-    yes = reuse.settle(asked)
+    if deadline.passed():
+        return set(), False
+    yes = reuse.settle(asked, deadline.passed)
     open_questions = [q for q in asked if q not in yes]
     if not open_questions:
         return yes, True

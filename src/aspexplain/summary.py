@@ -26,13 +26,13 @@ from aspexplain.chains import goal_facts_served
 from aspexplain.explanation import GOAL, Explanation, LinkGroup, Sentence, StepExplanation
 from aspexplain.lexicon import Lexicon
 from aspexplain.task import Task
-from aspexplain.verbalize import _sentence, _Words, join_phrases, step_ranges, steps_phrase
+from aspexplain.verbalize import Words, join_phrases, sentence, step_ranges, steps_phrase
 
 SUMMARY = "summary"
 NAMED = 8  # at most this many steps serving a goal fact are named in its sentence
 
 
-def _steps_subject(words: _Words, steps: Sequence[int], numbered: bool = False) -> str:
+def _steps_subject(words: Words, steps: Sequence[int], numbered: bool = False) -> str:
     """Steps by their wording, numbered where one wording stands for several (or always)."""
     by_wording: dict[str, list[int]] = {}
     for step in steps:
@@ -41,7 +41,7 @@ def _steps_subject(words: _Words, steps: Sequence[int], numbered: bool = False) 
                   for wording, own in by_wording.items()])
 
 
-def _goal_sentences(words: _Words, explanation: Explanation, task: Task) -> list[Sentence]:
+def _goal_sentences(words: Words, explanation: Explanation, task: Task) -> list[Sentence]:
     served = goal_facts_served(explanation)
     final: dict[str, list[LinkGroup]] = {}
     for group in explanation.link_groups:
@@ -72,18 +72,18 @@ def _goal_sentences(words: _Words, explanation: Explanation, task: Task) -> list
                      else f"steps {others[0]} to {others[-1]}")
             noun = "step" if len(others) == 1 else "steps"
             subject = f"{subject}, with {len(others)} earlier {noun} ({where}),"
-        text = _sentence(f"{subject} {verb} to {join_phrases([words.fact(g) for g in goals])}")
+        text = sentence(f"{subject} {verb} to {join_phrases([words.fact(g) for g in goals])}")
         links = tuple(group for goal in goals for group in final.get(goal, ()))
         sentences.append(Sentence(text, links, words.referents(steps, goals, GOAL)))
     if initially:
         verb = "holds" if len(initially) == 1 else "hold"
-        text = _sentence(f"{join_phrases([words.fact(g) for g in initially])} {verb} initially")
+        text = sentence(f"{join_phrases([words.fact(g) for g in initially])} {verb} initially")
         links = tuple(group for goal in initially for group in final[goal] if group.init)
         sentences.append(Sentence(text, links, words.referents((), initially, GOAL)))
     return sentences
 
 
-def _repair_sentences(words: _Words, explanation: Explanation) -> list[Sentence]:
+def _repair_sentences(words: Words, explanation: Explanation) -> list[Sentence]:
     repairs: dict[tuple[int, tuple[int, ...]], list[LinkGroup]] = {}
     for group in explanation.link_groups:
         if group.kind == "D" and group.steps and group.consumer != GOAL:
@@ -95,7 +95,7 @@ def _repair_sentences(words: _Words, explanation: Explanation) -> list[Sentence]
         if same:
             repairer = f"{repairer} ({steps_phrase([consumer])})"
         facts = [group.fact for group in groups]
-        text = _sentence(f"{repairer} repairs what {_steps_subject(words, producers, same)} "
+        text = sentence(f"{repairer} repairs what {_steps_subject(words, producers, same)} "
                          f"did: {join_phrases([words.fact(f) for f in facts])}")
         links = tuple(LinkGroup("D", g.fact, g.consumer, False, g.steps) for g in groups)
         sentences.append(Sentence(text, links, words.referents(producers, facts, consumer)))
@@ -104,7 +104,7 @@ def _repair_sentences(words: _Words, explanation: Explanation) -> list[Sentence]
 
 def summarize(explanation: Explanation, task: Task, lexicon: Lexicon) -> StepExplanation:
     """The summary as one entry (action "summary"): the goal facts, then the repairs."""
-    words = _Words(task, lexicon)
+    words = Words(task, lexicon)
     sentences = _goal_sentences(words, explanation, task) + _repair_sentences(words, explanation)
     text = " ".join(s.text for s in sentences) or "The goal holds initially: nothing to do."
     return StepExplanation(len(task.steps), SUMMARY, text, tuple(sentences))

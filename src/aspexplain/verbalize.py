@@ -36,7 +36,8 @@ from aspexplain.task import Fact, Task
 DASH = "\N{EN DASH}"  # between the ends of a range of steps, as typeset text has it
 
 
-def _sentence(text: str) -> str:
+def sentence(text: str) -> str:
+    """The text as a sentence: its first letter upper case, a full stop at the end."""
     return text[:1].upper() + text[1:] + "."
 
 
@@ -65,7 +66,9 @@ def steps_phrase(steps: Sequence[int]) -> str:
     return f"{noun} {join_phrases(runs)}"
 
 
-class _Words:
+class Words:
+    """The lexicon's words for the facts and steps of one task (each worded once)."""
+
     def __init__(self, task: Task, lexicon: Lexicon) -> None:
         self.task = task
         self.lexicon = lexicon
@@ -104,8 +107,8 @@ class _Words:
 def _initially(facts: Sequence[str], verb: str, consumer: str) -> str:
     """"A and B hold initially and require C": several Init links of one kind, one sentence."""
     if len(facts) == 1:
-        return _sentence(f"{facts[0]} holds initially and {verb}s {consumer}")
-    return _sentence(f"{join_phrases(facts)} hold initially and {verb} {consumer}")
+        return sentence(f"{facts[0]} holds initially and {verb}s {consumer}")
+    return sentence(f"{join_phrases(facts)} hold initially and {verb} {consumer}")
 
 
 def producers_subject(producers: Sequence[str], after: str = "") -> tuple[str, str]:
@@ -121,7 +124,7 @@ def producers_subject(producers: Sequence[str], after: str = "") -> tuple[str, s
     return f"{join_phrases(producers)}{after} all", "result"
 
 
-def _link_sentence(words: _Words, kind: str, group: LinkGroup) -> Sentence:
+def _link_sentence(words: Words, kind: str, group: LinkGroup) -> Sentence:
     """One sentence for the links of one fact from its steps (in plan order) to a consumer.
 
     Producers that read the same are named once, with their step numbers when there are
@@ -140,12 +143,12 @@ def _link_sentence(words: _Words, kind: str, group: LinkGroup) -> Sentence:
     links = (LinkGroup(group.kind, fact, consumer, False, steps),)
     referents = words.referents(steps, [fact], consumer)
     if consumer == GOAL:
-        text = _sentence(f"{subject} {verb} in {words.fact(fact)}, which fulfills the goal")
+        text = sentence(f"{subject} {verb} in {words.fact(fact)}, which fulfills the goal")
         return Sentence(text, links, referents)
     if same:
         target = f"{target} (step {consumer})"
     which = "requires" if kind == "D" else "enables"
-    text = _sentence(f"{subject} {verb} in {words.fact(fact)}, which {which} {target}")
+    text = sentence(f"{subject} {verb} in {words.fact(fact)}, which {which} {target}")
     return Sentence(text, links, referents)
 
 
@@ -188,7 +191,7 @@ class _Index:
         return sorted(found, key=lambda g: (_consumer_order(g.consumer), g.fact))
 
 
-def _init_sentence(words: _Words, index: _Index, kind: str, consumer: Consumer) -> list[Sentence]:
+def _init_sentence(words: Words, index: _Index, kind: str, consumer: Consumer) -> list[Sentence]:
     groups = [group for group in index.consumed(consumer) if group.kind == kind and group.init]
     if not groups:
         return []
@@ -205,14 +208,14 @@ def _init_sentence(words: _Words, index: _Index, kind: str, consumer: Consumer) 
 def _said_once(sentences: Iterable[Sentence]) -> list[Sentence]:
     """Each text once, with the links and referents of every sentence that read so."""
     merged: dict[str, Sentence] = {}
-    for sentence in sentences:
-        first = merged.get(sentence.text)
+    for said in sentences:
+        first = merged.get(said.text)
         if first is None:
-            merged[sentence.text] = sentence
-        elif sentence is not first:
-            merged[sentence.text] = Sentence(
-                first.text, first.links + sentence.links,
-                tuple(dict.fromkeys(first.referents + sentence.referents)))
+            merged[said.text] = said
+        elif said is not first:
+            merged[said.text] = Sentence(
+                first.text, first.links + said.links,
+                tuple(dict.fromkeys(first.referents + said.referents)))
     return list(merged.values())
 
 
@@ -241,7 +244,7 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
     `order` "d-first" says why a step is required before what it makes possible, as the
     paper's demonstrator did; "e-first" the other way round (the paper's Sect. VII).
     """
-    words = _Words(task, lexicon)
+    words = Words(task, lexicon)
     index = _Index(explanation.link_groups)
     enabling: dict[int, Sentence] = {}  # one sentence per E-group, said by each producer
 
@@ -266,7 +269,7 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
 def causal_explanations(explanation: Explanation, task: Task,
                         lexicon: Lexicon) -> list[StepExplanation]:
     """The standard approach: every causal link read as intended (the paper's (1) and (2))."""
-    words = _Words(task, lexicon)
+    words = Words(task, lexicon)
     as_groups = [LinkGroup("E", c.fact, c.consumer, c.producer == INIT,
                            () if c.producer == INIT else (int(c.producer),))
                  for c in explanation.causal_links]
@@ -275,7 +278,7 @@ def causal_explanations(explanation: Explanation, task: Task,
     def intended(step: int, group: LinkGroup) -> Sentence:
         target = ("fulfills the goal" if group.consumer == GOAL
                   else f"enables {words.consumer(group.consumer)}")
-        text = _sentence(f"the robot executes {words.step(step)} in order to "
+        text = sentence(f"the robot executes {words.step(step)} in order to "
                          f"achieve {words.fact(group.fact)}, which {target}")
         return Sentence(text, (CausalLink(step, group.fact, group.consumer),),
                         words.referents([step], [group.fact], group.consumer))

@@ -43,6 +43,7 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Protocol
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
@@ -114,11 +115,7 @@ class _Step:
                 if last_producer < first:
                     return False
                 break
-        if not self.flipped_relaxed_reaches(negation):
-            return False
-        if self.flipped_greedy_reaches(negation):
-            return True
-        return None
+        return by_the_runs(self, negation)
 
     def flipped_relaxed_reaches(self, negation: int) -> bool:
         """Whether the relaxed run from s_t with negation ^ 1 negated reaches the goal.
@@ -144,10 +141,10 @@ class _Step:
         """Whether the greedy run from s_t with negation ^ 1 negated reaches the goal.
 
         It runs as the greedy run from s_t until a step reads the atom, or one that runs
-        writes it. A write first makes the two runs equal from there on; a read first is where
-        it starts, from that run's literals with the fact negated. The run from s_t is made
-        for the second question that gets here: for one alone, it would cost as much as the
-        question's own run (3SAT's steps ask one each).
+        writes it (Literals.departure). A write first makes the two runs equal from there on;
+        a read first is where it starts, from that run's literals with the fact negated. The
+        run from s_t is made for the second question that gets here: for one alone, it would
+        cost as much as the question's own run (3SAT's steps ask one each).
         """
         lits, t = self.lits, self.t
         if self._greedy is None:
@@ -156,23 +153,27 @@ class _Step:
                 fact = negation ^ 1
                 return lits.greedy_reaches((self.bits & ~(1 << fact)) | 1 << negation, t + 1)
             self._greedy = lits.greedy_trace(self.bits, t + 1)
-        final, ran, before = self._greedy
-        fact = negation ^ 1
-        read = lits.first_reader_after(fact, t)
-        written = lits.n + 1
-        for achievers in (lits.achievers[fact], lits.achievers[negation]):
-            for j in achievers[bisect_right(achievers, t):]:
-                if j >= min(read, written):
-                    break
-                if j in ran:
-                    written = j
-                    break
-        if written < read:
-            return lits.reaches_goal(final)
-        first = min(read, lits.n)
-        literals = before[first - t - 1] if first < lits.n else final
-        literals = (literals & ~(1 << fact)) | 1 << negation
+        departure = lits.departure(negation ^ 1, t, self._greedy)
+        if departure is None:
+            return lits.reaches_goal(self._greedy[0])
+        first, literals = departure
         return lits.greedy_reaches(literals, first)
+
+
+class _Runs(Protocol):
+    def flipped_relaxed_reaches(self, negation: int) -> bool: ...
+
+    def flipped_greedy_reaches(self, negation: int) -> bool: ...
+
+
+def by_the_runs(step: _Runs, negation: int) -> bool | None:
+    """The end of `demands` (of _Step and decisions_adl.AdlStep): no when the relaxed run with
+    the fact negated misses the goal, yes when the greedy run reaches it, else None."""
+    if not step.flipped_relaxed_reaches(negation):
+        return False
+    if step.flipped_greedy_reaches(negation):
+        return True
+    return None
 
 
 def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,

@@ -34,6 +34,7 @@ from bisect import bisect_left
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
+from aspexplain.decisions import by_the_runs
 from aspexplain.literals import Literals, bits_of
 from aspexplain.task import Fact, Formula, Junction, Step, Task
 
@@ -311,11 +312,7 @@ class AdlStep:
 
     def demands(self, negation: int) -> bool | None:
         """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
-        if not self.flipped_relaxed_reaches(negation):
-            return False
-        if self.flipped_greedy_reaches(negation):
-            return True
-        return None
+        return by_the_runs(self, negation)
 
     def flipped_relaxed_reaches(self, negation: int) -> bool:
         """The relaxed run from s_t with the fact negated, as the literals it has more

@@ -8,7 +8,7 @@ step are a few and/or operations. decisions_adl.py extends the runs beyond STRIP
 from __future__ import annotations
 
 from bisect import bisect_right
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Container, Iterable, Sequence
 
 from aspexplain.task import Fact, Task
 
@@ -188,6 +188,26 @@ class Literals:
             if j != skip and pre[j] & literals == pre[j]:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
+
+    def departure(self, fact: int, t: int, trace: tuple[int, Container[int], list[int]]
+                  ) -> tuple[int, int] | None:
+        """Where the greedy run from s_t with literal `fact` negated leaves the greedy run from
+        s_t itself (`trace`: greedy_trace's final literals, steps run and literals before each
+        step after t): the first step that reads the atom (n: the goal) and the literals the
+        negated run holds there. None when a step the run from s_t runs writes the atom before
+        anything reads it: from there on the two runs are one."""
+        negation = fact ^ 1
+        final, ran, before = trace
+        read = self.first_reader_after(fact, t)
+        for achievers in (self.achievers[fact], self.achievers[negation]):
+            for j in achievers[bisect_right(achievers, t):]:
+                if j >= read:
+                    break
+                if j in ran:
+                    return None
+        first = min(read, self.n)
+        literals = before[first - t - 1] if first < self.n else final
+        return first, (literals & ~(1 << fact)) | 1 << negation
 
     def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
         """The greedy run over `steps` (in order): run(start, i) tells whether it reaches the

@@ -102,10 +102,11 @@ class WitnessPool:
         del self.recent[:-RECENT]
         yes, tried = set(), 0
         for other in others:
-            if not (self.start(other) ^ start) & witness.read:
+            other_start = self.start(other)
+            if not (other_start ^ start) & witness.read:
                 yes.add(other)
             elif tried < TRIED:
                 tried += 1
-                if self.greedy(other, witness):
+                if witness.run(other_start, bisect_right(kept, other[1])):
                     yes.add(other)
         return yes

@@ -30,7 +30,7 @@ the atom, after which the two runs are one.
 
 from __future__ import annotations
 
-from bisect import bisect_left, bisect_right
+from bisect import bisect_left
 from collections.abc import Iterable
 
 from aspexplain import solver
@@ -111,27 +111,14 @@ def _flipped_greedy(lits: Literals, t: int, fact: int, final: int, ran: list[int
                     before: list[int]) -> tuple[int, ...] | None:
     """The steps of the greedy run from s_t with literal `fact` negated, if it reaches the
     goal; `final`, `ran` and `before` are the greedy run from s_t itself."""
-    negation = fact ^ 1
-    read = lits.first_reader_after(fact, t)
-    ran_set = set(ran)
-    written = lits.n + 1
-    for achievers in (lits.achievers[fact], lits.achievers[negation]):
-        for j in achievers[bisect_right(achievers, t):]:
-            if j >= min(read, written):
-                break
-            if j in ran_set:
-                written = j
-                break
-    if written < read:  # the run writes the atom before reading it: the two runs are one
+    departure = lits.departure(fact, t, (final, set(ran), before))
+    if departure is None:  # the run writes the atom before reading it: the two runs are one
         return tuple(ran) if lits.reaches_goal(final) else None
-    first = min(read, lits.n)
-    prefix = ran[:bisect_left(ran, first)]
-    literals = before[first - t - 1] if first < lits.n else final
-    literals = (literals & ~(1 << fact)) | 1 << negation
+    first, literals = departure
     final_flipped, ran_after, _ = lits.greedy_trace(literals, first)
     if not lits.reaches_goal(final_flipped):
         return None
-    return tuple(prefix + sorted(ran_after))
+    return tuple(ran[:bisect_left(ran, first)] + sorted(ran_after))
 
 
 def _both_literals(literals: int, even: int) -> int:

@@ -140,22 +140,29 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     by_step: dict[int, list[Question]] = {}
     for question in questions:
         by_step.setdefault(question[1], []).append(question)
-    if reuse is not None:
-        return _decide_reusing(instance + facts, by_step, deadline, progress, reuse)
-    control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
-                       instance + facts)
+    if reuse is None:
+        control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
+                           instance + facts)
+
+        def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
+            return _step_brave(control, step, asked, deadline)
+    else:
+        pool = reuse
+        control = _control(["--models=0"], encoding("witness.lp"), instance + facts)
+        # reading a symbol's arguments is a call into clingo each; a model shows hundreds of
+        # kept/1
+        steps = {a.symbol: a.symbol.arguments[0].number
+                 for a in control.symbolic_atoms.by_signature("kept", 1)}
+
+        def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
+            return _step_reusing(control, step, asked, deadline, pool, steps)
+
     answers: dict[Question, bool] = {}
     for step, asked in by_step.items():
-        witnessed: set[str] = set()
-
-        def keep(model: clingo.Model, witnessed: set[str] = witnessed) -> None:
-            witnessed.update(str(symbol) for symbol in model.symbols(shown=True))
-
-        finished = _enumerate(control, [(_start(step), True)], keep, deadline)
+        yes, finished = solve_step(step, asked)
         for question in asked:
-            yes = f"negate({_question_term(question)})" in witnessed
-            if yes or finished:
-                answers[question] = yes
+            if question in yes or finished:
+                answers[question] = question in yes
         progress()
         if not finished:
             break
@@ -166,23 +173,16 @@ def _start(step: int) -> clingo.Symbol:
     return clingo.Function("start", [clingo.Number(step)])
 
 
-def _decide_reusing(program: str, by_step: dict[int, list[Question]], deadline: Deadline,
-                    progress: Callable[[], None], reuse: Reuse) -> dict[Question, bool]:
-    """decide() with witnesses reused across questions (see there)."""
-    control = _control(["--models=0"], encoding("witness.lp"), program)
-    # reading a symbol's arguments is a call into clingo each; a model shows hundreds of kept/1
-    steps = {a.symbol: a.symbol.arguments[0].number
-             for a in control.symbolic_atoms.by_signature("kept", 1)}
-    answers: dict[Question, bool] = {}
-    for step, asked in by_step.items():
-        yes, finished = _step_reusing(control, step, asked, deadline, reuse, steps)
-        for question in asked:
-            if question in yes or finished:
-                answers[question] = question in yes
-        progress()
-        if not finished:
-            break
-    return answers
+def _step_brave(control: clingo.Control, step: int, asked: list[Question],
+                deadline: Deadline) -> tuple[set[Question], bool]:
+    """The plain search for one step: the brave consequences over negate/2 under start(T)."""
+    witnessed: set[str] = set()
+
+    def keep(model: clingo.Model) -> None:
+        witnessed.update(str(symbol) for symbol in model.symbols(shown=True))
+
+    finished = _enumerate(control, [(_start(step), True)], keep, deadline)
+    return {q for q in asked if f"negate({_question_term(q)})" in witnessed}, finished
 
 
 def _step_reusing(control: clingo.Control, step: int, asked: list[Question],

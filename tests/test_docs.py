@@ -55,6 +55,19 @@ def test_readme_main_job_runs() -> None:
     assert "(RefillFridge coke)" in result.stdout
 
 
+def _run_in(folder: Path, commands: list[str]) -> list[str]:
+    """Run each shell command in `folder` as a reader of asp/README.md would (this Python's
+    clingo on the PATH); each must succeed. Their outputs, in order."""
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    outputs = []
+    for command in commands:
+        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=folder,
+                                env=env, capture_output=True, text=True, check=False)
+        assert result.returncode == 0, (command, result.stderr)
+        outputs.append(result.stdout)
+    return outputs
+
+
 def _clingo_commands(folder: str) -> list[str]:
     commands = _blocks(ASP_README, "sh")[0].strip().splitlines()
     return [command.replace("examples/coke", f"examples/{folder}") for command in commands]
@@ -64,13 +77,7 @@ def _clingo_commands(folder: str) -> list[str]:
 def test_asp_readme_clingo_commands_give_the_python_links(folder: str, tmp_path: Path) -> None:
     shutil.copytree(REPO / "asp", tmp_path / "asp")
     shutil.copytree(EXAMPLES, tmp_path / "examples")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in _clingo_commands(folder):
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
+    outputs = _run_in(tmp_path, _clingo_commands(folder))
     expected = aspexplain.explain(*(EXAMPLES / folder / n for n in ("domain.pddl", "problem.pddl",
                                                                      "plan")))
     goal_time = len(expected.plan)
@@ -248,13 +255,7 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
     shutil.copytree(REPO / "asp", tmp_path / "asp")
     source = EXAMPLES / "door" if example == "door" else DATA / example
     shutil.copytree(source, tmp_path / "examples" / "door")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in _witness_commands(tmp_path):
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
+    outputs = _run_in(tmp_path, _witness_commands(tmp_path))
     task = load(*(source / name for name in ("domain.pddl", "problem.pddl", "plan"))).task
     reference = Reference(task)
     facts = fact_index(task)

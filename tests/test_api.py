@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import math
 import shutil
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -85,7 +84,7 @@ def test_to_json_is_a_dict_that_dumps_to_the_cli_json() -> None:
 def test_plan_explainer_json_lists_what_is_undecided() -> None:
     whole = aspexplain.explain(*FILES)
     assert "UNDECIDED" not in json.loads(to_plan_explainer(whole, whole.explanations))
-    cut = replace(whole, undecided=(Demander("(not (served coke))", 0),), undecided_steps=(1,),
+    cut = whole._replace(undecided=(Demander("(not (served coke))", 0),), undecided_steps=(1,),
                   unexamined_steps=(1,))
     data = json.loads(to_plan_explainer(cut, cut.explanations))
     assert list(data) == ["D-LINKS", "E-LINKS", "VERBALIZATION", "UNDECIDED"]

@@ -9,7 +9,6 @@ brute force's shortest.
 from __future__ import annotations
 
 import json
-from dataclasses import replace
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -66,7 +65,7 @@ def runs_from_negated(task: Task, state: frozenset[Atom], fact: Fact, t: int,
     if not (fact.holds_in(state) and list(steps) == sorted(set(steps))
             and all(t < j < len(task.steps) for j in steps)):
         return False
-    flipped = replace(task, init=state ^ {fact.atom},
+    flipped = task._replace(init=state ^ {fact.atom},
                       steps=tuple(task.steps[j] for j in steps))
     try:
         validate(flipped, "<witness>")

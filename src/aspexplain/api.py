@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
-from dataclasses import replace
 from pathlib import Path
 
 from aspexplain import solver
@@ -107,8 +106,7 @@ def explain_task(
         causal_only=causal_only,
     )
     words = lexicon or Lexicon()
-    return replace(
-        computed,
+    return computed._replace(
         explanations=tuple(explanations(computed, task, words)),
         causal_explanations=tuple(causal_explanations(computed, task, words)),
     )

@@ -148,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
                       f"aspexplain: error: {message} (see {self.prog} --help)\n")
 
     parser = Parser(
-        prog="aspexplain",
+        prog="aspexplain", formatter_class=_lazy_width(argparse.HelpFormatter),
         description="Explain a task plan step by step: E-links (enables) and D-links (demands), "
         "computed with counterfactual reasoning in ASP.",
         epilog="'aspexplain COMMAND --help' shows each command's inputs, examples and exit codes.",
@@ -157,10 +157,10 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                      parser_class=Parser)
     subparsers = {}
+    raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():
         sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
-                                  epilog=_epilog(examples, done, codes),
-                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+                                  epilog=_epilog(examples, done, codes), formatter_class=raw)
         sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",
@@ -206,8 +206,28 @@ def build_parser() -> argparse.ArgumentParser:
     cli_words.add_word_options(explain, _step_number)
     cli_words.add_lexicon_command(
         commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
-        _limit("--max-input-mb", "MB"))
+        _limit("--max-input-mb", "MB"), raw)
     return parser
+
+
+def _lazy_width(base: type[argparse.HelpFormatter]) -> type[argparse.HelpFormatter]:
+    """`base`, asking the terminal's width only when it writes help. argparse makes a
+    formatter for every option it adds, and the first one imports shutil for the width, which
+    costs milliseconds of every start-up; the width matters only to format_help."""
+
+    class Formatter(base):  # type: ignore[valid-type,misc]  # a class made at run time
+        def __init__(self, prog: str) -> None:
+            super().__init__(prog, width=80)  # a stand-in, until format_help
+
+        def format_help(self) -> str:
+            import shutil
+
+            # argparse's own defaults (HelpFormatter.__init__ with width=None), set late
+            self._width = shutil.get_terminal_size().columns - 2
+            self._max_help_position = min(24, max(self._width - 20, 2 * 2))
+            return str(super().format_help())
+
+    return Formatter
 
 
 def _limit(name: str, unit: str) -> Callable[[str], float]:

@@ -52,9 +52,10 @@ def add_word_options(explain: argparse.ArgumentParser,
 
 
 def add_lexicon_command(commands: argparse._SubParsersAction[argparse.ArgumentParser],
-                        epilog: str, max_input: Callable[[str], float]) -> None:
-    """`aspexplain lexicon DOMAIN [PROBLEM]`; `epilog` lists its examples and exit codes."""
-    import argparse
+                        epilog: str, max_input: Callable[[str], float],
+                        formatter: type[argparse.HelpFormatter]) -> None:
+    """`aspexplain lexicon DOMAIN [PROBLEM]`; `epilog` lists its examples and exit codes;
+    `formatter` writes its help as the other commands' (cli_parser)."""
     import textwrap
 
     from aspexplain.limits import DEFAULT_MAX_INPUT_MB
@@ -66,7 +67,7 @@ def add_lexicon_command(commands: argparse._SubParsersAction[argparse.ArgumentPa
             "false) and action of DOMAIN and, with PROBLEM, every object, commented. Loaded "
             "unchanged it words explanations exactly as no lexicon does; edit what reads "
             "badly.", 78),
-        epilog=epilog, formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=epilog, formatter_class=formatter)
     sub.add_argument("inputs", nargs="+", metavar="INPUT",
                      help="DOMAIN, or DOMAIN PROBLEM (files, or '-' for one on standard input)")
     sub.add_argument("--max-input-mb", type=max_input, default=DEFAULT_MAX_INPUT_MB,
@@ -150,11 +151,9 @@ def ordered(arguments: argparse.Namespace, explanation: Explanation, loaded: Loa
     """The explanation with its paragraphs in --order (before --why adds to them)."""
     if arguments.order == "d-first" or arguments.links == "causal":
         return explanation
-    from dataclasses import replace
-
     from aspexplain.verbalize import explanations
 
-    return replace(explanation, explanations=tuple(
+    return explanation._replace(explanations=tuple(
         explanations(explanation, loaded.task, lexicon, arguments.order)))
 
 

@@ -42,7 +42,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from typing import Protocol
 
 from aspexplain import solver
@@ -54,15 +53,24 @@ from aspexplain.solver import Question
 from aspexplain.task import Fact, Task
 
 
-@dataclass
 class Decisions:
-    """What was decided: demanders and superfluous steps, and the questions left undecided."""
+    """What was decided: demanders and superfluous steps, and the questions left undecided.
+    Filled in as they are decided (the deadline may look at them meanwhile)."""
 
-    demanders: set[tuple[Fact, int]] = field(default_factory=set)
-    superfluous_steps: set[int] = field(default_factory=set)
-    undecided: set[tuple[Fact, int]] = field(default_factory=set)
-    undecided_steps: set[int] = field(default_factory=set)
-    unexamined_steps: set[int] = field(default_factory=set)
+    def __init__(self) -> None:
+        self.demanders: set[tuple[Fact, int]] = set()
+        self.superfluous_steps: set[int] = set()
+        self.undecided: set[tuple[Fact, int]] = set()
+        self.undecided_steps: set[int] = set()
+        self.unexamined_steps: set[int] = set()
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Decisions) and vars(self) == vars(other)
+
+    __hash__ = None  # type: ignore[assignment]  # it changes as questions are decided
+
+    def __repr__(self) -> str:
+        return f"Decisions({', '.join(f'{k}={v!r}' for k, v in vars(self).items())})"
 
 
 class _Step:

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from bisect import bisect_left
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from aspexplain.decisions import by_the_runs
 from aspexplain.literals import Literals, bits_of
@@ -67,8 +67,7 @@ def _compile(tree: _Tree) -> _Node:
     return test
 
 
-@dataclass(frozen=True)
-class _Effect:
+class _Effect(NamedTuple):
     """A conditional effect: its condition (a literal mask and nodes), what it sets."""
 
     mask: int
@@ -77,8 +76,7 @@ class _Effect:
     neg: int  # the false literals of the atoms it deletes
 
 
-@dataclass(frozen=True)
-class _Action:
+class _Action(NamedTuple):
     mask: int
     nodes: tuple[_Node, ...]
     pos: int

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Literal, overload
+from typing import Any, Literal, NamedTuple, overload
 
 INIT: Literal["init"] = "init"
 GOAL: Literal["goal"] = "goal"
@@ -22,8 +21,7 @@ def _consumer_key(consumer: Consumer) -> tuple[int, int]:
     return (1, 0) if consumer == GOAL else (0, int(consumer))
 
 
-@dataclass(frozen=True)
-class Link:
+class Link(NamedTuple):
     """An E-link (producer enables consumer) or D-link (producer's fact demands consumer).
 
     `fact` is in PDDL form, `(inFridge coke)` or `(not (inFridge coke))`.
@@ -88,8 +86,7 @@ class StepSpan(Sequence[int]):
         return f"StepSpan({tuple(self)!r})"
 
 
-@dataclass(frozen=True)
-class LinkGroup:
+class LinkGroup(NamedTuple):
     """Every link of one kind that carries `fact` to `consumer`: one from Init when `init`,
     and one from each of `steps` (in plan order). A fact re-produced by many steps is one
     group per consumer, which keeps explanations linear in the plan; `links()` spells it out.
@@ -113,8 +110,7 @@ class LinkGroup:
         return (_consumer_key(self.consumer), self.fact, self.kind)
 
 
-@dataclass(frozen=True)
-class CausalLink:
+class CausalLink(NamedTuple):
     """The nearest producer of a precondition or goal fact (the standard approach)."""
 
     producer: Producer
@@ -128,8 +124,7 @@ class CausalLink:
         return {"producer": self.producer, "fact": self.fact, "consumer": self.consumer}
 
 
-@dataclass(frozen=True)
-class Demander:
+class Demander(NamedTuple):
     """Had `fact` not held before `step`, a subsequence of the later steps reaches the goal."""
 
     fact: str
@@ -142,8 +137,7 @@ class Demander:
         return {"fact": self.fact, "step": self.step}
 
 
-@dataclass(frozen=True)
-class Sentence:
+class Sentence(NamedTuple):
     """One sentence of an explanation, the links it words and the objects it mentions.
 
     `links` are the link groups it words (for the causal contrast, causal links), in JSON one
@@ -170,8 +164,7 @@ class Sentence:
         return {"text": self.text, "links": links, "referents": list(self.referents)}
 
 
-@dataclass(frozen=True)
-class StepExplanation:
+class StepExplanation(NamedTuple):
     """The words for one step: its index, its action as in the plan, and the sentences.
 
     A last entry with action "goal" holds what Init alone contributes to the goal, if anything.
@@ -188,16 +181,7 @@ class StepExplanation:
                 "sentences": [sentence.to_json() for sentence in self.sentences]}
 
 
-@dataclass(frozen=True)
-class Explanation:
-    """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON.
-
-    When a time limit cut the search short, `undecided` holds the (fact, step) questions left
-    open (such a fact is neither in `demanders` nor behind an E-link), `unexamined_steps` the
-    steps none of whose facts were decided, and `undecided_steps` the steps not known to be
-    superfluous or not. With `causal_only`, only the causal links were computed.
-    """
-
+class _ExplanationFields(NamedTuple):
     plan: tuple[str, ...]
     link_groups: tuple[LinkGroup, ...]
     causal_links: tuple[CausalLink, ...]
@@ -209,6 +193,19 @@ class Explanation:
     causal_only: bool = False
     explanations: tuple[StepExplanation, ...] = ()
     causal_explanations: tuple[StepExplanation, ...] = ()
+
+
+class Explanation(_ExplanationFields):
+    """Everything aspexplain computes for one valid plan; lists are sorted as in the JSON.
+
+    When a time limit cut the search short, `undecided` holds the (fact, step) questions left
+    open (such a fact is neither in `demanders` nor behind an E-link), `unexamined_steps` the
+    steps none of whose facts were decided, and `undecided_steps` the steps not known to be
+    superfluous or not. With `causal_only`, only the causal links were computed.
+
+    A named tuple of those, as every value here, with a __dict__ beside it for `links`, which
+    is spelled out once (a subclass without __slots__): `_replace` makes a new one.
+    """
 
     @property
     def complete(self) -> bool:

@@ -25,9 +25,10 @@ from __future__ import annotations
 
 import codecs
 import re
-import tomllib
-from dataclasses import dataclass, field
+from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
+from typing import NamedTuple
 
 from aspexplain.errors import AspexplainError, Location
 from aspexplain.naming import action_template, object_words, predicate_template, words
@@ -48,14 +49,17 @@ def words_of(name: str) -> str:
     return " ".join(words(name))
 
 
-@dataclass(frozen=True)
-class Lexicon:
+_NOTHING: Mapping[str, str] = MappingProxyType({})
+
+
+class Lexicon(NamedTuple):
     """Phrases by lower-cased name; an empty lexicon words everything by default."""
 
-    objects: dict[str, str] = field(default_factory=dict)
-    true_phrases: dict[str, str] = field(default_factory=dict)
-    false_phrases: dict[str, str] = field(default_factory=dict)
-    actions: dict[str, str] = field(default_factory=dict)
+    # the defaults are shared by every Lexicon() and never written: load_lexicon fills its own
+    objects: Mapping[str, str] = _NOTHING
+    true_phrases: Mapping[str, str] = _NOTHING
+    false_phrases: Mapping[str, str] = _NOTHING
+    actions: Mapping[str, str] = _NOTHING
 
     def object(self, name: str) -> str:
         return self.objects.get(name.lower()) or object_words(name)
@@ -182,6 +186,8 @@ _ASSIGN = re.compile(rf"[ \t]*({_DOTTED})[ \t]*=")
 
 def _key_path(dotted: str) -> tuple[str, ...]:
     """`a."b c".d` -> ('a', 'b c', 'd'), with TOML's own quoting and escapes."""
+    import tomllib  # here, not at the top: explaining without a lexicon file never reads TOML
+
     try:
         table: object = tomllib.loads(f"{dotted} = 0")
     except tomllib.TOMLDecodeError:
@@ -251,6 +257,8 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
     objects and the domain's constants, the only ones whose entries are kept."""
     file = str(path)
     text = _read_text(path)
+    import tomllib  # here, not at the top: explaining without a lexicon file never reads TOML
+
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -261,7 +269,7 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
         raise LexiconError(f"not valid TOML: {message}", location) from None
     except RecursionError:  # tomllib recurses once per nested array or inline table
         raise LexiconError("not valid TOML: nested too deeply", Location(file)) from None
-    lexicon = Lexicon()
+    lexicon = Lexicon({}, {}, {}, {})  # its own tables, which _add_entry fills
     for section, entries in data.items():
         if section not in SECTIONS:
             raise LexiconError(f"unknown section '{_shown(section)}' (expected one of: "
@@ -282,6 +290,12 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
     return lexicon
 
 
+def _table(phrases: Mapping[str, str]) -> dict[str, str]:
+    """One of the tables load_lexicon made for the lexicon it fills."""
+    assert isinstance(phrases, dict)
+    return phrases
+
+
 def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: Domain,
                objects: dict[str, str]) -> None:
     name, shown = key.lower(), _shown(key)
@@ -291,12 +305,12 @@ def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: 
         # of its problems, so such an object is ignored, not an error, but a bad phrase still is.
         phrase = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
         if name in objects:
-            lexicon.objects[name] = phrase
+            _table(lexicon.objects)[name] = phrase
     elif section == "actions":
         if name not in domain.actions:
             raise _EntryError(f"unknown action '{shown}'")
         arity = len(domain.actions[name].parameters)
-        lexicon.actions[name] = _check_phrase(value, arity, f"action '{shown}'")
+        _table(lexicon.actions)[name] = _check_phrase(value, arity, f"action '{shown}'")
     else:
         if name not in domain.predicates:
             raise _EntryError(f"unknown predicate '{shown}'")
@@ -307,6 +321,7 @@ def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: 
             if polarity not in ("true", "false"):
                 raise _EntryError(f"predicate '{shown}' has unknown key '{_shown(polarity)}' "
                                   "(expected true, false)", polarity)
-            phrases = lexicon.true_phrases if polarity == "true" else lexicon.false_phrases
+            phrases = _table(lexicon.true_phrases if polarity == "true"
+                             else lexicon.false_phrases)
             phrases[name] = _check_phrase(template, arity, f"predicate '{shown}' ({polarity})",
                                           polarity)

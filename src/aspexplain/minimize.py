@@ -8,8 +8,7 @@ that left out one more step would be a shorter valid subsequence of the plan.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
@@ -17,8 +16,7 @@ from aspexplain.instance import instance_facts
 from aspexplain.task import Task
 
 
-@dataclass(frozen=True)
-class Minimized:
+class Minimized(NamedTuple):
     """The plan, the steps a shortest valid subsequence keeps, and whether it is proven
     shortest (a time limit can stop the search at the shortest found so far)."""
 

@@ -5,7 +5,7 @@ Kept apart from the reader so that grounding, lexicons and the reader's modules 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from aspexplain.errors import Location
 
@@ -13,44 +13,40 @@ ROOT_TYPE = "object"
 TOTAL_COST = "total-cost"
 
 
-@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
-class Name:
+class Name(NamedTuple):
     """A declared name: canonical spelling and where it was declared."""
 
     text: str
     location: Location
 
 
-@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
-class TypedName:
+class TypedName(NamedTuple):
     """A parameter, constant or object with the types it may have (`either` gives several)."""
 
     name: Name
     types: tuple[str, ...]
 
 
-@dataclass(frozen=True)
-class AtomTemplate:
+class AtomTemplate(NamedTuple):
     """`(pred t1 .. tk)` where each term is a `?variable` or a constant name, lower-cased."""
 
     predicate: str
     terms: tuple[str, ...]
     location: Location
     # each term as written and where: a name declared nowhere is reported, and then used,
-    # with the spelling and place of its first use
-    written: tuple[Name, ...] = field(default=(), compare=False, repr=False)
+    # with the spelling and place of its first use (fixed by `location`, so comparing it too
+    # changes no comparison)
+    written: tuple[Name, ...] = ()
 
 
-@dataclass(frozen=True)
-class LiteralTemplate:
+class LiteralTemplate(NamedTuple):
     """An atom template or its negation; predicate '=' is equality."""
 
     atom: AtomTemplate
     positive: bool
 
 
-@dataclass(frozen=True)
-class FormulaTemplate:
+class FormulaTemplate(NamedTuple):
     """A condition beyond a literal (ADL): `op` is and, or, not, imply, exists or forall;
     `parts` are literals and formulas; a quantifier binds `variables` over `parts[0]`."""
 
@@ -63,8 +59,7 @@ class FormulaTemplate:
 Condition = LiteralTemplate | FormulaTemplate
 
 
-@dataclass(frozen=True)
-class EffectTemplate:
+class EffectTemplate(NamedTuple):
     """A `forall` effect (with `variables`) or a `when` (with a `condition`, a conjunction),
     or both nested: the plain effects `add` and `delete` and the `nested` ones happen for
     each binding of the variables, when the condition holds."""
@@ -77,14 +72,12 @@ class EffectTemplate:
     nested: tuple[EffectTemplate, ...] = ()
 
 
-@dataclass(frozen=True)
-class Predicate:
+class Predicate(NamedTuple):
     name: Name
     parameters: tuple[TypedName, ...]
 
 
-@dataclass(frozen=True)
-class Action:
+class Action(NamedTuple):
     name: Name
     parameters: tuple[TypedName, ...]
     precondition: tuple[LiteralTemplate, ...]
@@ -95,8 +88,7 @@ class Action:
     effects: tuple[EffectTemplate, ...] = ()
 
 
-@dataclass(frozen=True)
-class Domain:
+class Domain(NamedTuple):
     name: str
     file: str
     requirements: frozenset[str]
@@ -131,8 +123,7 @@ class Domain:
         return False
 
 
-@dataclass(frozen=True, slots=True)  # slots: a large problem has millions
-class GroundLiteral:
+class GroundLiteral(NamedTuple):
     """A ground literal of the problem (init or goal), names lower-cased."""
 
     predicate: str
@@ -141,8 +132,7 @@ class GroundLiteral:
     location: Location
 
 
-@dataclass(frozen=True)
-class Problem:
+class Problem(NamedTuple):
     name: str
     file: str
     domain_name: str

@@ -13,8 +13,7 @@ producers it stands for.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from aspexplain.explanation import INIT, Consumer, Explanation, Producer
 from aspexplain.lexicon import Lexicon
@@ -29,8 +28,7 @@ KIND_NAMES = {"E": "E-link", "D": "D-link", "C": "causal link"}
 Phrases = Callable[[str], str]
 
 
-@dataclass(frozen=True)
-class Arc:
+class Arc(NamedTuple):
     """One link as drawn: `fact` in PDDL form, `phrase` its words from the lexicon.
 
     `producers` is how many producers of the group this arc stands for: 1, unless the plan

@@ -7,7 +7,7 @@ comments, blank lines, optional `N:` step prefixes and `[duration]` suffixes, in
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from aspexplain.errors import Location, PlanError
 from aspexplain.sexpr import LINE_BREAK
@@ -17,8 +17,7 @@ _STEP = re.compile(
 )
 
 
-@dataclass(frozen=True)
-class PlanStep:
+class PlanStep(NamedTuple):
     """A step as written: action name and arguments, with where it stands."""
 
     action: str

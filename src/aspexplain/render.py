@@ -5,7 +5,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from aspexplain import jsontext
 from aspexplain.explanation import GOAL, INIT, Explanation, Link, StepExplanation
 from aspexplain.verbalize import DASH
 
@@ -35,6 +34,8 @@ def undecided_text(explanation: Explanation) -> str:
 
 
 def _dump(data: dict[str, Any]) -> str:
+    from aspexplain import jsontext  # json's import is paid only for JSON output
+
     return jsontext.dumps(data)
 
 

@@ -16,10 +16,11 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from functools import cache
 from html import escape
 from importlib import resources
+from types import MappingProxyType
+from typing import NamedTuple
 
 from aspexplain.explanation import GOAL, Consumer, Explanation, Producer, StepExplanation
 from aspexplain.pictures import Phrases, causal_arcs, link_arcs, link_count
@@ -34,8 +35,7 @@ _HIDDEN = " hidden"
 LinkKey = tuple[str, Producer, str, Consumer]  # kind, producer, fact (PDDL), consumer
 
 
-@dataclass(frozen=True)
-class ReportExtras:
+class ReportExtras(NamedTuple):
     """What the report shows beside the links and paragraphs, when it is known.
 
     `summary`: an account of the whole plan, shown above the timeline. `step_notes`: more
@@ -45,8 +45,8 @@ class ReportExtras:
     """
 
     summary: str | None = None
-    step_notes: Mapping[int, Sequence[str]] = field(default_factory=dict)
-    link_notes: Mapping[LinkKey, str] = field(default_factory=dict)
+    step_notes: Mapping[int, Sequence[str]] = MappingProxyType({})
+    link_notes: Mapping[LinkKey, str] = MappingProxyType({})
 
 
 @cache

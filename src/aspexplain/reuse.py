@@ -29,8 +29,7 @@ from __future__ import annotations
 
 from bisect import bisect_right
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from aspexplain.solver import Question
 from aspexplain.task import Fact
@@ -49,8 +48,7 @@ class Runs(Protocol):
     def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]: ...
 
 
-@dataclass(frozen=True)
-class _Witness:
+class _Witness(NamedTuple):
     kept: tuple[int, ...]
     start: int  # the start it was found from
     read: int  # the start literals its run reads before writing them

@@ -6,11 +6,9 @@ leaves it.
 
 from __future__ import annotations
 
-import logging
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import clingo
 
@@ -19,8 +17,6 @@ from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
 from aspexplain.plan_uses import plan_uses_facts
 from aspexplain.task import Fact, Task
-
-log = logging.getLogger("aspexplain.clingo")
 
 INIT_PRODUCER = -1  # how an Init producer comes back from the encodings
 
@@ -41,8 +37,7 @@ class Reuse(Protocol):
               others: Iterable[Question]) -> set[Question]: ...
 
 
-@dataclass(frozen=True)
-class RawLink:
+class RawLink(NamedTuple):
     """A link as the encodings give it: producer -1 is Init; consumer len(plan) is the goal."""
 
     producer: int
@@ -52,7 +47,10 @@ class RawLink:
 
 def _on_message(code: clingo.MessageCode, message: str) -> None:
     # An unsafe or ill-formed program, or an undefined atom, is a bug of ours: tests fail on it.
-    log.warning("clingo %s: %s", code.name, message.strip())
+    # logging is imported here, as it is needed: importing it costs start-up time every run.
+    import logging
+
+    logging.getLogger("aspexplain.clingo").warning("clingo %s: %s", code.name, message.strip())
 
 
 def _control(arguments: list[str], root: Path, program: str) -> clingo.Control:
@@ -240,8 +238,7 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     return symbols
 
 
-@dataclass(frozen=True)
-class Windows:
+class Windows(NamedTuple):
     """The links as the encodings give them (link_windows.lp).
 
     `e` and `d` map (fact, consumer) to the last step before the consumer that made the fact

@@ -15,9 +15,8 @@ import errno
 import gc
 import os
 import re
-from dataclasses import dataclass
 from pathlib import Path
-from typing import BinaryIO
+from typing import BinaryIO, NamedTuple
 
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
@@ -37,8 +36,7 @@ _TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
 STDIN_NAME = "<stdin>"
 
 
-@dataclass(frozen=True)
-class Text:
+class Text(NamedTuple):
     """An input's text and the name errors should use for it."""
 
     text: str
@@ -127,8 +125,7 @@ def read_pddl(source: Source | Text, kind: str, max_mb: float) -> Text:
     return read_file(Path(source), max_mb)
 
 
-@dataclass(frozen=True)
-class Loaded:
+class Loaded(NamedTuple):
     """A parsed, grounded input, with the warnings reading it produced."""
 
     domain: Domain

@@ -8,12 +8,11 @@ negation normal form) and conditional effects, and the goal may have formulas.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 
-@dataclass(frozen=True, order=True, slots=True)  # slots: a large problem has millions
-class Atom:
+class Atom(NamedTuple):
     """A ground atom, names in their canonical (declared) spelling: `(inFridge coke)`."""
 
     predicate: str
@@ -23,8 +22,7 @@ class Atom:
         return "(" + " ".join((self.predicate, *self.args)) + ")"
 
 
-@dataclass(frozen=True, order=True)
-class Fact:
+class Fact(NamedTuple):
     """An atom or its negation: `(inFridge coke)` or `(not (inFridge coke))`."""
 
     atom: Atom
@@ -40,8 +38,7 @@ class Fact:
         return (self.atom in state) == self.positive
 
 
-@dataclass(frozen=True)
-class Junction:
+class Junction(NamedTuple):
     """An `and` or `or` of formulas, in negation normal form, ground and free of constants.
 
     `quantified` marks one that a quantifier expanded (its parts are the instances), so that
@@ -50,7 +47,17 @@ class Junction:
 
     kind: str  # "and" or "or"
     parts: tuple[Formula, ...]
-    quantified: bool = field(default=False, compare=False)
+    quantified: bool = False
+
+    # `quantified` is not compared: it says how the junction was written, not what it means
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Junction) and self[:2] == other[:2]
+
+    def __ne__(self, other: object) -> bool:
+        return not self == other
+
+    def __hash__(self) -> int:
+        return hash(self[:2])
 
     def __str__(self) -> str:
         return "(" + " ".join((self.kind, *(str(p) for p in self.parts))) + ")"
@@ -99,8 +106,7 @@ def _literals(formulas: Iterable[Formula]) -> Iterable[Fact]:
             yield from formula.literals()
 
 
-@dataclass(frozen=True)
-class Conditional:
+class Conditional(NamedTuple):
     """`(when condition add... (not delete)...)`, ground: the condition is a conjunction of
     facts and formulas (never empty: an unconditional effect is a plain one)."""
 
@@ -115,8 +121,7 @@ class Conditional:
         return _literals(self.condition)
 
 
-@dataclass(frozen=True)
-class Step:
+class Step(NamedTuple):
     """Step `index` of the plan, its action grounded: precondition facts, add and delete atoms.
 
     `line` is the plan file line the step came from (0 when unknown), for error messages.
@@ -190,15 +195,20 @@ class Step:
         )
 
 
-@dataclass(frozen=True)
-class Task:
-    """Initial state (closed world), goal facts, and the plan's ground steps."""
-
+class _TaskFields(NamedTuple):
     init: frozenset[Atom]
     goal: tuple[Fact, ...]
     steps: tuple[Step, ...]
-    atoms: tuple[Atom, ...] = field(default=())
+    atoms: tuple[Atom, ...] = ()
     goal_formulas: tuple[Junction, ...] = ()
+
+
+class Task(_TaskFields):
+    """Initial state (closed world), goal facts, and the plan's ground steps.
+
+    A named tuple of those, as every value here, with a __dict__ beside it for what it caches
+    (a subclass without __slots__): `_replace` makes a new task, with nothing cached.
+    """
 
     @staticmethod
     def build(init: Iterable[Atom], goal: Iterable[Fact], steps: Iterable[Step],

@@ -20,8 +20,8 @@ E, D, C (causal). Coordinates are integers, so the same plan gives the same byte
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from html import escape
+from typing import NamedTuple
 
 from aspexplain.explanation import GOAL, INIT, Consumer, Producer
 from aspexplain.pictures import KIND_NAMES, Arc, by_ends, node_name
@@ -33,8 +33,7 @@ LABELLED_GAP = 120  # from this gap on, boxes name their action and arcs their f
 MAX_STACK = 8  # arcs between the same two boxes stacked one above the other, at most
 
 
-@dataclass(frozen=True)
-class Layout:
+class Layout(NamedTuple):
     """Where things go for a plan of some length (`layout_of`): box centres `gap` apart,
     arcs starting at the boxes' edges; `labelled` boxes name their action."""
 
@@ -89,8 +88,7 @@ def _shortened(text: str, width: int) -> str:
     return text if len(text) <= fits else text[:fits - 1] + "\N{HORIZONTAL ELLIPSIS}"
 
 
-@dataclass(frozen=True)
-class _Rise:
+class _Rise(NamedTuple):
     arc: Arc
     rise: int  # the arc's height above (or depth below) the line, in pixels
 

@@ -11,8 +11,7 @@ goal facts it serves through chains of E-links (src/aspexplain/chains.py).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, NamedTuple
 
 from aspexplain import solver
 from aspexplain.chains import goal_facts_served
@@ -79,11 +78,11 @@ def with_counterfactuals(explanation: Explanation, sentences: dict[int, list[Sen
                          ) -> Explanation:
     """The explanation with each step's counterfactual sentences after its paragraph."""
     entries = tuple(
-        replace(entry, text=" ".join([entry.text, *(s.text for s in sentences[entry.step])]),
+        entry._replace(text=" ".join([entry.text, *(s.text for s in sentences[entry.step])]),
                 sentences=(*entry.sentences, *sentences[entry.step]))
         if entry.action != "goal" and entry.step in sentences else entry
         for entry in explanation.explanations)
-    return replace(explanation, explanations=entries)
+    return explanation._replace(explanations=entries)
 
 
 def with_witnesses(data: dict[str, Any], task: Task, found: Witnesses) -> dict[str, Any]:
@@ -126,8 +125,7 @@ def step_number(task: Task, text: str) -> int:
     raise UsageError(f"step '{text}' is neither a step number nor a step of the plan")
 
 
-@dataclass(frozen=True)
-class Answer:
+class Answer(NamedTuple):
     """Everything about one step of a plan; see the module docstring."""
 
     step: int
@@ -153,7 +151,7 @@ def _without(task: Task, step: int) -> str | None:
     """VAL's message for the plan without `step` (None when that plan is valid)."""
     rest = tuple(s for s in task.steps if s.index != step)
     try:
-        validate(replace(task, steps=rest), "")
+        validate(task._replace(steps=rest), "")
     except InvalidPlanError as error:
         return error.message
     return None

@@ -78,8 +78,8 @@ class _Step:
 
     def __init__(self, lits: Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
-        relaxed, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
-        self.relaxed = relaxed
+        self.relaxed_run = lits.relaxed_without(t, bits)
+        relaxed = self.relaxed = self.relaxed_run.final
         self._greedy: tuple[int, set[int], list[int]] | None = None
         self._greedy_asked = False
         # the (at most two) goal facts the relaxed run without step t misses whose last
@@ -132,13 +132,12 @@ class _Step:
         s_t fires, so it starts there, from that run's literals: the negated fact taken out
         (unless a step that fired before put it back) and its negation put in.
         """
-        lits, t = self.lits, self.t
+        lits, t, run = self.lits, self.t, self.relaxed_run
         fact = negation ^ 1
         first = min(lits.first_reader_after(fact, t), lits.n)
-        literals = self.relaxed_before[first - t - 1] if first < lits.n else self.relaxed
+        literals = run.before(first)
         achievers = lits.achievers[fact]
-        pre, before = lits.pre_bits, self.relaxed_before
-        back = any(pre[j] & before[j - t - 1] == pre[j] for j in
+        back = any(run.fired(j) for j in
                    achievers[bisect_right(achievers, t):bisect_left(achievers, first)])
         if not back:
             literals &= ~(1 << fact)

@@ -30,6 +30,36 @@ def ones(bits: int) -> list[int]:
     return literals
 
 
+_BLOCK = 64  # steps per block of made_between
+
+
+class RelaxedTrace:
+    """Literals.relaxed_without's run from s_t: every step after t up to `cut` fires, and
+    from `cut` on the literals before each step are kept; `final` is what it ends with."""
+
+    __slots__ = ("_after", "_lits", "_state", "_t", "cut", "final")
+
+    def __init__(self, lits: Literals, t: int, state: int, cut: int, after: list[int],
+                 final: int) -> None:
+        self._lits, self._t, self._state = lits, t, state
+        self.cut, self._after, self.final = cut, after, final
+
+    def before(self, j: int) -> int:
+        """The literals before step j (t < j <= n; before n: the final ones)."""
+        if j == self._lits.n:
+            return self.final
+        if j > self.cut:
+            return self._after[j - self.cut]
+        return self._state | self._lits.made_between(self._t + 1, j)
+
+    def fired(self, j: int) -> bool:
+        """Whether step j (after t) fired: its preconditions were among the literals before it."""
+        if j < self.cut:
+            return True
+        pre = self._lits.pre_bits[j]
+        return pre & self._after[j - self.cut] == pre
+
+
 class Literals:
     """The task with atoms numbered, so that states and runs are sets of small integers."""
 
@@ -77,6 +107,7 @@ class Literals:
         self.plan_bits = [bits_of(self.init)]
         for j in range(self.n):
             self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
+        self._blocks: tuple[list[int], list[int], list[int]] | None = None  # made_between
 
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
         """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
@@ -124,17 +155,78 @@ class Literals:
                 literals |= eff[j]
         return literals
 
-    def relaxed_trace(self, start: int, first: int) -> tuple[int, list[int]]:
-        """As relaxed_final, and the literals before each step from `first` on (step j fired
-        exactly when its preconditions are among those before it)."""
-        literals = start
+    def relaxed_without(self, t: int, state: int) -> RelaxedTrace:
+        """The relaxed run from s_t (`state`, as bits) over the steps after t.
+
+        Until the first step that does not fire, it needs no run: every step fires, so the
+        literals before step j are s_t and what steps t+1..j-1 make (made_between). That step
+        is found from step t's effects alone. The plan is valid, so every precondition of a
+        step j > t holds in s_j, and every literal of s_j is in s_t or made by one of steps
+        t..j-1. While every step after t fires, step j lacks precondition l exactly when
+        step t made l, l is false in s_t, and none of steps t+1..j-1 makes it. So the first
+        step that does not fire is the earliest first consumer after t of such an l (a literal
+        of step t's effects, false in s_t) that comes no later than l's first achiever after
+        t: a step that consumes and makes l does not have it before it runs. From that step
+        on, the run is made step by step, as relaxed_final makes it.
+        """
+        n, cut = self.n, self.n
+        for literal in self.eff[t]:
+            if state >> literal & 1:
+                continue
+            consumers, achievers = self.consumers[literal], self.achievers[literal]
+            i, k = bisect_right(consumers, t), bisect_right(achievers, t)
+            if i < len(consumers) and consumers[i] < cut and (
+                    k == len(achievers) or consumers[i] <= achievers[k]):
+                cut = consumers[i]
+        if cut == n:
+            return RelaxedTrace(self, t, state, cut, [], state | self.made_after[t + 1])
+        literals = state | self.made_between(t + 1, cut)
         before: list[int] = []
         keep = before.append  # ints are immutable: this keeps a reference, no copy
-        for pre, eff in zip(self.pre_bits[first:], self.eff_bits[first:], strict=True):
+        for pre, eff in zip(self.pre_bits[cut:], self.eff_bits[cut:], strict=True):
             keep(literals)
             if pre & literals == pre:
                 literals |= eff
-        return literals, before
+        return RelaxedTrace(self, t, state, cut, before, literals)
+
+    def made_between(self, first: int, stop: int) -> int:
+        """The literals (as bits) that steps first..stop-1 make, all of them: the ORs of
+        whole blocks of _BLOCK steps and of each block's heads and tails, made on first use,
+        give it in at most 2 * _BLOCK + n / _BLOCK ORs."""
+        if stop - first <= 2 * _BLOCK:
+            made = 0
+            for eff in self.eff_bits[first:stop]:
+                made |= eff
+            return made
+        if self._blocks is None:
+            self._blocks = self._block_ors()
+        whole, tails, heads = self._blocks
+        made = tails[first] | heads[stop]
+        for block in whole[first // _BLOCK + 1:stop // _BLOCK]:
+            made |= block
+        return made
+
+    def _block_ors(self) -> tuple[list[int], list[int], list[int]]:
+        """Per block of _BLOCK steps, what it makes; per step j, what steps j..(the end of
+        j's block) make (tails), and what the steps of j's block before j make (heads; one
+        more entry, for the end of the plan)."""
+        eff, n = self.eff_bits, self.n
+        whole: list[int] = []
+        tails, heads = [0] * n, [0] * (n + 1)
+        for start in range(0, n, _BLOCK):
+            stop = min(start + _BLOCK, n)
+            made = 0
+            for j in range(start, stop):
+                heads[j] = made
+                made |= eff[j]
+            whole.append(made)
+            if stop == n and n % _BLOCK:
+                heads[n] = made
+            made = 0
+            for j in range(stop - 1, start - 1, -1):
+                made |= eff[j]
+                tails[j] = made
+        return whole, tails, heads
 
     def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
         """The greedy run's final literals, the steps it ran, and the literals before each step

@@ -230,11 +230,8 @@ class Task(_TaskFields):
             for effect in step.conditional:
                 universe.update(dict.fromkeys(effect.add))
                 universe.update(dict.fromkeys(effect.delete))
-        # by Atom's fields as plain tuples: Atom's own __lt__ costs a Python call per comparison,
-        # seconds on a problem of a million facts
-        return Task(init, goal, steps,
-                    tuple(sorted(universe, key=lambda atom: (atom.predicate, atom.args))),
-                    goal_formulas)
+        # atoms compare as the tuples they are, in C: no Python call per comparison
+        return Task(init, goal, steps, tuple(sorted(universe)), goal_formulas)
 
     @property
     def adl(self) -> bool:

@@ -143,7 +143,7 @@ def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[floa
     try:
         task = load(*paths).task
         started = time.process_time()
-        explain_task(task, timeout=timeout)
+        explain_task(task, timeout=timeout, causal_words=False)  # as `aspexplain explain` does
         cpu = time.process_time() - started
     finally:
         for name, function in originals.items():
@@ -375,7 +375,7 @@ def overshoot() -> None:
     for problem, limit in cases:
         task = load(problem.domain, problem.problem, problem.plan).task
         started = time.perf_counter()
-        explanation = explain_task(task, timeout=limit)
+        explanation = explain_task(task, timeout=limit, causal_words=False)  # as explain does
         to_text(explanation.explanations)
         after = time.perf_counter() - started
         print(f"{problem.name:12} {len(task.steps):5d} {limit:7.1f} {after:15.2f} "

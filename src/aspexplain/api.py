@@ -66,12 +66,15 @@ def explain_task(
     timeout: float | None = None,
     progress: Callable[[int, int], None] = lambda done, total: None,
     causal_only: bool = False,
+    causal_words: bool = True,
 ) -> Explanation:
     """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
     `shortcuts=False` turns off every sound shortcut: the ASP search decides every question.
     With `timeout` (seconds), questions not decided in time are listed as undecided.
     `causal_only` computes the causal links alone (the standard approach), no demanders.
+    `causal_words=False` leaves `causal_explanations` empty: the causal links are still
+    computed, but not worded (a command that does not show the wording saves that time).
     """
     instance = instance_facts(task)
     decided = Decisions()
@@ -108,7 +111,8 @@ def explain_task(
     words = lexicon or Lexicon()
     return computed._replace(
         explanations=tuple(explanations(computed, task, words)),
-        causal_explanations=tuple(causal_explanations(computed, task, words)),
+        causal_explanations=tuple(causal_explanations(computed, task, words)) if causal_words
+        else (),
     )
 
 

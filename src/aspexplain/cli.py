@@ -153,7 +153,8 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     lexicon = find_lexicon(loaded, arguments.lexicon)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
-                                   progress=progress, causal_only=arguments.links == "causal")
+                                   progress=progress, causal_only=arguments.links == "causal",
+                                   causal_words=arguments.links == "causal")
     for warning in superfluous_warnings(explanation):
         _say(warning)
     from aspexplain import cli_why, cli_words

@@ -7,7 +7,7 @@ step are a few and/or operations. decisions_adl.py extends the runs beyond STRIP
 
 from __future__ import annotations
 
-from bisect import bisect_right
+from bisect import bisect_left, bisect_right
 from collections.abc import Callable, Container, Iterable, Sequence
 
 from aspexplain.task import Fact, Task
@@ -31,31 +31,35 @@ def ones(bits: int) -> list[int]:
 
 
 _BLOCK = 64  # steps per block of made_between
+_DENSE = 4  # relaxed_without runs step by step once unfired steps come closer than this
 
 
 class RelaxedTrace:
-    """Literals.relaxed_without's run from s_t: every step after t up to `cut` fires, and
-    from `cut` on the literals before each step are kept; `final` is what it ends with."""
+    """Literals.relaxed_without's run from s_t. Up to `cut`, the steps after t fire in
+    stretches, each from one of `starts` with the literals `held` there, and each ended by a
+    step that does not fire (`unfired`); from `cut` on, the literals before each step are
+    kept. `final` is what the run ends with."""
 
-    __slots__ = ("_after", "_lits", "_state", "_t", "cut", "final")
+    __slots__ = ("_after", "_held", "_lits", "_starts", "_unfired", "cut", "final")
 
-    def __init__(self, lits: Literals, t: int, state: int, cut: int, after: list[int],
-                 final: int) -> None:
-        self._lits, self._t, self._state = lits, t, state
+    def __init__(self, lits: Literals, starts: list[int], held: list[int], unfired: set[int],
+                 cut: int, after: list[int], final: int) -> None:
+        self._lits, self._starts, self._held, self._unfired = lits, starts, held, unfired
         self.cut, self._after, self.final = cut, after, final
 
     def before(self, j: int) -> int:
         """The literals before step j (t < j <= n; before n: the final ones)."""
         if j == self._lits.n:
             return self.final
-        if j > self.cut:
+        if j >= self.cut:
             return self._after[j - self.cut]
-        return self._state | self._lits.made_between(self._t + 1, j)
+        i = bisect_right(self._starts, j) - 1
+        return self._held[i] | self._lits.made_between(self._starts[i], j)
 
     def fired(self, j: int) -> bool:
         """Whether step j (after t) fired: its preconditions were among the literals before it."""
         if j < self.cut:
-            return True
+            return j not in self._unfired
         pre = self._lits.pre_bits[j]
         return pre & self._after[j - self.cut] == pre
 
@@ -158,36 +162,50 @@ class Literals:
     def relaxed_without(self, t: int, state: int) -> RelaxedTrace:
         """The relaxed run from s_t (`state`, as bits) over the steps after t.
 
-        Until the first step that does not fire, it needs no run: every step fires, so the
-        literals before step j are s_t and what steps t+1..j-1 make (made_between). That step
-        is found from step t's effects alone. The plan is valid, so every precondition of a
-        step j > t holds in s_j, and every literal of s_j is in s_t or made by one of steps
-        t..j-1. While every step after t fires, step j lacks precondition l exactly when
-        step t made l, l is false in s_t, and none of steps t+1..j-1 makes it. So the first
-        step that does not fire is the earliest first consumer after t of such an l (a literal
-        of step t's effects, false in s_t) that comes no later than l's first achiever after
-        t: a step that consumes and makes l does not have it before it runs. From that step
-        on, the run is made step by step, as relaxed_final makes it.
+        Where steps fire one after another it needs no run: the literals before step j are
+        those before the stretch began and what its steps made (made_between), and where the
+        stretch ends follows from the plan's states. The plan is valid, so every precondition
+        of step j holds in s_j, and every literal of s_j is in s_p or made by one of steps
+        p..j-1. So if the run holds R before step p and steps p..j-1 all fire, step j lacks
+        precondition l exactly when l is in s_p but not in R (`missing`, s_p's bits less R's)
+        and none of steps p..j-1 makes it. The first step that does not fire is then the
+        earliest first consumer from p on of a missing literal that comes no later than that
+        literal's first achiever from p on (a step that consumes and makes l lacks it before
+        it runs). The next stretch begins after that step, from the same literals. Where such
+        steps come close together, working them out costs more than the run: from there on,
+        the run is made step by step, as relaxed_final makes it.
         """
-        n, cut = self.n, self.n
-        for literal in self.eff[t]:
-            if state >> literal & 1:
-                continue
-            consumers, achievers = self.consumers[literal], self.achievers[literal]
-            i, k = bisect_right(consumers, t), bisect_right(achievers, t)
-            if i < len(consumers) and consumers[i] < cut and (
-                    k == len(achievers) or consumers[i] <= achievers[k]):
-                cut = consumers[i]
-        if cut == n:
-            return RelaxedTrace(self, t, state, cut, [], state | self.made_after[t + 1])
-        literals = state | self.made_between(t + 1, cut)
+        n, plan = self.n, self.plan_bits
+        literals, start = state, t + 1
+        starts: list[int] = []
+        held: list[int] = []
+        unfired: set[int] = set()
+        while True:
+            stop = n
+            for literal in ones(plan[start] & ~literals):
+                consumers, achievers = self.consumers[literal], self.achievers[literal]
+                i, k = bisect_left(consumers, start), bisect_left(achievers, start)
+                if i < len(consumers) and consumers[i] < stop and (
+                        k == len(achievers) or consumers[i] <= achievers[k]):
+                    stop = consumers[i]
+            starts.append(start)
+            held.append(literals)
+            if stop == n:
+                return RelaxedTrace(self, starts, held, unfired, n, [],
+                                    literals | self.made_after[start])
+            literals |= self.made_between(start, stop)
+            if stop - start < _DENSE:
+                break
+            unfired.add(stop)
+            start = stop + 1
+        cut = stop
         before: list[int] = []
         keep = before.append  # ints are immutable: this keeps a reference, no copy
         for pre, eff in zip(self.pre_bits[cut:], self.eff_bits[cut:], strict=True):
             keep(literals)
             if pre & literals == pre:
                 literals |= eff
-        return RelaxedTrace(self, t, state, cut, before, literals)
+        return RelaxedTrace(self, starts, held, unfired, cut, before, literals)
 
     def made_between(self, first: int, stop: int) -> int:
         """The literals (as bits) that steps first..stop-1 make, all of them: the ORs of

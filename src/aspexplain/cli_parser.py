@@ -154,8 +154,10 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="'aspexplain COMMAND --help' shows each command's inputs, examples and exit codes.",
     )
     parser.add_argument("--version", action=Version)
+    # prog given as argparse would make it ("aspexplain"): it would write a usage line for it
+    # with a formatter, and writing help imports shutil (see _lazy_width)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
-                                     parser_class=Parser)
+                                     parser_class=Parser, prog="aspexplain")
     subparsers = {}
     raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():

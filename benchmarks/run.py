@@ -284,7 +284,11 @@ def startup(runs: int = 21) -> None:
     coke = median_wall([sys.executable, "-m", "aspexplain", "explain", str(REPO / "examples" /
                                                                             "coke")])
     print(f"start-up, median of {runs}: python -c pass {bare:.3f} s; aspexplain --version "
-          f"{version:.3f} s; aspexplain explain examples/coke {coke:.3f} s")
+          f"{version:.3f} s; aspexplain explain examples/coke {coke:.3f} s (python -m)")
+    script = Path(sys.executable).with_name("aspexplain")  # the console script pip installed
+    if script.is_file():
+        typed = median_wall([str(script), "explain", str(REPO / "examples" / "coke")])
+        print(f"as typed, the console script: aspexplain explain examples/coke {typed:.3f} s")
 
 
 def reading(corpora: list[Path]) -> None:

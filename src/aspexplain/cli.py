@@ -313,6 +313,26 @@ def _unraisable(unraisable: object) -> None:
     sys.__unraisablehook__(unraisable)  # type: ignore[arg-type]
 
 
+def _end(code: int) -> int:
+    """End the program now, with `code`. Python's own exit frees every object one at a time
+    and unloads clingo: 9 ms of `explain examples/coke`'s 65, 50 ms after visitall p06, more
+    after a large plan. The output is flushed and the atexit functions run first, so nothing
+    is lost. Under a tracer or a profiler (coverage, cProfile), which report as Python exits,
+    the program exits as usual: `code` is returned."""
+    if sys.gettrace() is not None or sys.getprofile() is not None:
+        return code
+    import atexit
+    import contextlib
+    import os
+
+    for stream in (sys.stdout, sys.stderr):
+        if stream is not None:  # started with it closed
+            with contextlib.suppress(OSError, ValueError):  # its reader went away: said before
+                stream.flush()
+    atexit._run_exitfuncs()
+    os._exit(code)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return its exit code.
 
@@ -330,6 +350,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         code = _commands(argv)
         if argv is None:
             signal.signal(signal.SIGINT, signal.SIG_IGN)  # the run is over: exit with its code
+            return _end(code)
         return code
     except KeyboardInterrupt:
         if signal is not None:

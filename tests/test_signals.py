@@ -116,3 +116,22 @@ def test_an_interrupt_python_cannot_raise_still_ends_the_run_in_one_line() -> No
              "print('went on')\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
     assert (result.returncode, result.stdout, result.stderr) == (130, "", INTERRUPTED)
+
+
+def test_an_interrupt_inside_a_call_clingo_makes_into_python_stops_the_solve() -> None:
+    # clingo calls Python during a solve (each model, and the statistics at its end); a
+    # KeyboardInterrupt raised there made clingo end the process ("going to terminate",
+    # exit 1). The Ctrl-C lands in such a call here, at the statistics, every time.
+    check = ("import os, signal, clingo\nfrom aspexplain import cli, solver\n"
+             "signal.signal(signal.SIGINT, cli._interrupt)\n"
+             "control = clingo.Control(['0'])\n"
+             "control.add('base', [], '{a; b}.')\n"
+             "control.ground([('base', [])])\n"
+             "def ctrl_c(step, accumulated):\n"
+             "    os.kill(os.getpid(), signal.SIGINT)\n"
+             "try:\n"
+             "    solver._solve_here(control, on_statistics=ctrl_c)\n"
+             "except KeyboardInterrupt:\n"
+             "    print('interrupted')\n")
+    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
+    assert (result.returncode, result.stdout, result.stderr) == (0, "interrupted\n", "")

@@ -298,6 +298,10 @@ def _interrupt(signum: int, frame: object) -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # solver.interrupt is there once clingo is (and solver.py is not half imported)
+    interrupt = getattr(sys.modules.get("aspexplain.solver"), "interrupt", None)
+    if interrupt is not None and interrupt():
+        return  # clingo cannot take an exception now: the solve stops and raises it
     raise KeyboardInterrupt
 
 

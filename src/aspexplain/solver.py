@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import NamedTuple, Protocol
+from typing import Any, NamedTuple, Protocol
 
 import clingo
 
@@ -93,6 +93,38 @@ class _Reader:
         return RawLink(number, self.facts[fact_text], int(consumer))
 
 
+_solving: list[clingo.Control] = []  # the control whose solve runs in this thread, if any
+_interrupted = [False]
+
+
+def interrupt() -> bool:
+    """For the program's SIGINT handler: stop the solve that runs in this thread, if any, and
+    say whether there was one. A KeyboardInterrupt raised inside a solve, in one of the calls
+    clingo makes into Python (each model, and the statistics at its end), makes clingo end the
+    process ("error in SolveEventHandler::on_statistics going to terminate", exit 1). So the
+    solve is stopped instead, and KeyboardInterrupt is raised as it returns (_solve_here).
+    An asynchronous solve calls Python from its own thread, where no signal handler runs."""
+    if not _solving:
+        return False
+    _interrupted[0] = True
+    _solving[-1].interrupt()
+    return True
+
+
+def _solve_here(control: clingo.Control, **arguments: Any) -> clingo.SolveResult:
+    """control.solve(**arguments) in this thread, raising KeyboardInterrupt if `interrupt`
+    stopped it."""
+    _solving.append(control)
+    try:
+        result = control.solve(**arguments)
+    finally:
+        _solving.pop()
+    if _interrupted[0]:
+        _interrupted[0] = False
+        raise KeyboardInterrupt
+    return result
+
+
 def _question_term(question: Question) -> str:
     fact, step = question
     return f"{'none' if fact is None else fact_term(fact)},{step}"
@@ -103,7 +135,7 @@ def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
     """Satisfiable under the assumption; None when the deadline passed first."""
     left = deadline.left()
     if left is None:
-        return bool(control.solve(assumptions=[(assumption, value)]).satisfiable)
+        return bool(_solve_here(control, assumptions=[(assumption, value)]).satisfiable)
     if left <= 0:
         return None
     with control.solve(assumptions=[(assumption, value)], async_=True) as handle:
@@ -215,7 +247,7 @@ def _enumerate(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, b
     """Enumerate under the assumptions; False when the deadline cut it short."""
     left = deadline.left()
     if left is None:
-        control.solve(assumptions=assumptions, on_model=on_model)
+        _solve_here(control, assumptions=assumptions, on_model=on_model)
         return True
     if left <= 0:
         return False
@@ -232,7 +264,7 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     def keep(model: clingo.Model) -> None:
         symbols[:] = model.symbols(shown=True)
 
-    result = control.solve(on_model=keep)
+    result = _solve_here(control, on_model=keep)
     if not result.satisfiable:
         raise RuntimeError("the encoding has no answer set: a bug in aspexplain's encodings")
     return symbols
@@ -314,7 +346,7 @@ def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, 
 
     left = deadline.left()
     if left is None:
-        control.solve(assumptions=assumptions, on_model=keep)
+        _solve_here(control, assumptions=assumptions, on_model=keep)
         return (last[0] if last else None), True
     if left <= 0:
         return None, False

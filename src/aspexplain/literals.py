@@ -3,6 +3,20 @@
 Literals are integers: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The relaxed
 and greedy runs hold their literals as bits of one Python int, so that testing and applying a
 step are a few and/or operations. decisions_adl.py extends the runs beyond STRIPS.
+
+Catching up with the plan. `needed[j]` is what the plan's steps j.. and the goal read of s_j:
+the literals that a step k >= j requires (or the goal, k = n) whose atom no step j..k-1
+writes (needed[n] is the goal; needed[j] is pre(j) and what needed[j+1] has of the atoms step
+j leaves alone). A run that holds needed[j] before step j runs every step j.. and reaches the
+goal, relaxed or greedy, because it holds needed[k] before each step k >= j. Say it holds
+needed[k]; then step k is applicable (pre(k) is in needed[k]) and runs. A literal of
+needed[k+1] whose atom step k leaves alone is in needed[k], and stays (the greedy run writes
+only the atoms of eff(k); the relaxed run removes nothing). One whose atom step k writes holds
+in s_{k+1}: induction from s_n, which holds the goal, as the plan is valid (pre(k) is in s_k,
+and s_k and s_{k+1} agree on the atoms step k leaves alone); so it is step k's effect on that
+atom, which both runs now hold. needed[j] is within s_j, so this stops at least wherever
+holding s_j did, and much earlier where a run differs from the plan only in literals nothing
+later reads (visitall: the robot's other cells, which the plan never asks to be empty).
 """
 
 from __future__ import annotations
@@ -70,13 +84,13 @@ class Literals:
         self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
         if self.adl:
             return  # decisions_adl.py has its own runs
-        # per position j: what steps j.. can make true, and the plan's state s_j (early exits)
+        # per position j: what steps j.. can make true, and what they need of s_j (early exits)
         self.made_after = [0] * (self.n + 1)
+        self.needed = [0] * (self.n + 1)
+        self.needed[self.n] = self.goal_bits
         for j in range(self.n - 1, -1, -1):
             self.made_after[j] = self.made_after[j + 1] | self.eff_bits[j]
-        self.plan_bits = [bits_of(self.init)]
-        for j in range(self.n):
-            self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
+            self.needed[j] = self.pre_bits[j] | (self.needed[j + 1] & ~self.touched_bits[j])
 
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
         """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
@@ -109,16 +123,16 @@ class Literals:
         """The literals (as bits) the relaxed run from `start` holds after the last step, or,
         when it stops early (every 16 steps), enough of them to tell whether it reaches the
         goal: it stops when a goal literal is missing that no step left makes (it stays
-        missing), and when its literals hold the plan's state s_j with `skip` behind (every
-        step left fires, as in the plan, and the plan reaches the goal)."""
+        missing), and when its literals hold `needed[j]` with `skip` behind (every step left
+        fires, as in the plan, and the plan reaches the goal: see `needed`)."""
         literals = start
         pre, eff, goal = self.pre_bits, self.eff_bits, self.goal_bits
-        made, plan = self.made_after, self.plan_bits
+        made, needed = self.made_after, self.needed
         for j in range(first, self.n):
             if not j & 15:
                 if goal & ~literals & ~made[j]:
                     return literals
-                if skip < j and not plan[j] & ~literals:
+                if skip < j and not needed[j] & ~literals:
                     return literals | made[j]
             if j != skip and pre[j] & literals == pre[j]:
                 literals |= eff[j]
@@ -174,16 +188,16 @@ class Literals:
 
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
         """Whether the greedy run from `start` (bits) reaches the goal. Every 16 steps it
-        stops when a goal literal is false that no step left makes (no), and when it is in
-        the plan's state s_j with `skip` behind (it runs the rest of the plan: yes)."""
+        stops when a goal literal is false that no step left makes (no), and when it holds
+        `needed[j]` with `skip` behind (it runs the rest of the plan: yes, see `needed`)."""
         literals = start
         pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
-        made, plan = self.made_after, self.plan_bits
+        made, needed = self.made_after, self.needed
         for j in range(first, self.n):
             if not j & 15:
                 if goal & ~literals & ~made[j]:
                     return False
-                if skip < j and literals == plan[j]:
+                if skip < j and not needed[j] & ~literals:
                     return True
             if j != skip and pre[j] & literals == pre[j]:
                 literals = (literals & keep[j]) | eff[j]

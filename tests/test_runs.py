@@ -6,7 +6,9 @@ no step left makes, yes when they hold what the plan's steps left read of its st
 so here plans run to 48 steps and repeat earlier actions, so that a run that left the plan
 can fall back in step with it. Each exit is compared with the whole run, from random starts
 (any set of literals for the relaxed run, a state for the greedy one), at every first step,
-with and without a step skipped.
+with and without a step skipped. The relaxed run from s_t is made only as far as it is asked
+(RelaxedTrace), and the goal literals it misses are found from it (_Step._missing): both are
+compared with the whole run too.
 """
 
 from __future__ import annotations
@@ -14,9 +16,10 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.literals import Literals
+from aspexplain.decisions import _Step
+from aspexplain.literals import Literals, RelaxedTrace
 from aspexplain.sources import load
-from test_differential import ATOMS, RandomPlan, _pddl_literal
+from test_differential import ATOMS, RandomPlan, _pddl_literal, random_plans
 
 
 @st.composite
@@ -97,3 +100,23 @@ def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.Data
                         == lits.reaches_goal(whole))
             whole = _whole_greedy(lits, state, first, skip)
             assert lits.greedy_reaches(state, first, skip) == lits.reaches_goal(whole)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(long_plans(), random_plans()), st.sampled_from([0, 1, 2, 64]), st.data())
+def test_a_run_made_as_far_as_asked_is_the_whole_run(example: RandomPlan, looked_at: int,
+                                                      data: st.DataObject) -> None:
+    lits = Literals(load(example.domain, example.problem, example.plan).task)
+
+    class Step(_Step):
+        LOOKED_AT = looked_at  # how many goal literals it looks at before it makes the rest
+
+    for t, _, bits in lits.states_backwards():
+        held = [bits]  # before each step after t, and after the last
+        for pre, eff in zip(lits.pre_bits[t + 1:], lits.eff_bits[t + 1:], strict=True):
+            held.append(held[-1] | eff if pre & held[-1] == pre else held[-1])
+        assert (Step(lits, bits, t).missing
+                == lits.earliest_missing(lits.goal_bits & ~held[-1]))
+        trace = RelaxedTrace(lits, bits, t + 1)
+        for j in data.draw(st.permutations(range(t + 1, lits.n + 1))):
+            assert trace.before(j) == held[j - t - 1]

@@ -22,6 +22,10 @@ question goes through sound tests that settle almost all of them in bulk:
   step it runs writes the atom, after which the two runs are equal). So the runs from s_t are
   made once per step, keeping the literals before each later step, and each question's runs
   start at that first reader: one run per step t, and per question only the part that differs.
+  The relaxed run from s_t is made only as far as a test asks (literals.RelaxedTrace): the
+  missing goal facts that the refutation bounds by (the two whose last producers come first)
+  are known once the run is past those producers (_Step._missing), and the questions those
+  bounds leave open first read their atom before those producers.
 - Reused witnesses (reuse.py). What is left goes to the search, one step at a time, the
   latest steps first; each witness it finds is tried, as a greedy run over its kept steps, on
   the other questions of that step and of the steps asked after it. A run that reaches the
@@ -47,7 +51,7 @@ from typing import Protocol
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
-from aspexplain.literals import Literals
+from aspexplain.literals import Literals, RelaxedTrace
 from aspexplain.necessity import _superfluous
 from aspexplain.reuse import WitnessPool
 from aspexplain.solver import Question
@@ -68,19 +72,44 @@ class Decisions:
 class _Step:
     """What the tests need to know about one step t, computed once."""
 
+    LOOKED_AT = 64  # goal literals _missing looks at one by one before it reads them all
+
     def __init__(self, lits: Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
-        relaxed, self.relaxed_before = lits.relaxed_trace(self.bits, t + 1)
-        self.relaxed = relaxed
+        self.relaxed = RelaxedTrace(lits, bits, t + 1)
         self._greedy: tuple[int, set[int], list[int]] | None = None
         self._greedy_asked = False
-        # the (at most two) goal facts the relaxed run without step t misses whose last
-        # producers come first, with those producers
-        self.missing = lits.earliest_missing(lits.goal_bits & ~relaxed)
+        self.missing = self._missing()
         if self.missing:
             self.droppable: bool | None = False
         else:
             self.droppable = True if lits.greedy_reaches(self.bits, t + 1) else None
+
+    def _missing(self) -> list[tuple[int, int]]:
+        """The (at most two) goal facts the relaxed run without step t misses whose last
+        producers come first, with those producers: Literals.earliest_missing of the run's
+        final literals, with the run made only as far as it takes to tell.
+
+        The relaxed run removes nothing, so a goal literal is in its final literals exactly
+        when it is in them after its last producer, or, if no step after t makes it, in s_t.
+        Those of s_t come first (their last producers are at most t), all at once; the rest
+        are looked at in the order of their last producers, each where its last producer has
+        run, until two are missing. In visitall, where the run without t fires no later step
+        until the robot comes back to its cell, that is a few steps after t, not the plan's
+        end; if that takes many goal literals, the run is made to the end and read as one.
+        """
+        lits, t = self.lits, self.t
+        missing = lits.earliest_missing(lits.goal_bits & ~self.bits & ~lits.made_after[t + 1])
+        by_last = lits.goal_by_last
+        later = bisect_left(by_last, (t + 1, -1))
+        for last, goal in by_last[later:later + self.LOOKED_AT]:
+            if len(missing) == 2:
+                return missing
+            if not self.relaxed.before(last + 1) >> goal & 1:
+                missing.append((last, goal))
+        if len(missing) == 2 or later + self.LOOKED_AT >= len(by_last):
+            return missing
+        return lits.earliest_missing(lits.goal_bits & ~self.relaxed.before(lits.n))
 
     def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
         """The negations (consumed later, false in s_t) that `demands` does not refute by its
@@ -127,10 +156,10 @@ class _Step:
         lits, t = self.lits, self.t
         fact = negation ^ 1
         first = min(lits.first_reader_after(fact, t), lits.n)
-        literals = self.relaxed_before[first - t - 1] if first < lits.n else self.relaxed
+        literals = self.relaxed.before(first)
         achievers = lits.achievers[fact]
-        pre, before = lits.pre_bits, self.relaxed_before
-        back = any(pre[j] & before[j - t - 1] == pre[j] for j in
+        pre, before = lits.pre_bits, self.relaxed.before
+        back = any(pre[j] & before(j) == pre[j] for j in
                    achievers[bisect_right(achievers, t):bisect_left(achievers, first)])
         if not back:
             literals &= ~(1 << fact)

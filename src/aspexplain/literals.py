@@ -138,18 +138,6 @@ class Literals:
                 literals |= eff[j]
         return literals
 
-    def relaxed_trace(self, start: int, first: int) -> tuple[int, list[int]]:
-        """As relaxed_final, and the literals before each step from `first` on (step j fired
-        exactly when its preconditions are among those before it)."""
-        literals = start
-        before: list[int] = []
-        keep = before.append  # ints are immutable: this keeps a reference, no copy
-        for pre, eff in zip(self.pre_bits[first:], self.eff_bits[first:], strict=True):
-            keep(literals)
-            if pre & literals == pre:
-                literals |= eff
-        return literals, before
-
     def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
         """The greedy run's final literals, the steps it ran, and the literals before each step
         from `first` on."""
@@ -262,3 +250,26 @@ class Literals:
 
     def reaches_goal(self, final: int) -> bool:
         return final & self.goal_bits == self.goal_bits
+
+
+class RelaxedTrace:
+    """The relaxed run from `start` over the steps `first`.., made only as far as it is
+    asked: before(j) is what it holds before step j (j = n: after the last step), and step j
+    fired exactly when its preconditions are among those."""
+
+    def __init__(self, lits: Literals, start: int, first: int) -> None:
+        self.lits, self.first = lits, first
+        self.held = [start]  # the literals before steps first, first + 1, ...: made so far
+
+    def before(self, j: int) -> int:
+        held = self.held
+        if j - self.first >= len(held):
+            made = self.first + len(held) - 1  # the next step to run
+            literals = held[-1]
+            keep = held.append  # ints are immutable: this keeps a reference, no copy
+            for pre, eff in zip(self.lits.pre_bits[made:j], self.lits.eff_bits[made:j],
+                                strict=True):
+                if pre & literals == pre:
+                    literals |= eff
+                keep(literals)
+        return held[j - self.first]

@@ -6,9 +6,9 @@ no step left makes, yes when they hold what the plan's steps left read of its st
 so here plans run to 48 steps and repeat earlier actions, so that a run that left the plan
 can fall back in step with it. Each exit is compared with the whole run, from random starts
 (any set of literals for the relaxed run, a state for the greedy one), at every first step,
-with and without a step skipped. The relaxed run from s_t is made only as far as it is asked
-(RelaxedTrace), and the goal literals it misses are found from it (_Step._missing): both are
-compared with the whole run too.
+with and without a step skipped. The relaxed and greedy runs from s_t are made only as far as
+they are asked (RelaxedTrace, GreedyTrace), and the goal literals the relaxed run misses are
+found from it (_Step._missing): these are compared with the whole runs too.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.decisions import _Step
-from aspexplain.literals import Literals, RelaxedTrace
+from aspexplain.literals import GreedyTrace, Literals, RelaxedTrace
 from aspexplain.sources import load
 from test_differential import ATOMS, RandomPlan, _pddl_literal, random_plans
 
@@ -104,7 +104,7 @@ def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.Data
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.one_of(long_plans(), random_plans()), st.sampled_from([0, 1, 2, 64]), st.data())
-def test_a_run_made_as_far_as_asked_is_the_whole_run(example: RandomPlan, looked_at: int,
+def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looked_at: int,
                                                       data: st.DataObject) -> None:
     lits = Literals(load(example.domain, example.problem, example.plan).task)
 
@@ -120,3 +120,15 @@ def test_a_run_made_as_far_as_asked_is_the_whole_run(example: RandomPlan, looked
         trace = RelaxedTrace(lits, bits, t + 1)
         for j in data.draw(st.permutations(range(t + 1, lits.n + 1))):
             assert trace.before(j) == held[j - t - 1]
+        greedy, ran = [bits], []
+        for j in range(t + 1, lits.n):
+            literals = greedy[-1]
+            if lits.pre_bits[j] & literals == lits.pre_bits[j]:
+                ran.append(j)
+                literals = (literals & lits.keep_bits[j]) | lits.eff_bits[j]
+            greedy.append(literals)
+        trace = GreedyTrace(lits, bits, t + 1)
+        for j in data.draw(st.permutations(range(t + 1, lits.n + 1))):
+            assert trace.before(j) == greedy[j - t - 1]
+            assert j == lits.n or trace.ran(j) == (j in ran)
+        assert trace.steps == ran

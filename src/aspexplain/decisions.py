@@ -51,7 +51,7 @@ from typing import Protocol
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
-from aspexplain.literals import Literals, RelaxedTrace
+from aspexplain.literals import GreedyTrace, Literals, RelaxedTrace
 from aspexplain.necessity import _superfluous
 from aspexplain.reuse import WitnessPool
 from aspexplain.solver import Question
@@ -77,13 +77,16 @@ class _Step:
     def __init__(self, lits: Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
         self.relaxed = RelaxedTrace(lits, bits, t + 1)
-        self._greedy: tuple[int, set[int], list[int]] | None = None
+        self._greedy: GreedyTrace | None = None
         self._greedy_asked = False
         self.missing = self._missing()
+        # whether the greedy run without step t reaches the goal: not if the relaxed run
+        # misses it (the greedy run only ever holds literals the relaxed run holds)
+        self.greedy_reaches_goal = not self.missing and lits.greedy_reaches(self.bits, t + 1)
         if self.missing:
             self.droppable: bool | None = False
         else:
-            self.droppable = True if lits.greedy_reaches(self.bits, t + 1) else None
+            self.droppable = True if self.greedy_reaches_goal else None
 
     def _missing(self) -> list[tuple[int, int]]:
         """The (at most two) goal facts the relaxed run without step t misses whose last
@@ -172,8 +175,10 @@ class _Step:
         It runs as the greedy run from s_t until a step reads the atom, or one that runs
         writes it (Literals.departure). A write first makes the two runs equal from there on;
         a read first is where it starts, from that run's literals with the fact negated. The
-        run from s_t is made for the second question that gets here: for one alone, it would
-        cost as much as the question's own run (3SAT's steps ask one each).
+        run from s_t is kept from the second question that gets here (for one alone, the
+        question's own run stops early where that run could not: 3SAT's steps ask one each),
+        and made only up to the first readers asked about (GreedyTrace); where the two runs
+        are one, whether it reaches the goal is known from the start (`greedy_reaches_goal`).
         """
         lits, t = self.lits, self.t
         if self._greedy is None:
@@ -181,10 +186,10 @@ class _Step:
                 self._greedy_asked = True
                 fact = negation ^ 1
                 return lits.greedy_reaches((self.bits & ~(1 << fact)) | 1 << negation, t + 1)
-            self._greedy = lits.greedy_trace(self.bits, t + 1)
+            self._greedy = GreedyTrace(lits, self.bits, t + 1)
         departure = lits.departure(negation ^ 1, t, self._greedy)
         if departure is None:
-            return lits.reaches_goal(self._greedy[0])
+            return self.greedy_reaches_goal
         first, literals = departure
         return lits.greedy_reaches(literals, first)
 

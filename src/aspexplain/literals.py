@@ -21,8 +21,8 @@ later reads (visitall: the robot's other cells, which the plan never asks to be 
 
 from __future__ import annotations
 
-from bisect import bisect_right
-from collections.abc import Callable, Container, Iterable, Sequence
+from bisect import bisect_left, bisect_right
+from collections.abc import Callable, Iterable, Sequence
 
 from aspexplain.task import Fact, Task
 
@@ -138,21 +138,6 @@ class Literals:
                 literals |= eff[j]
         return literals
 
-    def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
-        """The greedy run's final literals, the steps it ran, and the literals before each step
-        from `first` on."""
-        literals = start
-        ran: set[int] = set()
-        before: list[int] = []
-        keep = before.append
-        for j, pre, eff, kept in zip(range(first, self.n), self.pre_bits[first:],
-                                     self.eff_bits[first:], self.keep_bits[first:], strict=True):
-            keep(literals)
-            if pre & literals == pre:
-                ran.add(j)
-                literals = (literals & kept) | eff
-        return literals, ran, before
-
     def earliest_missing(self, missing: int) -> list[tuple[int, int]]:
         """Of the goal literals in `missing` (bits), the two with the earliest last producers,
         as (last producer, literal). A bit test of a big int costs its size, so with many
@@ -191,25 +176,22 @@ class Literals:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
 
-    def departure(self, fact: int, t: int, trace: tuple[int, Container[int], list[int]]
-                  ) -> tuple[int, int] | None:
+    def departure(self, fact: int, t: int, trace: GreedyTrace) -> tuple[int, int] | None:
         """Where the greedy run from s_t with literal `fact` negated leaves the greedy run from
-        s_t itself (`trace`: greedy_trace's final literals, steps run and literals before each
-        step after t): the first step that reads the atom (n: the goal) and the literals the
-        negated run holds there. None when a step the run from s_t runs writes the atom before
-        anything reads it: from there on the two runs are one."""
+        s_t itself (`trace`, from step t + 1): the first step that reads the atom (n: the goal)
+        and the literals the negated run holds there. None when a step the run from s_t runs
+        writes the atom before anything reads it: from there on the two runs are one. The
+        trace is made only up to that first reader."""
         negation = fact ^ 1
-        final, ran, before = trace
         read = self.first_reader_after(fact, t)
         for achievers in (self.achievers[fact], self.achievers[negation]):
             for j in achievers[bisect_right(achievers, t):]:
                 if j >= read:
                     break
-                if j in ran:
+                if trace.ran(j):
                     return None
         first = min(read, self.n)
-        literals = before[first - t - 1] if first < self.n else final
-        return first, (literals & ~(1 << fact)) | 1 << negation
+        return first, (trace.before(first) & ~(1 << fact)) | 1 << negation
 
     def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
         """The greedy run over `steps` (in order): run(start, i) tells whether it reaches the
@@ -273,3 +255,35 @@ class RelaxedTrace:
                     literals |= eff
                 keep(literals)
         return held[j - self.first]
+
+
+class GreedyTrace:
+    """The greedy run from `start` over the steps `first`.., made only as far as it is
+    asked: before(j) is what it holds before step j (j = n: after the last step), ran(j)
+    whether it ran step j, and `steps` the steps it ran so far, in order."""
+
+    def __init__(self, lits: Literals, start: int, first: int) -> None:
+        self.lits, self.first = lits, first
+        self.held = [start]  # the literals before steps first, first + 1, ...: made so far
+        self.steps: list[int] = []
+
+    def before(self, j: int) -> int:
+        held = self.held
+        if j - self.first >= len(held):
+            made = self.first + len(held) - 1  # the next step to run
+            lits, literals, ran = self.lits, held[-1], self.steps.append
+            keep = held.append
+            for k, pre, eff, kept in zip(range(made, j), lits.pre_bits[made:j],
+                                         lits.eff_bits[made:j], lits.keep_bits[made:j],
+                                         strict=True):
+                if pre & literals == pre:
+                    ran(k)
+                    literals = (literals & kept) | eff
+                keep(literals)
+        return held[j - self.first]
+
+    def ran(self, j: int) -> bool:
+        self.before(j + 1)
+        steps = self.steps
+        i = bisect_left(steps, j)
+        return i < len(steps) and steps[i] == j

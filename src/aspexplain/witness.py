@@ -35,7 +35,7 @@ from collections.abc import Iterable
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
-from aspexplain.literals import Literals
+from aspexplain.literals import GreedyTrace, Literals
 from aspexplain.task import Fact, Task
 
 Witnesses = dict[tuple[Fact, int], tuple[int, ...]]
@@ -98,27 +98,26 @@ def _greedy_witnesses(lits: Literals, starts: dict[int, int],
         by_step.setdefault(t, []).append(fact)
     found: Witnesses = {}
     for t, facts in by_step.items():
-        final, ran, before = lits.greedy_trace(starts[t], t + 1)
-        ran_steps = sorted(ran)
+        trace = GreedyTrace(lits, starts[t], t + 1)
         for fact in facts:
-            kept = _flipped_greedy(lits, t, lits.literal_of[fact], final, ran_steps, before)
+            kept = _flipped_greedy(lits, t, lits.literal_of[fact], trace)
             if kept is not None:
                 found[fact, t] = kept
     return found
 
 
-def _flipped_greedy(lits: Literals, t: int, fact: int, final: int, ran: list[int],
-                    before: list[int]) -> tuple[int, ...] | None:
+def _flipped_greedy(lits: Literals, t: int, fact: int, trace: GreedyTrace
+                    ) -> tuple[int, ...] | None:
     """The steps of the greedy run from s_t with literal `fact` negated, if it reaches the
-    goal; `final`, `ran` and `before` are the greedy run from s_t itself."""
-    departure = lits.departure(fact, t, (final, set(ran), before))
+    goal; `trace` is the greedy run from s_t itself."""
+    departure = lits.departure(fact, t, trace)
     if departure is None:  # the run writes the atom before reading it: the two runs are one
-        return tuple(ran) if lits.reaches_goal(final) else None
+        return tuple(trace.steps) if lits.reaches_goal(trace.before(lits.n)) else None
     first, literals = departure
-    final_flipped, ran_after, _ = lits.greedy_trace(literals, first)
-    if not lits.reaches_goal(final_flipped):
+    flipped = GreedyTrace(lits, literals, first)
+    if not lits.reaches_goal(flipped.before(lits.n)):
         return None
-    return tuple(ran[:bisect_left(ran, first)] + sorted(ran_after))
+    return tuple(trace.steps[:bisect_left(trace.steps, first)] + flipped.steps)
 
 
 def _both_literals(literals: int, even: int) -> int:

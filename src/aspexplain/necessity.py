@@ -77,11 +77,26 @@ def _necessary_steps(lits: Literals, deadline: Deadline) -> set[int]:
 
 def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict[int, bool],
                  decisions: Decisions, deadline: Deadline) -> None:
-    """Steps some valid subsequence of the whole plan leaves out."""
+    """Steps some valid subsequence of the whole plan leaves out.
+
+    The STRIPS relaxed and greedy runs that leave out step t start at t: before it, both run
+    every step as the plan does (each step j < t is applicable in the plan's state s_j, which
+    the relaxed run's literals include and the greedy run's are), so there the relaxed run
+    holds s_0 and the effects of steps 0..t-1, and the greedy run holds s_t. Neither could
+    have stopped before t: no goal literal is missing that no step makes (the plan reaches
+    the goal), and the stop on what the plan needs looks only past the step left out. (ADL
+    runs start at 0: a conditional effect may fire in the relaxed run where it did not in
+    the plan.)
+    """
     open_steps: list[int] = []
     necessary = _necessary_steps(lits, deadline) if shortcuts else set()
-    init = bits_of(lits.init)
+    relaxed = state = bits_of(lits.init)  # before step `first`: the two runs from s_0
+    first = 0
     for t in range(lits.n):
+        if t and not lits.adl:
+            relaxed |= lits.eff_bits[t - 1]
+            state = (state & lits.keep_bits[t - 1]) | lits.eff_bits[t - 1]
+            first = t
         # what is settled without work is settled even after the deadline
         if t in necessary:
             continue
@@ -91,9 +106,9 @@ def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict
             decisions.undecided_steps.add(t)
         elif not shortcuts:
             open_steps.append(t)
-        elif not lits.reaches_goal(lits.relaxed_final(init, 0, skip=t)):
+        elif not lits.reaches_goal(lits.relaxed_final(relaxed, first, skip=t)):
             continue
-        elif lits.greedy_reaches(init, 0, skip=t):
+        elif lits.greedy_reaches(state, first, skip=t):
             decisions.superfluous_steps.add(t)
         else:
             open_steps.append(t)

@@ -47,7 +47,7 @@ def test_the_relaxed_run_without_a_step_is_the_plain_one(task: Task, data: st.Da
             assert run.fired(j) == (pre & literals == pre)
             if pre & literals == pre:
                 literals |= lits.eff_bits[j]
-        assert run.before(n) == run.final == literals
+        assert run.before(n) == literals
     for _ in range(20):
         first = data.draw(st.integers(0, n))
         stop = data.draw(st.integers(first, n))

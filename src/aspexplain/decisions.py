@@ -22,6 +22,10 @@ question goes through sound tests that settle almost all of them in bulk:
   step it runs writes the atom, after which the two runs are equal). So the runs from s_t are
   made once per step, keeping the literals before each later step, and each question's runs
   start at that first reader: one run per step t, and per question only the part that differs.
+  The relaxed run from s_t is made only as far as a test asks (Literals.relaxed_without): the
+  missing goal facts that the refutation bounds by (the two whose last producers come first)
+  are known once the run is past those producers (_Step._missing), and the questions those
+  bounds leave open first read their atom before those producers.
 - Reused witnesses (reuse.py). What is left goes to the search, one step at a time, the
   latest steps first; each witness it finds is tried, as a greedy run over its kept steps, on
   the other questions of that step and of the steps asked after it. A run that reaches the
@@ -46,7 +50,7 @@ from typing import Protocol
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
-from aspexplain.literals import Literals
+from aspexplain.literals import GreedyTrace, Literals
 from aspexplain.necessity import _superfluous
 from aspexplain.reuse import WitnessPool
 from aspexplain.solver import Question
@@ -76,19 +80,47 @@ class Decisions:
 class _Step:
     """What the tests need to know about one step t, computed once."""
 
+    LOOKED_AT = 64  # goal literals _missing looks at one by one before it reads them all
+
     def __init__(self, lits: Literals, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
-        self.relaxed_run = lits.relaxed_without(t, bits)
-        relaxed = self.relaxed = self.relaxed_run.final
-        self._greedy: tuple[int, set[int], list[int]] | None = None
+        self.relaxed = lits.relaxed_without(t, bits)
+        self._greedy: GreedyTrace | None = None
         self._greedy_asked = False
-        # the (at most two) goal facts the relaxed run without step t misses whose last
-        # producers come first, with those producers
-        self.missing = lits.earliest_missing(lits.goal_bits & ~relaxed)
+        self.missing = self._missing()
+        # whether the greedy run without step t reaches the goal: not if the relaxed run
+        # misses it (the greedy run only ever holds literals the relaxed run holds)
+        self.greedy_reaches_goal = not self.missing and lits.greedy_reaches(self.bits, t + 1)
         if self.missing:
             self.droppable: bool | None = False
         else:
-            self.droppable = True if lits.greedy_reaches(self.bits, t + 1) else None
+            self.droppable = True if self.greedy_reaches_goal else None
+
+    def _missing(self) -> list[tuple[int, int]]:
+        """The (at most two) goal facts the relaxed run without step t misses whose last
+        producers come first, with those producers: Literals.earliest_missing of the run's
+        final literals, with the run made only as far as it takes to tell.
+
+        The relaxed run removes nothing, so a goal literal is in its final literals exactly
+        when it is in them after its last producer, or, if no step after t makes it, in s_t.
+        Those of s_t come first (their last producers are at most t), all at once; the rest
+        are looked at in the order of their last producers, each where its last producer has
+        run, until two are missing. In visitall, where the run without t fires no later step
+        until the robot comes back to its cell, that is a few steps after t, not the plan's
+        end; if that takes many goal literals, the run is made to the end and read as one.
+        """
+        lits, t = self.lits, self.t
+        missing = lits.earliest_missing(lits.goal_bits & ~self.bits & ~lits.made_after[t + 1])
+        by_last = lits.goal_by_last
+        later = bisect_left(by_last, (t + 1, -1))
+        for last, goal in by_last[later:later + self.LOOKED_AT]:
+            if len(missing) == 2:
+                return missing
+            if not self.relaxed.before(last + 1) >> goal & 1:
+                missing.append((last, goal))
+        if len(missing) == 2 or later + self.LOOKED_AT >= len(by_last):
+            return missing
+        return lits.earliest_missing(lits.goal_bits & ~self.relaxed.before(lits.n))
 
     def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
         """The negations (consumed later, false in s_t) that `demands` does not refute by its
@@ -132,7 +164,7 @@ class _Step:
         s_t fires, so it starts there, from that run's literals: the negated fact taken out
         (unless a step that fired before put it back) and its negation put in.
         """
-        lits, t, run = self.lits, self.t, self.relaxed_run
+        lits, t, run = self.lits, self.t, self.relaxed
         fact = negation ^ 1
         first = min(lits.first_reader_after(fact, t), lits.n)
         literals = run.before(first)
@@ -150,8 +182,10 @@ class _Step:
         It runs as the greedy run from s_t until a step reads the atom, or one that runs
         writes it (Literals.departure). A write first makes the two runs equal from there on;
         a read first is where it starts, from that run's literals with the fact negated. The
-        run from s_t is made for the second question that gets here: for one alone, it would
-        cost as much as the question's own run (3SAT's steps ask one each).
+        run from s_t is kept from the second question that gets here (for one alone, the
+        question's own run stops early where that run could not: 3SAT's steps ask one each),
+        and made only up to the first readers asked about (GreedyTrace); where the two runs
+        are one, whether it reaches the goal is known from the start (`greedy_reaches_goal`).
         """
         lits, t = self.lits, self.t
         if self._greedy is None:
@@ -159,10 +193,10 @@ class _Step:
                 self._greedy_asked = True
                 fact = negation ^ 1
                 return lits.greedy_reaches((self.bits & ~(1 << fact)) | 1 << negation, t + 1)
-            self._greedy = lits.greedy_trace(self.bits, t + 1)
+            self._greedy = GreedyTrace(lits, self.bits, t + 1)
         departure = lits.departure(negation ^ 1, t, self._greedy)
         if departure is None:
-            return lits.reaches_goal(self._greedy[0])
+            return self.greedy_reaches_goal
         first, literals = departure
         return lits.greedy_reaches(literals, first)
 

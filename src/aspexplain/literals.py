@@ -3,12 +3,26 @@
 Literals are integers: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The relaxed
 and greedy runs hold their literals as bits of one Python int, so that testing and applying a
 step are a few and/or operations. decisions_adl.py extends the runs beyond STRIPS.
+
+Catching up with the plan. `needed[j]` is what the plan's steps j.. and the goal read of s_j:
+the literals that a step k >= j requires (or the goal, k = n) whose atom no step j..k-1
+writes (needed[n] is the goal; needed[j] is pre(j) and what needed[j+1] has of the atoms step
+j leaves alone). A run that holds needed[j] before step j runs every step j.. and reaches the
+goal, relaxed or greedy, because it holds needed[k] before each step k >= j. Say it holds
+needed[k]; then step k is applicable (pre(k) is in needed[k]) and runs. A literal of
+needed[k+1] whose atom step k leaves alone is in needed[k], and stays (the greedy run writes
+only the atoms of eff(k); the relaxed run removes nothing). One whose atom step k writes holds
+in s_{k+1}: induction from s_n, which holds the goal, as the plan is valid (pre(k) is in s_k,
+and s_k and s_{k+1} agree on the atoms step k leaves alone); so it is step k's effect on that
+atom, which both runs now hold. needed[j] is within s_j, so this stops at least wherever
+holding s_j did, and much earlier where a run differs from the plan only in literals nothing
+later reads (visitall: the robot's other cells, which the plan never asks to be empty).
 """
 
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-from collections.abc import Callable, Container, Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from aspexplain.task import Fact, Task
 
@@ -32,36 +46,6 @@ def ones(bits: int) -> list[int]:
 
 _BLOCK = 64  # steps per block of made_between
 _DENSE = 4  # relaxed_without runs step by step once unfired steps come closer than this
-
-
-class RelaxedTrace:
-    """Literals.relaxed_without's run from s_t. Up to `cut`, the steps after t fire in
-    stretches, each from one of `starts` with the literals `held` there, and each ended by a
-    step that does not fire (`unfired`); from `cut` on, the literals before each step are
-    kept. `final` is what the run ends with."""
-
-    __slots__ = ("_after", "_held", "_lits", "_starts", "_unfired", "cut", "final")
-
-    def __init__(self, lits: Literals, starts: list[int], held: list[int], unfired: set[int],
-                 cut: int, after: list[int], final: int) -> None:
-        self._lits, self._starts, self._held, self._unfired = lits, starts, held, unfired
-        self.cut, self._after, self.final = cut, after, final
-
-    def before(self, j: int) -> int:
-        """The literals before step j (t < j <= n; before n: the final ones)."""
-        if j == self._lits.n:
-            return self.final
-        if j >= self.cut:
-            return self._after[j - self.cut]
-        i = bisect_right(self._starts, j) - 1
-        return self._held[i] | self._lits.made_between(self._starts[i], j)
-
-    def fired(self, j: int) -> bool:
-        """Whether step j (after t) fired: its preconditions were among the literals before it."""
-        if j < self.cut:
-            return j not in self._unfired
-        pre = self._lits.pre_bits[j]
-        return pre & self._after[j - self.cut] == pre
 
 
 class Literals:
@@ -104,10 +88,14 @@ class Literals:
         self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
         if self.adl:
             return  # decisions_adl.py has its own runs
-        # per position j: what steps j.. can make true, and the plan's state s_j (early exits)
+        # per position j: what steps j.. can make true, and what they need of s_j (early exits)
         self.made_after = [0] * (self.n + 1)
+        self.needed = [0] * (self.n + 1)
+        self.needed[self.n] = self.goal_bits
         for j in range(self.n - 1, -1, -1):
             self.made_after[j] = self.made_after[j + 1] | self.eff_bits[j]
+            self.needed[j] = self.pre_bits[j] | (self.needed[j + 1] & ~self.touched_bits[j])
+        # the plan's state s_j, for where the relaxed run without a step stops firing
         self.plan_bits = [bits_of(self.init)]
         for j in range(self.n):
             self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
@@ -144,16 +132,16 @@ class Literals:
         """The literals (as bits) the relaxed run from `start` holds after the last step, or,
         when it stops early (every 16 steps), enough of them to tell whether it reaches the
         goal: it stops when a goal literal is missing that no step left makes (it stays
-        missing), and when its literals hold the plan's state s_j with `skip` behind (every
-        step left fires, as in the plan, and the plan reaches the goal)."""
+        missing), and when its literals hold `needed[j]` with `skip` behind (every step left
+        fires, as in the plan, and the plan reaches the goal: see `needed`)."""
         literals = start
         pre, eff, goal = self.pre_bits, self.eff_bits, self.goal_bits
-        made, plan = self.made_after, self.plan_bits
+        made, needed = self.made_after, self.needed
         for j in range(first, self.n):
             if not j & 15:
                 if goal & ~literals & ~made[j]:
                     return literals
-                if skip < j and not plan[j] & ~literals:
+                if skip < j and not needed[j] & ~literals:
                     return literals | made[j]
             if j != skip and pre[j] & literals == pre[j]:
                 literals |= eff[j]
@@ -173,7 +161,7 @@ class Literals:
         literal's first achiever from p on (a step that consumes and makes l lacks it before
         it runs). The next stretch begins after that step, from the same literals. Where such
         steps come close together, working them out costs more than the run: from there on,
-        the run is made step by step, as relaxed_final makes it.
+        the run is made step by step, and only as far as it is asked (RelaxedTrace).
         """
         n, plan = self.n, self.plan_bits
         literals, start = state, t + 1
@@ -191,21 +179,13 @@ class Literals:
             starts.append(start)
             held.append(literals)
             if stop == n:
-                return RelaxedTrace(self, starts, held, unfired, n, [],
+                return RelaxedTrace(self, starts, held, unfired, n,
                                     literals | self.made_after[start])
             literals |= self.made_between(start, stop)
             if stop - start < _DENSE:
-                break
+                return RelaxedTrace(self, starts, held, unfired, stop, literals)
             unfired.add(stop)
             start = stop + 1
-        cut = stop
-        before: list[int] = []
-        keep = before.append  # ints are immutable: this keeps a reference, no copy
-        for pre, eff in zip(self.pre_bits[cut:], self.eff_bits[cut:], strict=True):
-            keep(literals)
-            if pre & literals == pre:
-                literals |= eff
-        return RelaxedTrace(self, starts, held, unfired, cut, before, literals)
 
     def made_between(self, first: int, stop: int) -> int:
         """The literals (as bits) that steps first..stop-1 make, all of them: the ORs of
@@ -246,21 +226,6 @@ class Literals:
                 tails[j] = made
         return whole, tails, heads
 
-    def greedy_trace(self, start: int, first: int) -> tuple[int, set[int], list[int]]:
-        """The greedy run's final literals, the steps it ran, and the literals before each step
-        from `first` on."""
-        literals = start
-        ran: set[int] = set()
-        before: list[int] = []
-        keep = before.append
-        for j, pre, eff, kept in zip(range(first, self.n), self.pre_bits[first:],
-                                     self.eff_bits[first:], self.keep_bits[first:], strict=True):
-            keep(literals)
-            if pre & literals == pre:
-                ran.add(j)
-                literals = (literals & kept) | eff
-        return literals, ran, before
-
     def earliest_missing(self, missing: int) -> list[tuple[int, int]]:
         """Of the goal literals in `missing` (bits), the two with the earliest last producers,
         as (last producer, literal). A bit test of a big int costs its size, so with many
@@ -284,40 +249,37 @@ class Literals:
 
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
         """Whether the greedy run from `start` (bits) reaches the goal. Every 16 steps it
-        stops when a goal literal is false that no step left makes (no), and when it is in
-        the plan's state s_j with `skip` behind (it runs the rest of the plan: yes)."""
+        stops when a goal literal is false that no step left makes (no), and when it holds
+        `needed[j]` with `skip` behind (it runs the rest of the plan: yes, see `needed`)."""
         literals = start
         pre, eff, keep, goal = self.pre_bits, self.eff_bits, self.keep_bits, self.goal_bits
-        made, plan = self.made_after, self.plan_bits
+        made, needed = self.made_after, self.needed
         for j in range(first, self.n):
             if not j & 15:
                 if goal & ~literals & ~made[j]:
                     return False
-                if skip < j and literals == plan[j]:
+                if skip < j and not needed[j] & ~literals:
                     return True
             if j != skip and pre[j] & literals == pre[j]:
                 literals = (literals & keep[j]) | eff[j]
         return self.reaches_goal(literals)
 
-    def departure(self, fact: int, t: int, trace: tuple[int, Container[int], list[int]]
-                  ) -> tuple[int, int] | None:
+    def departure(self, fact: int, t: int, trace: GreedyTrace) -> tuple[int, int] | None:
         """Where the greedy run from s_t with literal `fact` negated leaves the greedy run from
-        s_t itself (`trace`: greedy_trace's final literals, steps run and literals before each
-        step after t): the first step that reads the atom (n: the goal) and the literals the
-        negated run holds there. None when a step the run from s_t runs writes the atom before
-        anything reads it: from there on the two runs are one."""
+        s_t itself (`trace`, from step t + 1): the first step that reads the atom (n: the goal)
+        and the literals the negated run holds there. None when a step the run from s_t runs
+        writes the atom before anything reads it: from there on the two runs are one. The
+        trace is made only up to that first reader."""
         negation = fact ^ 1
-        final, ran, before = trace
         read = self.first_reader_after(fact, t)
         for achievers in (self.achievers[fact], self.achievers[negation]):
             for j in achievers[bisect_right(achievers, t):]:
                 if j >= read:
                     break
-                if j in ran:
+                if trace.ran(j):
                     return None
         first = min(read, self.n)
-        literals = before[first - t - 1] if first < self.n else final
-        return first, (literals & ~(1 << fact)) | 1 << negation
+        return first, (trace.before(first) & ~(1 << fact)) | 1 << negation
 
     def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
         """The greedy run over `steps` (in order): run(start, i) tells whether it reaches the
@@ -358,3 +320,72 @@ class Literals:
 
     def reaches_goal(self, final: int) -> bool:
         return final & self.goal_bits == self.goal_bits
+
+
+class RelaxedTrace:
+    """Literals.relaxed_without's run from s_t. Up to `cut`, the steps after t fire in
+    stretches, each from one of `starts` with the literals `held` there and each ended by a
+    step that does not fire (`unfired`). From `cut` on it is made step by step, only as far as
+    it is asked. before(j) is what it holds before step j (j = n: after the last step); step
+    j fired exactly when its preconditions are among those."""
+
+    def __init__(self, lits: Literals, starts: list[int], held: list[int], unfired: set[int],
+                 cut: int, literals: int) -> None:
+        self.lits, self.starts, self.held, self.unfired = lits, starts, held, unfired
+        self.cut = cut
+        self.after = [literals]  # the literals before steps cut, cut + 1, ...: made so far
+
+    def before(self, j: int) -> int:
+        if j < self.cut:
+            i = bisect_right(self.starts, j) - 1
+            return self.held[i] | self.lits.made_between(self.starts[i], j)
+        after = self.after
+        if j - self.cut >= len(after):
+            made = self.cut + len(after) - 1  # the next step to run
+            literals = after[-1]
+            keep = after.append  # ints are immutable: this keeps a reference, no copy
+            for pre, eff in zip(self.lits.pre_bits[made:j], self.lits.eff_bits[made:j],
+                                strict=True):
+                if pre & literals == pre:
+                    literals |= eff
+                keep(literals)
+        return after[j - self.cut]
+
+    def fired(self, j: int) -> bool:
+        """Whether step j (after t) fired."""
+        if j < self.cut:
+            return j not in self.unfired
+        pre = self.lits.pre_bits[j]
+        return pre & self.before(j) == pre
+
+
+class GreedyTrace:
+    """The greedy run from `start` over the steps `first`.., made only as far as it is
+    asked: before(j) is what it holds before step j (j = n: after the last step), ran(j)
+    whether it ran step j, and `steps` the steps it ran so far, in order."""
+
+    def __init__(self, lits: Literals, start: int, first: int) -> None:
+        self.lits, self.first = lits, first
+        self.held = [start]  # the literals before steps first, first + 1, ...: made so far
+        self.steps: list[int] = []
+
+    def before(self, j: int) -> int:
+        held = self.held
+        if j - self.first >= len(held):
+            made = self.first + len(held) - 1  # the next step to run
+            lits, literals, ran = self.lits, held[-1], self.steps.append
+            keep = held.append
+            for k, pre, eff, kept in zip(range(made, j), lits.pre_bits[made:j],
+                                         lits.eff_bits[made:j], lits.keep_bits[made:j],
+                                         strict=True):
+                if pre & literals == pre:
+                    ran(k)
+                    literals = (literals & kept) | eff
+                keep(literals)
+        return held[j - self.first]
+
+    def ran(self, j: int) -> bool:
+        self.before(j + 1)
+        steps = self.steps
+        i = bisect_left(steps, j)
+        return i < len(steps) and steps[i] == j

@@ -116,7 +116,8 @@ class _Step:
         for last, goal in by_last[later:later + self.LOOKED_AT]:
             if len(missing) == 2:
                 return missing
-            if not self.relaxed.before(last + 1) >> goal & 1:
+            # step `last` makes the goal literal: it holds after it if the step fired
+            if not (self.relaxed.fired(last) or self.relaxed.before(last) >> goal & 1):
                 missing.append((last, goal))
         if len(missing) == 2 or later + self.LOOKED_AT >= len(by_last):
             return missing

@@ -95,7 +95,7 @@ def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict
     for t in range(lits.n):
         if t and not lits.adl:
             relaxed |= lits.eff_bits[t - 1]
-            state = (state & lits.keep_bits[t - 1]) | lits.eff_bits[t - 1]
+            state = lits.plan_bits[t]  # s_t
             first = t
         # what is settled without work is settled even after the deadline
         if t in necessary:

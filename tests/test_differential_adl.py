@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import aspexplain
@@ -157,8 +157,22 @@ def test_asp_equals_brute_force_on_adl(example: RandomPlan) -> None:
     assert_agrees(explanation, load(example.domain, example.problem, example.plan).task)
 
 
+# A step before the negated fact reads it in an effect's condition: that step must see the fact
+# as the plan has it (asp/lib/run.lp, own_point/1). (p) demands step 1: without it, the kept
+# step 2 still finds (q), which step 0 made because (p) held then.
+READ_BEFORE = RandomPlan(
+    "(define (domain d) (:requirements :adl) (:predicates (p) (q) (g) (h))"
+    " (:action set :parameters () :precondition (and) :effect (when (p) (q)))"
+    " (:action other :parameters () :precondition (and) :effect (h))"
+    " (:action finish :parameters () :precondition (q) :effect (g)))",
+    "(define (problem d-p) (:domain d) (:init (p)) (:goal (g)))",
+    "(set);(other);(finish)",
+)
+
+
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_plans())
+@example(READ_BEFORE)
 def test_plain_search_equals_shortcuts_on_adl(example: RandomPlan) -> None:
     task = load(example.domain, example.problem, example.plan).task
     assert explain_task(task, shortcuts=False) == explain_task(task)

@@ -3,22 +3,32 @@ sparsely: an atom's value is followed only through the points that write it.
 Reads:   in/1 (the steps that run), negate/2 and candidate/2 (the negated fact, if any),
          followed/1 (the atoms this run follows), add/2, del/2, init/1, pre/2, goal/1,
          length/1, and lib/order.lp's last_before/3. lib/conditions.lp adds the points,
-         writes and reads of formulas and conditional effects.
+         writes and reads of formulas and conditional effects, and own_point/1.
 Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 2S is a
-                        negation before step S.
+                        negation before step S (only for an atom in own_point/1, below).
          prev(A,K,P)    P is the point of A before K (#inf: none, A has its initial value).
          read(A,T,P)    consumer T (a step, or the goal at time N) sees A as point P left it.
+         flipped(A,P)   the negated fact is about A, and is applied to A's point P.
          writes(A,J)    step J runs and writes A (lib/conditions.lp: or an effect that fired).
          true(A,P)      A is true after point P in this run.
          run_holds(F,T) fact F holds for consumer T in this run.
 Only steps and points that touch an atom are visited, and the point before another is found
 through lib/order.lp's tree, so the program grows with the plan's effects and preconditions
 (times a logarithm), not with atoms times steps, nor with the square of an atom's points.
+
+A negation before step S is applied to the point P of A before 2S rather than being a point
+of its own. The steps before S all run (lib/counterfactual.lp), so nothing writes A between
+P and 2S; and the run is read only by the kept steps after S and by the goal, so no read
+between P and 2S matters. So A may as well be negated right after P, and the candidates add
+no points to the chains of true/2 that every solve propagates (on termes p04 they were 6,000
+of its 7,300 true/2 atoms). The exception is an atom the conditions of conditional effects
+read (own_point/1, lib/conditions.lp): a step before S whose effect's condition reads A must
+see it as the plan has it, so there the negation is a point 2S of its own.
 *%
 point(A,2*J+1) :- add(A,J), followed(A).
 point(A,2*J+1) :- del(A,J), followed(A).
-point(A,2*S) :- candidate(pos(A),S).
-point(A,2*S) :- candidate(neg(A),S).
+point(A,2*S) :- candidate(pos(A),S), own_point(A).
+point(A,2*S) :- candidate(neg(A),S), own_point(A).
 element(point(A),K) :- point(A,K).
 query(point(A),K) :- point(A,K).
 prev(A,K,P) :- point(A,K), last_before(point(A),K,P).
@@ -30,12 +40,22 @@ reads(A,N) :- goal(neg(A)), length(N), followed(A).
 query(point(A),2*T) :- reads(A,T).
 read(A,T,P) :- reads(A,T), last_before(point(A),2*T,P).
 
-true(A,#inf) :- init(A).
+query(point(A),2*S) :- candidate(pos(A),S), not own_point(A).
+query(point(A),2*S) :- candidate(neg(A),S), not own_point(A).
+flip_at(A,P,S) :- candidate(pos(A),S), not own_point(A), last_before(point(A),2*S,P).
+flip_at(A,P,S) :- candidate(neg(A),S), not own_point(A), last_before(point(A),2*S,P).
+flipped(A,P) :- negate(pos(A),S), flip_at(A,P,S).
+flipped(A,P) :- negate(neg(A),S), flip_at(A,P,S).
+#defined own_point/1.
+
+true(A,#inf) :- init(A), not flipped(A,#inf).
+true(A,P) :- negate(neg(A),S), flip_at(A,P,S).
 writes(A,J) :- point(A,2*J+1), in(J), add(A,J).
 writes(A,J) :- point(A,2*J+1), in(J), del(A,J).
-true(A,2*J+1) :- point(A,2*J+1), in(J), add(A,J).
-true(A,2*J+1) :- point(A,2*J+1), not writes(A,J), prev(A,2*J+1,P), true(A,P).
-true(A,2*S) :- negate(neg(A),S).
+true(A,2*J+1) :- point(A,2*J+1), in(J), add(A,J), not flipped(A,2*J+1).
+true(A,2*J+1) :- point(A,2*J+1), not writes(A,J), prev(A,2*J+1,P), true(A,P),
+                 not flipped(A,2*J+1).
+true(A,2*S) :- negate(neg(A),S), own_point(A).
 true(A,2*S) :- point(A,2*S), not negate(pos(A),S), not negate(neg(A),S),
                prev(A,2*S,P), true(A,P).
 

@@ -103,7 +103,7 @@ def interrupt() -> bool:
     clingo makes into Python (each model, and the statistics at its end), makes clingo end the
     process ("error in SolveEventHandler::on_statistics going to terminate", exit 1). So the
     solve is stopped instead, and KeyboardInterrupt is raised as it returns (_solve_here).
-    An asynchronous solve calls Python from its own thread, where no signal handler runs."""
+    Every solve runs in this thread (_solve_by), so each can be stopped so."""
     if not _solving:
         return False
     _interrupted[0] = True
@@ -130,19 +130,39 @@ def _question_term(question: Question) -> str:
     return f"{'none' if fact is None else fact_term(fact)},{step}"
 
 
+def _solve_by(control: clingo.Control, deadline: Deadline,
+              **arguments: Any) -> clingo.SolveResult | None:
+    """control.solve(**arguments) in this thread (_solve_here), stopped when the deadline
+    passes; None then, or when it had passed before.
+
+    A timer thread interrupts the solve: Control.interrupt may be called from any thread,
+    and clingo lets go of the GIL while it solves. (An asynchronous solve waited on with a
+    timeout took about a tenth more time on termes p04: each model was handed over from
+    clingo's thread.) If the timer fires just after the solve returned, the interrupt would
+    stop this control's next solve as it starts; but the timer fires only once the deadline
+    has passed (what is left only shrinks), and then no next solve is started."""
+    left = deadline.left()
+    if left is None:
+        return _solve_here(control, **arguments)
+    if left <= 0:
+        return None
+    import threading  # only a run with a time limit needs it: it is not imported otherwise
+
+    timer = threading.Timer(left, control.interrupt)
+    timer.daemon = True
+    timer.start()
+    try:
+        result = _solve_here(control, **arguments)
+    finally:
+        timer.cancel()
+    return None if result.interrupted else result
+
+
 def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
            deadline: Deadline) -> bool | None:
     """Satisfiable under the assumption; None when the deadline passed first."""
-    left = deadline.left()
-    if left is None:
-        return bool(_solve_here(control, assumptions=[(assumption, value)]).satisfiable)
-    if left <= 0:
-        return None
-    with control.solve(assumptions=[(assumption, value)], async_=True) as handle:
-        if not handle.wait(left):
-            handle.cancel()
-            return None
-        return bool(handle.get().satisfiable)
+    result = _solve_by(control, deadline, assumptions=[(assumption, value)])
+    return None if result is None else bool(result.satisfiable)
 
 
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
@@ -229,9 +249,18 @@ def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
     negate = {q: term for term, q in terms.items()}
 
     def keep(model: clingo.Model) -> None:
-        symbols = model.symbols(shown=True)
-        kept = tuple(sorted(steps[s] for s in symbols if s in steps))
-        question = next(terms[s] for s in symbols if s in terms)
+        # one lookup a symbol: hashing a Symbol is a call into clingo (0.6 ms a model of 300
+        # kept/1 with `in` and then [], 0.25 ms so)
+        found, question = [], None
+        step_of, question_of = steps.get, terms.get
+        for symbol in model.symbols(shown=True):
+            j = step_of(symbol)
+            if j is None:
+                question = question_of(symbol, question)
+            else:
+                found.append(j)
+        assert question is not None  # witness.lp shows the one negate/2 of every model
+        kept = tuple(sorted(found))
         others = (q for q in open_questions if q not in yes and q != question)
         witnessed = {question} | reuse.found(question, kept, others)
         yes.update(witnessed)
@@ -245,17 +274,7 @@ def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
 def _enumerate(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, bool]],
                on_model: Callable[[clingo.Model], None], deadline: Deadline) -> bool:
     """Enumerate under the assumptions; False when the deadline cut it short."""
-    left = deadline.left()
-    if left is None:
-        _solve_here(control, assumptions=assumptions, on_model=on_model)
-        return True
-    if left <= 0:
-        return False
-    with control.solve(assumptions=assumptions, on_model=on_model, async_=True) as handle:
-        if not handle.wait(left):
-            handle.cancel()
-            return False
-    return True
+    return _solve_by(control, deadline, assumptions=assumptions, on_model=on_model) is not None
 
 
 def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
@@ -344,16 +363,7 @@ def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, 
     def keep(model: clingo.Model) -> None:
         last[:] = [model.symbols(shown=True)]
 
-    left = deadline.left()
-    if left is None:
-        _solve_here(control, assumptions=assumptions, on_model=keep)
-        return (last[0] if last else None), True
-    if left <= 0:
-        return None, False
-    with control.solve(assumptions=assumptions, on_model=keep, async_=True) as handle:
-        finished = handle.wait(left)
-        if not finished:
-            handle.cancel()
+    finished = _solve_by(control, deadline, assumptions=assumptions, on_model=keep) is not None
     return (last[0] if last else None), finished
 
 

@@ -27,17 +27,18 @@ from aspexplain.sources import Loaded, Source, load
 from aspexplain.task import Fact, Task
 from aspexplain.validate import validate
 from aspexplain.verbalize import causal_explanations, explanations
+from aspexplain.windows import INIT_PRODUCER, Windows
 
 
 def _producer(raw: int) -> Producer:
-    return INIT if raw == solver.INIT_PRODUCER else raw
+    return INIT if raw == INIT_PRODUCER else raw
 
 
 def _consumer(raw: int, task: Task) -> Consumer:
     return GOAL if raw == len(task.steps) else raw
 
 
-def _link_groups(task: Task, windows: solver.Windows, decided: Decisions) -> list[LinkGroup]:
+def _link_groups(task: Task, windows: Windows, decided: Decisions) -> list[LinkGroup]:
     """The windows as groups of producers: the steps of a window are one slice of the
     fact's achievers, shared, so a fact re-produced n times for n consumers stays linear."""
     achievers: dict[Fact, list[int]] = {}

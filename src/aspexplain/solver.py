@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any, NamedTuple, Protocol
+from typing import Any, Protocol
 
 import clingo
 
@@ -17,8 +17,7 @@ from aspexplain.encodings import encoding
 from aspexplain.instance import fact_term
 from aspexplain.plan_uses import plan_uses_facts
 from aspexplain.task import Fact, Task
-
-INIT_PRODUCER = -1  # how an Init producer comes back from the encodings
+from aspexplain.windows import Windows, read_windows
 
 # A demander question: does `fact` (None: nothing, i.e. is the step droppable) demand `step`?
 Question = tuple[Fact | None, int]
@@ -37,14 +36,6 @@ class Reuse(Protocol):
               others: Iterable[Question]) -> set[Question]: ...
 
 
-class RawLink(NamedTuple):
-    """A link as the encodings give it: producer -1 is Init; consumer len(plan) is the goal."""
-
-    producer: int
-    fact: Fact
-    consumer: int
-
-
 def _on_message(code: clingo.MessageCode, message: str) -> None:
     # An unsafe or ill-formed program, or an undefined atom, is a bug of ours: tests fail on it.
     # logging is imported here, as it is needed: importing it costs start-up time every run.
@@ -59,38 +50,6 @@ def _control(arguments: list[str], root: Path, program: str) -> clingo.Control:
     control.add("base", [], program)
     control.ground([("base", [])])
     return control
-
-
-class _Reader:
-    """Turns the encodings' symbols back into the task's typed values.
-
-    It reads a symbol's text rather than its arguments: each argument, name and number is a
-    call into clingo, and a long plan's links are hundreds of thousands of them. A fact's
-    term text is what instance.py wrote (clingo prints a string term as it was quoted)."""
-
-    def __init__(self, task: Task) -> None:
-        self.facts: dict[str, Fact] = {}
-        for atom in task.atoms:
-            for positive in (True, False):
-                fact = Fact(atom, positive)
-                self.facts[fact_term(fact)] = fact
-
-    def parts(self, symbol: clingo.Symbol, numbers: int) -> tuple[str, str, list[str]]:
-        """The symbol's name, the text of its fact argument, and the texts of the others
-        after it (`numbers` of them); for causal_link(P,F,T), of P and T."""
-        text = str(symbol)
-        name, _, inner = text.partition("(")
-        inner = inner[:-1]
-        if name == "causal_link":
-            producer, _, inner = inner.partition(",")
-            fact, consumer = inner.rsplit(",", 1)
-            return name, fact, [producer, consumer]
-        fact, *rest = inner.rsplit(",", numbers)
-        return name, fact, rest
-
-    def link(self, producer: str, fact_text: str, consumer: str) -> RawLink:
-        number = INIT_PRODUCER if producer == "init" else int(producer)
-        return RawLink(number, self.facts[fact_text], int(consumer))
 
 
 _solving: list[clingo.Control] = []  # the control whose solve runs in this thread, if any
@@ -289,42 +248,13 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     return symbols
 
 
-class Windows(NamedTuple):
-    """The links as the encodings give them (link_windows.lp).
-
-    `e` and `d` map (fact, consumer) to the last step before the consumer that made the fact
-    false (None: no step did); the producers are the steps after it that make the fact, and
-    init when (fact, consumer) is in `from_init`.
-    """
-
-    e: dict[tuple[Fact, int], int | None]
-    d: dict[tuple[Fact, int], int | None]
-    from_init: frozenset[tuple[Fact, int]]
-    causal: frozenset[RawLink]
-
-
 def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]]) -> Windows:
     """E-links, D-links (as producer windows) and causal links, given the demanders."""
-    reader = _Reader(task)
     # sorted as text: comparing Facts field by field took 1.4 s for 54k demanders
     demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
     control = _control([], encoding("link_windows.lp"),
                        instance + demander_facts + _plan_uses(task, instance))
-    windows: dict[str, dict[tuple[Fact, int], int | None]] = {"e_window": {}, "d_window": {}}
-    from_init: set[tuple[Fact, int]] = set()
-    causal: set[RawLink] = set()
-    for symbol in _single_model(control):
-        name, fact_text, rest = reader.parts(symbol, 2 if symbol.name.endswith("window") else 1)
-        if name == "causal_link":
-            causal.add(reader.link(fact_text=fact_text, producer=rest[0], consumer=rest[1]))
-            continue
-        fact, consumer = reader.facts[fact_text], int(rest[0])
-        if name == "from_init":
-            from_init.add((fact, consumer))
-        else:
-            windows[name][fact, consumer] = None if rest[1] == "#inf" else int(rest[1])
-    return Windows(windows["e_window"], windows["d_window"], frozenset(from_init),
-                   frozenset(causal))
+    return read_windows(task, map(str, _single_model(control)))
 
 
 def _plan_uses(task: Task, instance: str) -> str:

@@ -117,13 +117,6 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
     return None if result.interrupted else result
 
 
-def _solve(control: clingo.Control, assumption: clingo.Symbol, value: bool,
-           deadline: Deadline) -> bool | None:
-    """Satisfiable under the assumption; None when the deadline passed first."""
-    result = _solve_by(control, deadline, assumptions=[(assumption, value)])
-    return None if result is None else bool(result.satisfiable)
-
-
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
            progress: Callable[[], None] = lambda: None,
            reuse: Reuse | None = None) -> dict[Question, bool]:
@@ -271,17 +264,32 @@ def plan_uses_asp(instance: str) -> str:
 
 
 def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[int, bool]:
-    """For each step: does some valid subsequence of the plan leave it out?"""
+    """For each step: does some valid subsequence of the plan leave it out?
+
+    One solve per step, assuming in(T) false. A model is a valid subsequence, and every step
+    it leaves out (its superfluous/1) is superfluous too, so those are not asked again
+    (termes p04 has 171 superfluous steps)."""
     if not steps or not deadline.affords(grounding_estimate(instance)):
         return {}
     control = _control([], encoding("superfluous.lp"), instance)
     answers: dict[int, bool] = {}
+    left_out: list[clingo.Symbol] = []
+
+    def keep(model: clingo.Model) -> None:
+        left_out[:] = model.symbols(shown=True)
+
     for step in steps:
-        answer = _solve(control, clingo.Function("in", [clingo.Number(step)]), False, deadline)
-        if answer is None:
+        if step in answers:
+            continue
+        left_out.clear()
+        result = _solve_by(control, deadline,
+                           assumptions=[(clingo.Function("in", [clingo.Number(step)]), False)],
+                           on_model=keep)
+        if result is None:
             break
-        answers[step] = answer
-    return answers
+        answers[step] = bool(result.satisfiable)
+        answers.update((symbol.arguments[0].number, True) for symbol in left_out)
+    return {step: answers[step] for step in steps if step in answers}
 
 
 def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, bool]],

@@ -15,7 +15,11 @@ before and during the search, a witness K found for one question q is tried on o
   s_t itself for the droppability question). If it reaches the goal, the steps it ran are a
   subsequence of the steps after t that does: yes. It costs a run over K, so it is tried on at
   most `TRIED` questions per witness found, and with the `RECENT` latest witnesses on the
-  questions of each step before the search starts on it.
+  questions of each step before the search starts on it, those found for a question at most
+  `REACH` steps after it (the greedy run leaves out the steps in between; on termes p04, 798
+  of the 802 questions settled so had a witness from 1 to 4 steps after theirs, while a third
+  of the runs tried were with witnesses from further away). Before that run, the same reads
+  test is tried too (one and/or): the steps of K all come after the question's step.
 
 A question that no tried witness settles goes to the search as before, so a no is still only
 ever said by the search (or by the sound refutations before it). On termes p04 the search
@@ -36,6 +40,7 @@ from aspexplain.task import Fact
 
 RECENT = 4
 TRIED = 64
+REACH = 4
 
 
 class Runs(Protocol):
@@ -49,6 +54,7 @@ class Runs(Protocol):
 
 
 class _Witness(NamedTuple):
+    step: int  # the step of the question it was found for: kept holds only later steps
     kept: tuple[int, ...]
     start: int  # the start it was found from
     read: int  # the start literals its run reads before writing them
@@ -80,12 +86,14 @@ class WitnessPool:
                late: Callable[[], bool] = lambda: False) -> set[Question]:
         """The questions (of one step) that one of the latest witnesses settles as yes; once
         `late()` says so (it is asked every 32 questions), the rest are left to the search."""
-        recent = self.recent[::-1]
-        yes = set()
+        yes: set[Question] = set()
         for asked, question in enumerate(questions):
             if asked % 32 == 31 and late():
                 break
-            if any(self.greedy(question, w) for w in recent):
+            t, start = question[1], self.start(question)
+            recent = [w for w in reversed(self.recent) if t <= w.step <= t + REACH]
+            if any(not (start ^ w.start) & w.read for w in recent) or any(
+                    self.greedy(question, w) for w in recent):
                 yes.add(question)
         return yes
 
@@ -94,7 +102,7 @@ class WitnessPool:
         """Keep the witness the search found for `question`; return which of `others` (of
         the same step) it witnesses too."""
         start = self.start(question)
-        witness = _Witness(kept, start, self.lits.greedy_reads(start, kept)[1],
+        witness = _Witness(question[1], kept, start, self.lits.greedy_reads(start, kept)[1],
                            self.lits.greedy_over(kept))
         self.recent.append(witness)
         del self.recent[:-RECENT]

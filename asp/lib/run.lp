@@ -8,6 +8,7 @@ Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 
                         negation before step S (only for an atom in own_point/1, below).
          prev(A,K,P)    P is the point of A before K (#inf: none, A has its initial value).
          read(A,T,P)    consumer T (a step, or the goal at time N) sees A as point P left it.
+         flip_at(A,P,S) a negation of A before step S is applied to A's point P.
          flipped(A,P)   the negated fact is about A, and is applied to A's point P.
          writes(A,J)    step J runs and writes A (lib/conditions.lp: or an effect that fired).
          true(A,P)      A is true after point P in this run.

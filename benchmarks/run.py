@@ -116,8 +116,9 @@ def _measure_share(paths: list[str], timeout: float | None = None) -> tuple[floa
     pool's Python work that runs inside a solve, on each model), and the models found."""
     spent = [0.0]
     models = [0]
+    # _solve_by is every solve but _single_model's (enumerations, omittable, witnesses)
     originals = {name: getattr(solver, name) for name in
-                 ("_control", "_enumerate", "_solve", "_single_model")}
+                 ("_control", "_solve_by", "_single_model")}
     found = WitnessPool.found
 
     def timed(function: Any) -> Any:

@@ -3,7 +3,8 @@ sparsely: an atom's value is followed only through the points that write it.
 Reads:   in/1 (the steps that run), negate/2 and candidate/2 (the negated fact, if any),
          followed/1 (the atoms this run follows), add/2, del/2, init/1, pre/2, goal/1,
          length/1, and lib/order.lp's last_before/3. lib/conditions.lp adds the points,
-         writes and reads of formulas and conditional effects, and own_point/1.
+         writes and reads of formulas and conditional effects, and own_point/1
+         (which decide.lp and demanders.lp give every atom).
 Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 2S is a
                         negation before step S (only for an atom in own_point/1, below).
          prev(A,K,P)    P is the point of A before K (#inf: none, A has its initial value).
@@ -24,7 +25,9 @@ between P and 2S matters. So A may as well be negated right after P, and the can
 no points to the chains of true/2 that every solve propagates (on termes p04 they were 6,000
 of its 7,300 true/2 atoms). The exception is an atom the conditions of conditional effects
 read (own_point/1, lib/conditions.lp): a step before S whose effect's condition reads A must
-see it as the plan has it, so there the negation is a point 2S of its own.
+see it as the plan has it, so there the negation is a point 2S of its own. The brave roots
+(decide.lp, demanders.lp) make every atom such an atom: their enumeration was slower without
+the points (the plain search on gripper p07: 33.7 s with them, over 100 s without).
 *%
 point(A,2*J+1) :- add(A,J), followed(A).
 point(A,2*J+1) :- del(A,J), followed(A).

@@ -269,7 +269,8 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
         raise LexiconError(f"not valid TOML: {message}", location) from None
     except RecursionError:  # tomllib recurses once per nested array or inline table
         raise LexiconError("not valid TOML: nested too deeply", Location(file)) from None
-    lexicon = Lexicon({}, {}, {}, {})  # its own tables, which _add_entry fills
+    # the lexicon's tables, filled by _add_entry, by section (predicates: true and false)
+    tables: dict[str, dict[str, str]] = {"objects": {}, "true": {}, "false": {}, "actions": {}}
     for section, entries in data.items():
         if section not in SECTIONS:
             raise LexiconError(f"unknown section '{_shown(section)}' (expected one of: "
@@ -283,21 +284,15 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
                 if first != key:
                     raise _EntryError(f"{KINDS[section]} '{_shown(key)}' is also given as "
                                       f"'{_shown(first)}' (names match case-insensitively)")
-                _add_entry(lexicon, section, key, value, domain, objects)
+                _add_entry(tables, section, key, value, domain, objects)
             except _EntryError as error:
                 raise LexiconError(error.message,
                                    _locate(text, file, (section, key, *error.where))) from None
-    return lexicon
+    return Lexicon(tables["objects"], tables["true"], tables["false"], tables["actions"])
 
 
-def _table(phrases: Mapping[str, str]) -> dict[str, str]:
-    """One of the tables load_lexicon made for the lexicon it fills."""
-    assert isinstance(phrases, dict)
-    return phrases
-
-
-def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: Domain,
-               objects: dict[str, str]) -> None:
+def _add_entry(tables: dict[str, dict[str, str]], section: str, key: str, value: object,
+               domain: Domain, objects: dict[str, str]) -> None:
     name, shown = key.lower(), _shown(key)
     if section == "objects":
         # Objects have no slots; filling unescapes `{{` and `}}` once, here. The phrase is
@@ -305,12 +300,12 @@ def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: 
         # of its problems, so such an object is ignored, not an error, but a bad phrase still is.
         phrase = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
         if name in objects:
-            _table(lexicon.objects)[name] = phrase
+            tables["objects"][name] = phrase
     elif section == "actions":
         if name not in domain.actions:
             raise _EntryError(f"unknown action '{shown}'")
         arity = len(domain.actions[name].parameters)
-        _table(lexicon.actions)[name] = _check_phrase(value, arity, f"action '{shown}'")
+        tables["actions"][name] = _check_phrase(value, arity, f"action '{shown}'")
     else:
         if name not in domain.predicates:
             raise _EntryError(f"unknown predicate '{shown}'")
@@ -321,7 +316,5 @@ def _add_entry(lexicon: Lexicon, section: str, key: str, value: object, domain: 
             if polarity not in ("true", "false"):
                 raise _EntryError(f"predicate '{shown}' has unknown key '{_shown(polarity)}' "
                                   "(expected true, false)", polarity)
-            phrases = _table(lexicon.true_phrases if polarity == "true"
-                             else lexicon.false_phrases)
-            phrases[name] = _check_phrase(template, arity, f"predicate '{shown}' ({polarity})",
-                                          polarity)
+            tables[polarity][name] = _check_phrase(
+                template, arity, f"predicate '{shown}' ({polarity})", polarity)

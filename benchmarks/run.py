@@ -5,7 +5,7 @@ appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout o
 
     python benchmarks/run.py [--corpus DIR]
                              [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,
-                                     report,reading,why,minimize,exactness]
+                                     report,reading,why,minimize,exactness,phases]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -33,6 +33,12 @@ problem; then `aspexplain validate` by the CLI (CPU seconds, peak memory, peak o
 `exactness` explains every corpus triple with the plain ASP search (`shortcuts=False`, every
 question asked of clingo) under a 60 s limit (--plain-limit) and, where it finished, compares
 the whole explanation with the fast path's.
+`phases` splits the decision of the slowest triples (corpus-large's and SLOWEST of the corpus)
+in two: the sound tests of decisions.py alone (the CPU seconds of decide_all with the search
+left out, and how many questions they leave to it), then the search on an evenly spaced sample
+of those questions, one solve each without the witness pool (the median milliseconds of a
+solve, and how many of the sample are yes). Open questions times that median is what the
+search would cost without reused witnesses: it says which part a triple's time is in.
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -65,6 +71,7 @@ from families import (
 
 from aspexplain import solver
 from aspexplain.api import explain_task
+from aspexplain.deadline import Deadline
 from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
 from aspexplain.render import to_text
@@ -494,10 +501,78 @@ def exactness(folder: Path, limit: float) -> None:
           f"path equals it on {equal} of those")
 
 
+SLOWEST = ("termes/p04", "termes/p05", "visitall/p06")  # the corpus's, for `phases`
+SAMPLE = 40  # open questions searched, one solve each, per triple of `phases`
+
+
+def phases(corpus_folder: Path, large: Path) -> None:
+    """The sound tests alone, then the search per question (see the module's docstring)."""
+    rows = [(name, paths) for _, name, paths in _corpus_rows(corpus_folder)
+            if name in SLOWEST] if (corpus_folder / "INDEX.tsv").is_file() else []
+    if (large / "INDEX.tsv").is_file():
+        rows += [(f"large {name}", paths) for _, name, paths in _corpus_rows(large)]
+    if not rows:
+        print("no corpus for phases: skipped")
+        return
+    print(f"{'triple':18} {'steps':>5} {'tests s':>7} {'open':>6} {'sample':>6} {'yes':>4} "
+          f"{'ms/solve':>8} {'open x ms, s':>12}")
+    for name, paths in rows:
+        result = subprocess.run([sys.executable, __file__, "--phases", *paths],
+                                capture_output=True, text=True, check=True)
+        steps, tests, open_questions, sample, yes, median_ms = result.stdout.split()
+        print(f"{name:18} {steps:>5} {float(tests):7.2f} {open_questions:>6} {sample:>6} "
+              f"{yes:>4} {float(median_ms):8.1f} "
+              f"{int(open_questions) * float(median_ms) / 1000:12.1f}", flush=True)
+
+
+def _measure_phases(paths: list[str]) -> tuple[int, float, int, int, int, float]:
+    """The child of `phases`: steps, CPU seconds of the sound tests, the questions they leave
+    open, the sample searched, how many of it are yes, and the median milliseconds a solve."""
+    task = load(*paths).task
+    instance = instance_facts(task)
+    left: list[solver.Question] = []
+
+    def leave(instance: str, questions: Any, *args: Any, **kwargs: Any) -> dict[Any, bool]:
+        left.extend(questions)  # to the search: only counted here
+        return {}
+
+    originals = solver.decide, solver.omittable
+    solver.decide = leave  # type: ignore[assignment]
+    solver.omittable = lambda *args, **kwargs: {}  # type: ignore[assignment]
+    try:
+        started = time.process_time()
+        decide_all(task, instance)
+        tests = time.process_time() - started
+    finally:
+        solver.decide, solver.omittable = originals
+    demanders = [q for q in left if q[0] is not None]
+    sample = demanders[::max(1, len(demanders) // SAMPLE)][:SAMPLE]
+    solves: list[float] = []
+    last_model = solver._last_model
+
+    def timed(*args: Any, **kwargs: Any) -> Any:
+        started = time.process_time()
+        try:
+            return last_model(*args, **kwargs)
+        finally:
+            solves.append(time.process_time() - started)
+
+    solver._last_model = timed  # type: ignore[assignment]
+    try:
+        found = solver.witness_steps(instance, sample, False, Deadline(None))
+    finally:
+        solver._last_model = last_model  # type: ignore[assignment]
+    median_ms = 1000 * statistics.median(solves) if solves else 0.0
+    return len(task.steps), tests, len(left), len(sample), len(found), median_ms
+
+
 def main() -> int:
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
         print(*_measure_share(paths, float(limit[0]) if limit else None))
+        return 0
+    if sys.argv[1:2] == ["--phases"]:  # the child of phases
+        print(*_measure_phases(sys.argv[2:5]))
         return 0
     if sys.argv[1:2] == ["--load"]:  # the child of reading: CPU seconds of parsing, of load
         print(*_reading_cpu(*sys.argv[2:5]))
@@ -514,7 +589,7 @@ def main() -> int:
                         help="--timeout for each corpus-large triple (default: 60)")
     parser.add_argument("--only",
                         default="corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,"
-                        "report,reading,why,minimize,exactness",
+                        "report,reading,why,minimize,exactness,phases",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--plain-limit", type=float, default=60.0,
                         help="seconds the plain ASP search may take per triple (exactness)")
@@ -548,6 +623,8 @@ def main() -> int:
         reading([arguments.corpus, arguments.corpus_large])
     if "exactness" in parts:
         exactness(arguments.corpus, arguments.plain_limit)
+    if "phases" in parts:
+        phases(arguments.corpus, arguments.corpus_large)
     return 0
 
 

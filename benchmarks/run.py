@@ -35,7 +35,8 @@ question asked of clingo) under a 60 s limit (--plain-limit) and, where it finis
 the whole explanation with the fast path's.
 `phases` splits the decision of the slowest triples (corpus-large's and SLOWEST of the corpus)
 in two: the sound tests of decisions.py alone (the CPU seconds of decide_all with the search
-left out, and how many questions they leave to it), then the search on an evenly spaced sample
+left out, and how many questions they leave to it, less those of steps the search itself
+finds droppable, asked only once it has), then the search on an evenly spaced sample
 of those questions, one solve each without the witness pool (the median milliseconds of a
 solve, and how many of the sample are yes). Open questions times that median is what the
 search would cost without reused witnesses: it says which part a triple's time is in.

@@ -263,16 +263,16 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
     shortest = reference.shortest_witness_length(labopen, 0)
     for output in outputs[1:3]:
         kept = tuple(int(k) for k in re.findall(r"kept\((\d+)\)", output))
-        assert output.startswith('negate(neg("(labOpen)"),0).')
+        assert re.findall(r"negate\(.*?\)\.", output) == ['negate(neg("(labOpen)"),0).']
         assert reference.is_witness(labopen, 0, kept)
     assert len(re.findall(r"kept\(", outputs[2])) == shortest
     explanation = explain_task(task)
     lines = outputs[3].splitlines()
-    demanders = {re.match(r"negate\((.*?),(\d+)\)\.", line).groups() for line in lines}
+    demanders = {re.search(r"negate\((.*?),(\d+)\)\.", line).groups() for line in lines}
     assert {(f, t) for f, t in demanders if f != "none"} == {
         (_fact(d.fact), str(d.step)) for d in explanation.demanders}
     for line in lines:
-        fact, step = re.match(r"negate\((.*?),(\d+)\)\.", line).groups()
+        fact, step = re.search(r"negate\((.*?),(\d+)\)\.", line).groups()
         if fact != "none":
             negation = next(f for f in facts.values() if _fact(str(f)) == fact)
             kept = tuple(int(k) for k in re.findall(r"kept\((\d+)\)", line))
@@ -282,8 +282,9 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
     kept = [int(j) for j in re.findall(r"in\((\d+)\)", outputs[4])]
     assert kept == list(minimize_task(task).kept)
     if example == "door":
-        assert outputs[1].split() == outputs[2].split()[:2] == [
-            'negate(neg("(labOpen)"),0).', "kept(1)."]
+        # as asp/README.md says (an answer set's atoms come in clingo's order, which differs)
+        assert sorted(outputs[1].split()) == sorted(outputs[2].split()) == [
+            "kept(1).", 'negate(neg("(labOpen)"),0).']
     else:
         assert outputs[4].split() == ["in(1).", "superfluous(0).", "superfluous(2)."]
 def _shown_runs() -> list[tuple[str, str]]:

@@ -14,6 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import aspexplain
+from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.sources import load
 from reference import assert_agrees
@@ -77,3 +78,18 @@ def test_asp_equals_brute_force(example: RandomPlan) -> None:
 def test_plain_search_equals_shortcuts(example: RandomPlan) -> None:
     task = load(example.domain, example.problem, example.plan).task
     assert explain_task(task, shortcuts=False) == explain_task(task)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_plans())
+def test_the_search_grounded_a_step_at_a_time_equals_brute_force(example: RandomPlan) -> None:
+    # solver.decide grounds the steps in chunks of CHUNK candidates: with one candidate, each
+    # step's questions are a program of their own, for the plain search and the fast path
+    task = load(example.domain, example.problem, example.plan).task
+    chunk = solver.CHUNK
+    solver.CHUNK = 1
+    try:
+        for shortcuts in (False, True):
+            assert_agrees(explain_task(task, shortcuts=shortcuts), task)
+    finally:
+        solver.CHUNK = chunk

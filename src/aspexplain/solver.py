@@ -117,6 +117,9 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
     return None if result.interrupted else result
 
 
+CHUNK = 2000  # candidates grounded together by decide: see there
+
+
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
            progress: Callable[[], None] = lambda: None,
            reuse: Reuse | None = None) -> dict[Question, bool]:
@@ -131,17 +134,42 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     which says which other open questions of the step it witnesses too; those are added as
     nogoods in the same solve, which ends when no open question is left that has a witness.
 
+    The steps are grounded in chunks, in that order, each of at least CHUNK candidates (the
+    last may have fewer), one program each. Every solve propagates the whole program, and a
+    step's candidates put atoms in it that every other step's solve must set false: on termes
+    p04, a solve took 2.1 ms with all 7,406 candidates grounded and 0.27 ms with its own
+    step's 24 (the medians of a dozen). Grounding the plan again for each chunk costs less
+    than that saves there: explaining it took 4.3-4.5 s with one chunk, 3.3-3.8 s with chunks
+    of 1,000 candidates, 3.1-3.8 s of 2,000 and 3.2-3.3 s of 3,000 (three runs each, by hand).
+
     When the deadline passes, a question already witnessed is yes; the others of that step are
-    missing from the result.
+    missing from the result, as are those of the steps after it.
     """
-    if not questions:
-        return {}
-    facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
-    if not deadline.affords(grounding_estimate(instance + facts)):
-        return {}
     by_step: dict[int, list[Question]] = {}
     for question in questions:
         by_step.setdefault(question[1], []).append(question)
+    answers: dict[Question, bool] = {}
+    chunk: list[tuple[int, list[Question]]] = []
+    size = 0
+    last = next(reversed(by_step), None)
+    for step, asked in by_step.items():
+        chunk.append((step, asked))
+        size += len(asked)
+        if size >= CHUNK or step == last:
+            if not _decide_chunk(instance, chunk, deadline, progress, reuse, answers):
+                break
+            chunk, size = [], 0
+    return answers
+
+
+def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadline: Deadline,
+                  progress: Callable[[], None], reuse: Reuse | None,
+                  answers: dict[Question, bool]) -> bool:
+    """decide's work on one chunk of steps (each with its questions), into `answers`;
+    whether it all finished."""
+    facts = "".join(f"candidate({_question_term(q)}).\n" for _, asked in chunk for q in asked)
+    if not deadline.affords(grounding_estimate(instance + facts)):
+        return False
     if reuse is None:
         control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
                            instance + facts)
@@ -159,16 +187,15 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
         def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
             return _step_reusing(control, step, asked, deadline, pool, steps)
 
-    answers: dict[Question, bool] = {}
-    for step, asked in by_step.items():
+    for step, asked in chunk:
         yes, finished = solve_step(step, asked)
         for question in asked:
             if question in yes or finished:
                 answers[question] = question in yes
         progress()
         if not finished:
-            break
-    return answers
+            return False
+    return True
 
 
 def _start(step: int) -> clingo.Symbol:

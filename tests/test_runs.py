@@ -132,3 +132,30 @@ def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looke
             assert trace.before(j) == greedy[j - t - 1]
             assert j == lits.n or trace.ran(j) == (j in ran)
         assert trace.steps == ran
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(long_plans(), st.data())
+def test_greedy_runs_made_together_are_each_the_whole_run(example: RandomPlan,
+                                                          data: st.DataObject) -> None:
+    # Literals.greedy_over runs from many starts at once, a mask of runs per literal; each
+    # must answer as the greedy run over the same steps, alone and to the end
+    lits = Literals(load(example.domain, example.problem, example.plan).task)
+    atoms = len(lits.atoms)
+    states = [bits for _, _, bits in lits.states_backwards()][::-1]
+    for _ in range(3):
+        steps = sorted(data.draw(st.lists(st.integers(0, lits.n - 1), unique=True)))
+        run = lits.greedy_over(steps)
+        base = states[data.draw(st.integers(0, lits.n - 1))]
+        flips = [sum(0b11 << 2 * atom for atom in flipped) for flipped in data.draw(
+            st.lists(st.lists(st.integers(0, atoms - 1), max_size=2, unique=True),
+                     max_size=70))]
+        for first in range(len(steps) + 1):
+            reached = run(base, flips, first)
+            for q, flip in enumerate(flips):
+                literals = base ^ flip
+                for j in steps[first:]:
+                    if lits.pre_bits[j] & literals == lits.pre_bits[j]:
+                        literals = (literals & lits.keep_bits[j]) | lits.eff_bits[j]
+                assert bool(reached >> q & 1) == lits.reaches_goal(literals)
+            assert reached >> len(flips) == 0

@@ -48,7 +48,8 @@ class Runs(Protocol):
 
     literal_of: dict[Fact, int]
 
-    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]: ...
+    def greedy_over(self, steps: Sequence[int]
+                    ) -> Callable[[int, Sequence[int], int], int]: ...
 
     def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]: ...
 
@@ -58,7 +59,9 @@ class _Witness(NamedTuple):
     kept: tuple[int, ...]
     start: int  # the start it was found from
     read: int  # the start literals its run reads before writing them
-    run: Callable[[int, int], bool]  # the greedy run over kept, from a start, at an index
+    # the greedy runs over kept from the starts base ^ flips[q], at an index: a mask of those
+    # that reach the goal (Literals.greedy_over)
+    run: Callable[[int, Sequence[int], int], int]
 
 
 class WitnessPool:
@@ -77,24 +80,35 @@ class WitnessPool:
         literal = self.lits.literal_of[fact]
         return (bits & ~(1 << literal)) | 1 << (literal ^ 1)
 
-    def greedy(self, question: Question, witness: _Witness) -> bool:
-        """Whether the greedy run over a witness's kept steps (those after the question's
-        step) reaches the goal from the question's start."""
-        return witness.run(self.start(question), bisect_right(witness.kept, question[1]))
+    def greedy(self, questions: Sequence[Question], witness: _Witness) -> set[Question]:
+        """Which of the questions (all of one step) the greedy run over a witness's kept
+        steps (those after that step) takes to the goal from the question's start: one
+        run of them all at once."""
+        if not questions:
+            return set()
+        base = self.states[questions[0][1]]
+        reached = witness.run(base, [self.start(q) ^ base for q in questions],
+                              bisect_right(witness.kept, questions[0][1]))
+        return {q for i, q in enumerate(questions) if reached >> i & 1}
 
     def settle(self, questions: Sequence[Question],
                late: Callable[[], bool] = lambda: False) -> set[Question]:
-        """The questions (of one step) that one of the latest witnesses settles as yes; once
-        `late()` says so (it is asked every 32 questions), the rest are left to the search."""
+        """The questions (the search asks one step's) that one of the latest witnesses
+        settles as yes; once `late()` says so (it is asked before each witness's runs), the
+        rest are left to the search."""
+        by_step: dict[int, list[Question]] = {}
+        for question in questions:
+            by_step.setdefault(question[1], []).append(question)
         yes: set[Question] = set()
-        for asked, question in enumerate(questions):
-            if asked % 32 == 31 and late():
-                break
-            t, start = question[1], self.start(question)
+        for t, asked in by_step.items():
             recent = [w for w in reversed(self.recent) if t <= w.step <= t + REACH]
-            if any(not (start ^ w.start) & w.read for w in recent) or any(
-                    self.greedy(question, w) for w in recent):
-                yes.add(question)
+            starts = {q: self.start(q) for q in asked}
+            yes.update(q for q in asked
+                       if any(not (starts[q] ^ w.start) & w.read for w in recent))
+            for w in recent:
+                if late():
+                    return yes
+                yes |= self.greedy([q for q in asked if q not in yes], w)
         return yes
 
     def found(self, question: Question, kept: tuple[int, ...],
@@ -106,13 +120,10 @@ class WitnessPool:
                            self.lits.greedy_over(kept))
         self.recent.append(witness)
         del self.recent[:-RECENT]
-        yes, tried = set(), 0
+        yes, tried = set(), []
         for other in others:
-            other_start = self.start(other)
-            if not (other_start ^ start) & witness.read:
+            if not (self.start(other) ^ start) & witness.read:
                 yes.add(other)
-            elif tried < TRIED:
-                tried += 1
-                if witness.run(other_start, bisect_right(kept, other[1])):
-                    yes.add(other)
-        return yes
+            elif len(tried) < TRIED:
+                tried.append(other)
+        return yes | self.greedy(tried, witness)

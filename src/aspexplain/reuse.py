@@ -13,8 +13,9 @@ before and during the search, a witness K found for one question q is tried on o
 - Greedy run. The greedy run over K runs the steps of K after the question's step in order,
   skipping any that is not applicable, from the question's start (s_t with the fact negated;
   s_t itself for the droppability question). If it reaches the goal, the steps it ran are a
-  subsequence of the steps after t that does: yes. It costs a run over K, so it is tried on at
-  most `TRIED` questions per witness found, and with the `RECENT` latest witnesses on the
+  subsequence of the steps after t that does: yes. It costs a run over K, made for all the
+  tried questions of a step at once (Literals.greedy_over), and it is tried on at most
+  `TRIED` questions per witness found, and with the `RECENT` latest witnesses on the
   questions of each step before the search starts on it, those found for a question at most
   `REACH` steps after it (the greedy run leaves out the steps in between; on termes p04, 798
   of the 802 questions settled so had a witness from 1 to 4 steps after theirs, while a third
@@ -23,10 +24,11 @@ before and during the search, a witness K found for one question q is tried on o
 
 A question that no tried witness settles goes to the search as before, so a no is still only
 ever said by the search (or by the sound refutations before it). On termes p04 the search
-finds 439 models for its 1,639 yes answers (`benchmarks/run.py`, the models column), where it
-found one per yes answer before. In trials on termes p04, trying the 8 latest witnesses
-instead of 4 saved about 40 models but cost more Python time than they did; same reads found
-85% of what the greedy run found among one step's questions.
+finds 555 to 637 models (three runs) for its 1,701 yes answers (`benchmarks/run.py`, the
+models column), where it found one per yes answer before. In trials on termes p04, trying the
+8 latest witnesses instead of 4 saved about 40 models but cost more Python time than they did
+(before the runs were made together); same reads found 85% of what the greedy run found among
+one step's questions.
 """
 
 from __future__ import annotations

@@ -243,10 +243,13 @@ def _step_reusing(control: clingo.Control, step: int, asked: list[Question],
         others = (q for q in open_questions if q not in yes and q != question)
         witnessed = {question} | reuse.found(question, kept, others)
         yes.update(witnessed)
-        for q in witnessed:
-            model.context.add_nogood([(negate[q], True)])
+        # in the order asked, not a set's: that follows the hash of the facts' text, which
+        # changes from run to run, and with it clasp's search (termes p04: 555 to 637 models)
+        for q in asked:
+            if q in witnessed:
+                model.context.add_nogood([(negate[q], True)])
 
-    assumptions = [(_start(step), True)] + [(negate[q], False) for q in yes]
+    assumptions = [(_start(step), True)] + [(negate[q], False) for q in asked if q in yes]
     return yes, _enumerate(control, assumptions, keep, deadline)
 
 

@@ -118,6 +118,10 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
 
 
 CHUNK = 2000  # candidates grounded together by decide: see there
+# and by witness_steps, which solves once per question, not once per step: on termes p04's
+# 2,050 questions, --why's witnesses took 7.4 s in one program, 5.3-6.2 s in chunks of 250,
+# 5.9 of 500, 6.5 of 1,000 and 6.0-7.1 of 60 or 125 (one or two runs each, by hand)
+WITNESS_CHUNK = 250
 
 
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
@@ -145,21 +149,29 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     When the deadline passes, a question already witnessed is yes; the others of that step are
     missing from the result, as are those of the steps after it.
     """
+    answers: dict[Question, bool] = {}
+    for chunk in _chunks(questions):
+        if not _decide_chunk(instance, chunk, deadline, progress, reuse, answers):
+            break
+    return answers
+
+
+def _chunks(questions: Sequence[Question],
+            least: int = CHUNK) -> list[list[tuple[int, list[Question]]]]:
+    """The questions by step, the steps in the order first asked, cut into chunks of at
+    least `least` questions (the last may have fewer): what one program is grounded for."""
     by_step: dict[int, list[Question]] = {}
     for question in questions:
         by_step.setdefault(question[1], []).append(question)
-    answers: dict[Question, bool] = {}
-    chunk: list[tuple[int, list[Question]]] = []
+    chunks: list[list[tuple[int, list[Question]]]] = [[]]
     size = 0
-    last = next(reversed(by_step), None)
     for step, asked in by_step.items():
-        chunk.append((step, asked))
+        if size >= least:
+            chunks.append([])
+            size = 0
+        chunks[-1].append((step, asked))
         size += len(asked)
-        if size >= CHUNK or step == last:
-            if not _decide_chunk(instance, chunk, deadline, progress, reuse, answers):
-                break
-            chunk, size = [], 0
-    return answers
+    return chunks if chunks[0] else []
 
 
 def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadline: Deadline,
@@ -339,25 +351,29 @@ def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
                   deadline: Deadline) -> dict[Question, tuple[int, ...]]:
     """For each question that is a demander, the kept steps of one answer set of the
     counterfactual search (asp/witness.lp); with `shortest`, of one with the fewest kept steps
-    (asp/shortest_witness.lp), proven so. One solve per question, assuming its negate/2.
+    (asp/shortest_witness.lp), proven so. One solve per question, assuming its negate/2, in
+    programs grounded for a chunk of questions each, as `decide` does (and for its reason).
     A question is missing from the result when it has no witness or the deadline passed."""
-    if not questions:
-        return {}
-    facts = "".join(f"candidate({_question_term(q)}).\n" for q in questions)
-    if not deadline.affords(grounding_estimate(instance + facts)):
-        return {}
     root = "shortest_witness.lp" if shortest else "witness.lp"
     arguments = ["--opt-mode=opt"] if shortest else ["--models=1"]
-    control = _control(arguments, encoding(root), instance + facts)
     found: dict[Question, tuple[int, ...]] = {}
-    for question in questions:
-        negate = clingo.parse_term(f"negate({_question_term(question)})")
-        symbols, finished = _last_model(control, [(negate, True)], deadline)
-        if not finished:
+    for chunk in _chunks(questions, WITNESS_CHUNK):
+        asked = [question for _, of_step in chunk for question in of_step]
+        facts = "".join(f"candidate({_question_term(q)}).\n" for q in asked)
+        if not deadline.affords(grounding_estimate(instance + facts)):
             break
-        if symbols is not None:
-            found[question] = tuple(sorted(s.arguments[0].number for s in symbols
-                                           if s.name == "kept"))
+        control = _control(arguments, encoding(root), instance + facts)
+        # one lookup a symbol, not three calls into clingo (its name, arguments, number)
+        steps = {a.symbol: a.symbol.arguments[0].number
+                 for a in control.symbolic_atoms.by_signature("kept", 1)}
+        for question in asked:
+            negate = clingo.parse_term(f"negate({_question_term(question)})")
+            symbols, finished = _last_model(control, [(negate, True)], deadline)
+            if not finished:
+                return found
+            if symbols is not None:
+                found[question] = tuple(sorted(
+                    j for j in map(steps.get, symbols) if j is not None))
     return found
 
 

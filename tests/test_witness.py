@@ -125,6 +125,17 @@ def test_witnesses_are_valid_and_shortest_ones_minimal(example: RandomPlan) -> N
     for (fact, t), steps in shortest.items():
         assert len(steps) == reference.shortest_witness_length(facts[fact], t)
         assert len(steps) <= len(default[fact, t])
+    # solver.witness_steps grounds its questions in chunks of WITNESS_CHUNK: with chunks of
+    # one, each step's questions are a program of their own
+    least = solver.WITNESS_CHUNK
+    solver.WITNESS_CHUNK = 1
+    try:
+        for (fact, t), steps in _check_witnesses(task, shortcuts=False).items():
+            assert reference.is_witness(facts[fact], t, steps)
+        for (fact, t), steps in _check_witnesses(task, shortest=True).items():
+            assert len(steps) == reference.shortest_witness_length(facts[fact], t)
+    finally:
+        solver.WITNESS_CHUNK = least
 
 
 def reference_fact(task: Task, fact: str) -> Fact:
@@ -144,22 +155,3 @@ def test_json_gives_every_demander_and_d_link_its_witness() -> None:
             assert "witness" not in link
     plain = json.loads(run_cli("explain", str(EXAMPLES / "door"), "--format", "json").stdout)
     assert all("witness" not in d for d in plain["demanders"])
-
-
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-def test_witnesses_grounded_a_step_at_a_time_are_valid_and_shortest(example: RandomPlan) -> None:
-    # solver.witness_steps grounds its questions in chunks of WITNESS_CHUNK: with chunks of
-    # one, each step's questions are a program of their own
-    task = load(example.domain, example.problem, example.plan).task
-    reference = Reference(task)
-    facts = fact_index(task)
-    least = solver.WITNESS_CHUNK
-    solver.WITNESS_CHUNK = 1
-    try:
-        for (fact, t), steps in _check_witnesses(task, shortcuts=False).items():
-            assert reference.is_witness(facts[fact], t, steps)
-        for (fact, t), steps in _check_witnesses(task, shortest=True).items():
-            assert len(steps) == reference.shortest_witness_length(facts[fact], t)
-    finally:
-        solver.WITNESS_CHUNK = least

@@ -118,9 +118,10 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
 
 
 CHUNK = 2000  # candidates grounded together by decide: see there
-# and by witness_steps, which solves once per question, not once per step: on termes p04's
-# 2,050 questions, --why's witnesses took 7.4 s in one program, 5.3-6.2 s in chunks of 250,
-# 5.9 of 500, 6.5 of 1,000 and 6.0-7.1 of 60 or 125 (one or two runs each, by hand)
+# Candidates grounded together by witness_steps, which solves once per question, not once per
+# step, so smaller chunks pay: on termes p04's 2,050 questions, --why's witnesses took 7.4 s
+# in one program, 5.3-6.2 s in chunks of 250, 5.9 of 500, 6.5 of 1,000 and 6.0-7.1 of 60 or
+# 125 (one or two runs each, by hand).
 WITNESS_CHUNK = 250
 
 
@@ -191,10 +192,7 @@ def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadli
     else:
         pool = reuse
         control = _control(["--models=0"], encoding("witness.lp"), instance + facts)
-        # reading a symbol's arguments is a call into clingo each; a model shows hundreds of
-        # kept/1
-        steps = {a.symbol: a.symbol.arguments[0].number
-                 for a in control.symbolic_atoms.by_signature("kept", 1)}
+        steps = _kept_steps(control)
 
         def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
             return _step_reusing(control, step, asked, deadline, pool, steps)
@@ -208,6 +206,14 @@ def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadli
         if not finished:
             return False
     return True
+
+
+def _kept_steps(control: clingo.Control) -> dict[clingo.Symbol, int]:
+    """The step of each kept/1 atom of the program, to look a model's symbols up in: reading
+    a symbol's name, arguments and number is a call into clingo each, and a model shows
+    hundreds of kept/1."""
+    return {a.symbol: a.symbol.arguments[0].number
+            for a in control.symbolic_atoms.by_signature("kept", 1)}
 
 
 def _start(step: int) -> clingo.Symbol:
@@ -363,9 +369,7 @@ def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
         if not deadline.affords(grounding_estimate(instance + facts)):
             break
         control = _control(arguments, encoding(root), instance + facts)
-        # one lookup a symbol, not three calls into clingo (its name, arguments, number)
-        steps = {a.symbol: a.symbol.arguments[0].number
-                 for a in control.symbolic_atoms.by_signature("kept", 1)}
+        steps = _kept_steps(control)
         for question in asked:
             negate = clingo.parse_term(f"negate({_question_term(question)})")
             symbols, finished = _last_model(control, [(negate, True)], deadline)

@@ -226,14 +226,23 @@ class AdlLiterals(Literals):
                     state = (state & ~clear) | made
         return self.reaches_goal(state)
 
-    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, int], bool]:
-        def run(start: int, first: int) -> bool:
-            state = start
-            for j in steps[first:]:
-                applicable, clear, made = self.result(j, state, memo=False)
-                if applicable:
-                    state = (state & ~clear) | made
-            return self.reaches_goal(state)
+    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, Sequence[int], int], int]:
+        """Literals.greedy_over for formulas and conditional effects: run(base, flips, i)
+        runs from each start base ^ flips[q], beginning at steps[i], and bit q of what it
+        returns tells whether that run reaches the goal. One run at a time: an effect's
+        condition is a formula over the whole state, which the by-literal masks of the
+        STRIPS runs cannot test for many runs at once."""
+        def run(base: int, flips: Sequence[int], first: int) -> int:
+            reached = 0
+            for q, flip in enumerate(flips):
+                state = base ^ flip
+                for j in steps[first:]:
+                    applicable, clear, made = self.result(j, state, memo=False)
+                    if applicable:
+                        state = (state & ~clear) | made
+                if self.reaches_goal(state):
+                    reached |= 1 << q
+            return reached
 
         return run
 

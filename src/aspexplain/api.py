@@ -68,6 +68,7 @@ def explain_task(
     progress: Callable[[int, int], None] = lambda done, total: None,
     causal_only: bool = False,
     causal_words: bool = True,
+    decisions: Decisions | None = None,
 ) -> Explanation:
     """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
@@ -76,9 +77,10 @@ def explain_task(
     `causal_only` computes the causal links alone (the standard approach), no demanders.
     `causal_words=False` leaves `causal_explanations` empty: the causal links are still
     computed, but not worded (a command that does not show the wording saves that time).
+    `decisions`, if given, is filled with what was decided and how (`Decisions.paths`).
     """
     instance = instance_facts(task)
-    decided = Decisions()
+    decided = Decisions() if decisions is None else decisions
     fixed = 2 * grounding_estimate(instance)
 
     def room() -> float:

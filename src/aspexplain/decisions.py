@@ -45,6 +45,7 @@ necessity test is switched off there (`Literals.adl`).
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
+from collections import Counter
 from collections.abc import Callable
 from typing import Protocol
 
@@ -56,10 +57,20 @@ from aspexplain.reuse import WitnessPool
 from aspexplain.solver import Question
 from aspexplain.task import Fact, Task
 
+# The ways a question (a demander question, or whether a step is superfluous) gets settled:
+# the sound tests (relevance; a relaxed run that refutes; a greedy run that witnesses; the
+# necessity fixpoint), a witness the search found for another question (reuse.py), the search.
+PATHS = ("relevance", "relaxed", "greedy", "necessity", "reuse", "search")
+
 
 class Decisions:
     """What was decided: demanders and superfluous steps, and the questions left undecided.
-    Filled in as they are decided (the deadline may look at them meanwhile)."""
+    Filled in as they are decided (the deadline may look at them meanwhile).
+
+    `paths` counts the questions each of PATHS settled, for the tests and benchmarks that
+    must know which code paths a plan took; it is not part of what was decided, so two
+    Decisions that differ only there are equal. The relaxed count leaves out the questions
+    that the bound on the last producer refutes in bulk (_Step.worth_asking)."""
 
     def __init__(self) -> None:
         self.demanders: set[tuple[Fact, int]] = set()
@@ -67,14 +78,18 @@ class Decisions:
         self.undecided: set[tuple[Fact, int]] = set()
         self.undecided_steps: set[int] = set()
         self.unexamined_steps: set[int] = set()
+        self.paths: Counter[str] = Counter()
+
+    def _decided(self) -> dict[str, object]:
+        return {k: v for k, v in vars(self).items() if k != "paths"}
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, Decisions) and vars(self) == vars(other)
+        return isinstance(other, Decisions) and self._decided() == other._decided()
 
     __hash__ = None  # type: ignore[assignment]  # it changes as questions are decided
 
     def __repr__(self) -> str:
-        return f"Decisions({', '.join(f'{k}={v!r}' for k, v in vars(self).items())})"
+        return f"Decisions({', '.join(f'{k}={v!r}' for k, v in self._decided().items())})"
 
 
 class _Step:
@@ -227,6 +242,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     lits = _literals(task)
     pool = WitnessPool(lits) if shortcuts else None
     decisions = Decisions() if decisions is None else decisions
+    paths = decisions.paths
     open_questions: list[Question] = []
     waiting: dict[int, tuple[_Step, list[int], list[int]]] = {}  # droppability asked of ASP
     droppable: dict[int, bool] = {}
@@ -252,8 +268,10 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             answer = None if late else step.demands(negation)
             if answer is None:
                 open_questions.append((lits.fact_of[negation ^ 1], t))
-            elif answer:
-                decisions.demanders.add((lits.fact_of[negation ^ 1], t))
+            else:
+                paths["greedy" if answer else "relaxed"] += 1
+                if answer:
+                    decisions.demanders.add((lits.fact_of[negation ^ 1], t))
         if step.droppable is not False:
             # only facts whose negation nothing later reads are left, and they hinge on this
             follow = [e for e in state if e ^ 1 not in consumed]
@@ -264,10 +282,12 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
                 waiting[t] = (step, exact, only_if)
             else:
                 droppable[t] = True
+                paths["greedy"] += 1
                 open_questions += _droppable_step(lits, step, exact, only_if, decisions,
                                                   deadline)
         else:
             droppable[t] = False
+            paths["relaxed"] += 1
         consumed.update(lits.pre[t])
         progress(lits.n - t, 2 * lits.n)
     steps_to_search = max(len({t for _, t in open_questions}), 1)
@@ -279,6 +299,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
     answers = solver.decide(instance, open_questions, deadline, solved, pool)
+    answered = [q for q in open_questions if q in answers]
     later: list[Question] = []
     for question in open_questions:
         fact, t = question
@@ -297,6 +318,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         elif answer:
             decisions.demanders.add((fact, t))
     answers = solver.decide(instance, later, deadline, reuse=pool)
+    _count_search(paths, pool, len(answered) + sum(q in answers for q in later))
     for question in later:
         fact, t = question
         assert fact is not None
@@ -307,6 +329,14 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.demanders.add((fact, t))
     _superfluous(lits, instance, shortcuts, droppable, decisions, deadline)
     return decisions
+
+
+def _count_search(paths: Counter[str], pool: WitnessPool | None, answered: int) -> None:
+    """Of the questions the search stage answered, those a reused witness settled and the
+    rest, which a solve did."""
+    reused = pool.reused if pool is not None else 0
+    paths["reuse"] += reused
+    paths["search"] += answered - reused
 
 
 def _literals(task: Task) -> Literals:
@@ -332,6 +362,8 @@ def _droppable_step(lits: Literals, step: _Step, exact: list[int], only_if: list
     """Settle the facts relevance ties to a droppable step; return what needs search (and,
     past the deadline, what is left)."""
     t = step.t
+    paths = decisions.paths
+    paths["relevance"] += len(exact)
     decisions.demanders.update((lits.fact_of[e], t) for e in exact)
     if deadline.passed():
         return [(lits.fact_of[e], t) for e in only_if]
@@ -342,6 +374,7 @@ def _droppable_step(lits: Literals, step: _Step, exact: list[int], only_if: list
         if reached and not read >> e & 1:
             # the greedy witness never reads e, so it works with e negated too
             decisions.demanders.add((lits.fact_of[e], t))
+            paths["greedy"] += 1
             continue
         late = late or (asked % 32 == 31 and deadline.passed())
         if late:
@@ -350,6 +383,8 @@ def _droppable_step(lits: Literals, step: _Step, exact: list[int], only_if: list
         answer = step.demands(e ^ 1)
         if answer is None:
             questions.append((lits.fact_of[e], t))
-        elif answer:
-            decisions.demanders.add((lits.fact_of[e], t))
+        else:
+            paths["greedy" if answer else "relaxed"] += 1
+            if answer:
+                decisions.demanders.add((lits.fact_of[e], t))
     return questions

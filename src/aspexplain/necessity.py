@@ -89,6 +89,7 @@ def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict
     the plan.)
     """
     open_steps: list[int] = []
+    paths = decisions.paths
     necessary = _necessary_steps(lits, deadline) if shortcuts else set()
     relaxed = state = bits_of(lits.init)  # before step `first`: the two runs from s_0
     first = 0
@@ -99,20 +100,23 @@ def _superfluous(lits: Literals, instance: str, shortcuts: bool, droppable: dict
             first = t
         # what is settled without work is settled even after the deadline
         if t in necessary:
+            paths["necessity"] += 1
             continue
         if shortcuts and droppable.get(t):
-            decisions.superfluous_steps.add(t)
+            decisions.superfluous_steps.add(t)  # the question the demanders' tests settled
         elif deadline.passed():
             decisions.undecided_steps.add(t)
         elif not shortcuts:
             open_steps.append(t)
         elif not lits.reaches_goal(lits.relaxed_final(relaxed, first, skip=t)):
-            continue
+            paths["relaxed"] += 1
         elif lits.greedy_reaches(state, first, skip=t):
+            paths["greedy"] += 1
             decisions.superfluous_steps.add(t)
         else:
             open_steps.append(t)
     answers = solver.omittable(instance, open_steps, deadline)
+    paths["search"] += len(answers)
     for t in open_steps:
         if t not in answers:
             decisions.undecided_steps.add(t)

@@ -67,12 +67,14 @@ class _Witness(NamedTuple):
 
 
 class WitnessPool:
-    """The latest witnesses found, and the start state (as bits) of each step asked about."""
+    """The latest witnesses found, and the start state (as bits) of each step asked about;
+    `reused` counts the questions they settled (Decisions.paths)."""
 
     def __init__(self, lits: Runs) -> None:
         self.lits = lits
         self.states: dict[int, int] = {}
         self.recent: list[_Witness] = []
+        self.reused = 0
 
     def start(self, question: Question) -> int:
         fact, t = question
@@ -98,6 +100,11 @@ class WitnessPool:
         """The questions (the search asks one step's) that one of the latest witnesses
         settles as yes; once `late()` says so (it is asked before each witness's runs), the
         rest are left to the search."""
+        yes = self._settle(questions, late)
+        self.reused += len(yes)
+        return yes
+
+    def _settle(self, questions: Sequence[Question], late: Callable[[], bool]) -> set[Question]:
         by_step: dict[int, list[Question]] = {}
         for question in questions:
             by_step.setdefault(question[1], []).append(question)
@@ -128,4 +135,6 @@ class WitnessPool:
                 yes.add(other)
             elif len(tried) < TRIED:
                 tried.append(other)
-        return yes | self.greedy(tried, witness)
+        yes |= self.greedy(tried, witness)
+        self.reused += len(yes)
+        return yes

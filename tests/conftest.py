@@ -9,8 +9,11 @@ import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import ClassVar
 
 import pytest
+
+from aspexplain.decisions import PATHS, Decisions
 
 # reference.assert_agrees asserts for the tests: let pytest show what differs, as in a test
 pytest.register_assert_rewrite("reference")
@@ -65,3 +68,41 @@ def no_clingo_messages(caplog: pytest.LogCaptureFixture) -> Iterator[None]:
     yield
     messages = [r.getMessage() for r in caplog.records if r.name == "aspexplain.clingo"]
     assert not messages, f"clingo reported: {messages}"
+
+
+class PathsTaken:
+    """Which ways of settling questions (decisions.PATHS) a property test's random cases
+    took: a property test is only as good as the code paths its cases reach."""
+
+    reports: ClassVar[list[str]] = []  # one line per test, printed at the end of the run
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.cases = 0
+        self.by_path: dict[str, int] = {}
+
+    def add(self, decisions: Decisions) -> None:
+        """Count one case: each path that settled at least one of its questions."""
+        self.cases += 1
+        for path in PATHS:
+            if decisions.paths[path]:
+                self.by_path[path] = self.by_path.get(path, 0) + 1
+
+    def require(self, *paths: str) -> None:
+        """Report the counts; fail unless every one of `paths` was taken by some case."""
+        counts = ", ".join(f"{p} {self.by_path.get(p, 0)}" for p in PATHS)
+        PathsTaken.reports.append(f"{self.name}: {self.cases} cases; cases per path: {counts}")
+        missed = [p for p in paths if not self.by_path.get(p)]
+        assert not missed, f"no random case reached {missed}: {counts}"
+
+
+@pytest.fixture
+def paths_taken(request: pytest.FixtureRequest) -> PathsTaken:
+    return PathsTaken(request.node.name)
+
+
+def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter) -> None:
+    if PathsTaken.reports:
+        terminalreporter.section("paths taken by the random cases")
+        for line in PathsTaken.reports:
+            terminalreporter.write_line(line)

@@ -1,26 +1,30 @@
 """Property: on random small plans, the ASP gives exactly what the brute-force reference gives.
 
 Random problems have negative preconditions and goals, atoms both added and deleted by one
-step, and re-produced facts. They are written as PDDL text and explained through the public
-API, so the reader and grounding are exercised too; the plain ASP search (no shortcuts) is
-compared as well.
+step, re-produced facts and repeated steps. They are written as PDDL text and explained as the
+public API does it, so the reader and grounding are exercised too; the plain ASP search (no
+shortcuts) is compared as well. Each test reports how many of its cases took each path
+(decisions.PATHS: relevance, relaxed, greedy, necessity, witness reuse, search) and fails if
+one was not taken.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-import aspexplain
 from aspexplain import solver
 from aspexplain.api import explain_task
+from aspexplain.decisions import PATHS, Decisions
 from aspexplain.sources import load
+from aspexplain.validate import validate
+from conftest import DATA, PathsTaken
 from reference import assert_agrees
 
 OBJECTS = ("a", "b")
-ATOMS = ("(p a)", "(p b)", "(q)", "(r a b)", "(r b a)")
+ATOMS = ("(p a)", "(p b)", "(q)", "(r a b)", "(r b a)", "(r a a)", "(r b b)")
 
 
 @dataclass(frozen=True)
@@ -34,30 +38,51 @@ def _pddl_literal(atom: str, positive: bool) -> str:
     return atom if positive else f"(not {atom})"
 
 
+@dataclass(frozen=True)
+class Action:
+    pre: tuple[tuple[str, bool], ...]
+    add: tuple[str, ...]
+    delete: tuple[str, ...]
+
+    def applies(self, state: set[str]) -> bool:
+        return all((a in state) == v for a, v in self.pre)
+
+    def pddl(self, name: str) -> str:
+        precondition = " ".join(_pddl_literal(a, v) for a, v in self.pre)
+        effect = " ".join([*self.add, *(f"(not {a})" for a in self.delete)])
+        return (f"(:action {name} :parameters ()"
+                f" :precondition (and {precondition}) :effect (and {effect}))")
+
+
 @st.composite
 def random_plans(draw: st.DrawFn) -> RandomPlan:
-    atoms = draw(st.lists(st.sampled_from(ATOMS), min_size=2, max_size=4, unique=True))
+    """A valid plan of up to 9 steps. A step is a new action, whose preconditions are drawn
+    from what holds, or again an earlier one that applies: repeated steps make the greedy
+    shortcut fail where a subsequence works, so that questions reach the search and its
+    witnesses are reused."""
+    atoms = draw(st.lists(st.sampled_from(ATOMS), min_size=2, max_size=7, unique=True))
     state = {a for a in atoms if draw(st.booleans())}
     init = sorted(state)
-    actions, plan = [], []
-    for index in range(draw(st.integers(min_value=0, max_value=7))):
-        # preconditions are drawn from what holds now, so the plan is valid by construction
-        pre = [(a, a in state) for a in atoms if draw(st.booleans())]
-        add = [a for a in atoms if draw(st.integers(0, 2)) == 0]
-        delete = [a for a in atoms if draw(st.integers(0, 2)) == 0]
-        state = (state - set(delete)) | set(add)
-        precondition = " ".join(_pddl_literal(a, v) for a, v in pre)
-        effect = " ".join([*add, *(f"(not {a})" for a in delete)])
-        actions.append(
-            f"(:action act{index} :parameters ()"
-            f" :precondition (and {precondition}) :effect (and {effect}))"
-        )
+    defined: list[Action] = []
+    plan = []
+    for _ in range(draw(st.integers(min_value=0, max_value=12))):
+        again = [i for i, a in enumerate(defined) if a.applies(state)]
+        if again and draw(st.booleans()):
+            index = draw(st.sampled_from(again))
+        else:
+            defined.append(Action(
+                tuple((a, a in state) for a in atoms if draw(st.integers(0, 2)) == 0),
+                tuple(a for a in atoms if draw(st.integers(0, 2)) == 0),
+                tuple(a for a in atoms if draw(st.integers(0, 2)) == 0)))
+            index = len(defined) - 1
+        action = defined[index]
+        state = (state - set(action.delete)) | set(action.add)
         plan.append(f"(act{index})")
     goal = [(a, a in state) for a in atoms if draw(st.booleans())]
     domain = (
         "(define (domain random) (:requirements :strips :negative-preconditions)"
         f" (:constants {' '.join(OBJECTS)}) (:predicates (p ?x) (q) (r ?x ?y)) "
-        + " ".join(actions) + ")"
+        + " ".join(a.pddl(f"act{i}") for i, a in enumerate(defined)) + ")"
     )
     problem = (
         f"(define (problem random-p) (:domain random) (:init {' '.join(init)})"
@@ -66,30 +91,62 @@ def random_plans(draw: st.DrawFn) -> RandomPlan:
     return RandomPlan(domain, problem, ";".join(plan))
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-def test_asp_equals_brute_force(example: RandomPlan) -> None:
-    explanation = aspexplain.explain(example.domain, example.problem, example.plan)
-    assert_agrees(explanation, load(example.domain, example.problem, example.plan).task)
+def _data_case(name: str) -> RandomPlan:
+    folder = DATA / name
+    return RandomPlan(*((folder / file).read_text()
+                        for file in ("domain.pddl", "problem.pddl", "plan")))
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-def test_plain_search_equals_shortcuts(example: RandomPlan) -> None:
-    task = load(example.domain, example.problem, example.plan).task
-    assert explain_task(task, shortcuts=False) == explain_task(task)
+# a case of the generator's that reaches every path, witness reuse and necessity included
+STRIPS_REUSE = _data_case("strips-witness-reuse")
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-def test_the_search_grounded_a_step_at_a_time_equals_brute_force(example: RandomPlan) -> None:
+def test_asp_equals_brute_force(paths_taken: PathsTaken) -> None:
+    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(random_plans())
+    @example(STRIPS_REUSE)
+    def check(example: RandomPlan) -> None:
+        loaded = load(example.domain, example.problem, example.plan)
+        validate(loaded.task, loaded.plan_name)
+        decisions = Decisions()
+        assert_agrees(explain_task(loaded.task, decisions=decisions), loaded.task)
+        paths_taken.add(decisions)
+
+    check()
+    paths_taken.require(*PATHS)
+
+
+def test_plain_search_equals_shortcuts(paths_taken: PathsTaken) -> None:
+    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(random_plans())
+    @example(STRIPS_REUSE)
+    def check(example: RandomPlan) -> None:
+        task = load(example.domain, example.problem, example.plan).task
+        decisions = Decisions()
+        assert explain_task(task, shortcuts=False) == explain_task(task, decisions=decisions)
+        paths_taken.add(decisions)
+
+    check()
+    paths_taken.require(*PATHS)
+
+
+def test_the_search_grounded_a_step_at_a_time_equals_brute_force(paths_taken: PathsTaken) -> None:
     # solver.decide grounds the steps in chunks of CHUNK candidates: with one candidate, each
     # step's questions are a program of their own, for the plain search and the fast path
-    task = load(example.domain, example.problem, example.plan).task
+    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(random_plans())
+    @example(STRIPS_REUSE)
+    def check(example: RandomPlan) -> None:
+        task = load(example.domain, example.problem, example.plan).task
+        decisions = Decisions()
+        assert_agrees(explain_task(task, shortcuts=False), task)
+        assert_agrees(explain_task(task, decisions=decisions), task)
+        paths_taken.add(decisions)
+
     chunk = solver.CHUNK
     solver.CHUNK = 1
     try:
-        for shortcuts in (False, True):
-            assert_agrees(explain_task(task, shortcuts=shortcuts), task)
+        check()
     finally:
         solver.CHUNK = chunk
+    paths_taken.require(*PATHS)

@@ -4,9 +4,12 @@ gives (design-adl.md).
 Random problems have preconditions and goals that are formulas (and, or, not, imply, exists,
 forall, equality), disjunctions with both sides true, quantifiers over a type with no objects,
 conditional effects (some under a forall) whose conditions read atoms that other steps or a
-negated fact change, so that an effect can fire in the plan but not in a counterfactual run.
-They are written as PDDL text and explained through the public API; the plain ASP search (no
-shortcuts) is compared as well.
+negated fact change, so that an effect can fire in the plan but not in a counterfactual run,
+toggles, and steps that repeat an earlier action, so that the greedy shortcut fails and the
+search's witnesses are reused. They are written as PDDL text and explained as the public API
+does it; the plain ASP search (no shortcuts) is compared as well. Each property test reports
+how many of its cases took each path (decisions.PATHS) and fails if one it must reach was
+not taken.
 """
 
 from __future__ import annotations
@@ -16,9 +19,13 @@ from dataclasses import dataclass
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-import aspexplain
 from aspexplain.api import explain_task
+from aspexplain.decisions import PATHS, Decisions
+from aspexplain.explanation import Explanation
 from aspexplain.sources import load
+from aspexplain.task import Task
+from aspexplain.validate import validate
+from conftest import DATA, PathsTaken, run_cli
 from reference import assert_agrees
 
 THINGS = ("a", "b")  # type thing; type ghost has no objects
@@ -102,59 +109,134 @@ class RandomPlan:
     plan: str
 
 
-@st.composite
-def random_plans(draw: st.DrawFn) -> RandomPlan:
-    state = {a for a in ATOMS if draw(st.booleans())}
-    init = sorted(state)
-    actions, plan = [], []
-    for index in range(draw(st.integers(min_value=0, max_value=5))):
-        precondition = draw(true_formula(state)) if draw(st.booleans()) else ("and", [])
+# an effect: (condition, atom, positive); an unconditional one has the condition ("and", [])
+Effect = tuple[Tree, str, bool]
+ALWAYS: Tree = ("and", [])
+
+
+@dataclass(frozen=True)
+class Action:
+    precondition: Tree
+    effects: tuple[Effect, ...]
+    # for every thing ?x: when (p ?x) holds (positive) or not, (p ?x) goes and (r ?x a) comes
+    forall: bool | None
+
+    def apply(self, state: set[str]) -> set[str]:
         adds: set[str] = set()
         deletes: set[str] = set()
-        effects: list[str] = []
-        for atom in ATOMS:
-            kind = draw(st.integers(0, 5))
-            if kind == 0:
-                adds.add(atom)
-                effects.append(atom)
-            elif kind == 1:
-                deletes.add(atom)
-                effects.append(f"(not {atom})")
-        for _ in range(draw(st.integers(0, 2))):
-            condition = draw(formulas(1))
-            atom, positive = draw(st.sampled_from(ATOMS)), draw(st.booleans())
+        for condition, atom, positive in self.effects:
             if _holds(condition, state):
                 (adds if positive else deletes).add(atom)
-            effects.append(f"(when {_pddl(condition)} {atom if positive else f'(not {atom})'})")
-        if draw(st.booleans()):
-            # for every thing ?x: when (p ?x) holds, (p ?x) goes and (r ?x a) comes
-            positive = draw(st.booleans())
+        if self.forall is not None:
             for thing in THINGS:
-                if (f"(p {thing})" in state) == positive:
+                if (f"(p {thing})" in state) == self.forall:
                     deletes.add(f"(p {thing})")
                     adds.add(f"(r {thing} a)")
-            test = "(p ?x)" if positive else "(not (p ?x))"
+        return (state - deletes) | adds  # an atom both added and deleted is added
+
+    def pddl(self, name: str) -> str:
+        effects = []
+        for condition, atom, positive in self.effects:
+            literal = atom if positive else f"(not {atom})"
+            effects.append(literal if condition == ALWAYS
+                           else f"(when {_pddl(condition)} {literal})")
+        if self.forall is not None:
+            test = "(p ?x)" if self.forall else "(not (p ?x))"
             effects.append(f"(forall (?x - thing) (when {test} (and (not (p ?x)) (r ?x a))))")
-        state = (state - deletes) | adds
-        actions.append(f"(:action act{index} :parameters () :precondition {_pddl(precondition)}"
-                       f" :effect (and {' '.join(effects)}))")
+        return (f"(:action {name} :parameters () :precondition {_pddl(self.precondition)}"
+                f" :effect (and {' '.join(effects)}))")
+
+
+@st.composite
+def actions(draw: st.DrawFn, state: set[str]) -> Action:
+    """An action applicable in `state`."""
+    precondition = draw(true_formula(state)) if draw(st.booleans()) else ALWAYS
+    effects: list[Effect] = []
+    for atom in ATOMS:
+        kind = draw(st.integers(0, 6))
+        if kind <= 1:
+            effects.append((ALWAYS, atom, kind == 0))
+        elif kind == 2:  # a toggle: what it makes depends on the state it runs in
+            effects += [(("lit", atom, True), atom, False), (("lit", atom, False), atom, True)]
+    for _ in range(draw(st.integers(0, 2))):
+        effects.append((draw(formulas(1)), draw(st.sampled_from(ATOMS)), draw(st.booleans())))
+    forall = draw(st.booleans()) if draw(st.booleans()) else None
+    return Action(precondition, tuple(effects), forall)
+
+
+@st.composite
+def random_plans(draw: st.DrawFn) -> RandomPlan:
+    """A valid plan of up to 8 steps. A step is a new action, or again one of the earlier
+    ones that applies (its effects then fire as the state has it): repeated steps and
+    toggles make the greedy run fail where a subsequence works, so that questions reach the
+    search and its witnesses are reused."""
+    state = {a for a in ATOMS if draw(st.booleans())}
+    init = sorted(state)
+    defined: list[Action] = []
+    plan = []
+    for _ in range(draw(st.integers(min_value=0, max_value=8))):
+        again = [i for i, a in enumerate(defined) if _holds(a.precondition, state)]
+        if again and draw(st.booleans()):
+            index = draw(st.sampled_from(again))
+        else:
+            defined.append(draw(actions(state)))
+            index = len(defined) - 1
+        state = defined[index].apply(state)
         plan.append(f"(act{index})")
-    goal = draw(true_formula(state)) if draw(st.booleans()) else ("and", [])
+    goal = draw(true_formula(state)) if draw(st.booleans()) else ALWAYS
     domain = (
         "(define (domain random) (:requirements :adl) (:types thing ghost)"
         f" (:constants {' '.join(THINGS)} - thing)"
-        " (:predicates (p ?x - thing) (q) (r ?x ?y - thing)) " + " ".join(actions) + ")"
+        " (:predicates (p ?x - thing) (q) (r ?x ?y - thing)) "
+        + " ".join(a.pddl(f"act{i}") for i, a in enumerate(defined)) + ")"
     )
     problem = (f"(define (problem random-p) (:domain random) (:init {' '.join(init)})"
                f" (:goal {_pddl(goal)}))")
     return RandomPlan(domain, problem, ";".join(plan))
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-def test_asp_equals_brute_force_on_adl(example: RandomPlan) -> None:
-    explanation = aspexplain.explain(example.domain, example.problem, example.plan)
-    assert_agrees(explanation, load(example.domain, example.problem, example.plan).task)
+def _explained(example: RandomPlan, decisions: Decisions) -> tuple[Explanation, Task]:
+    """Explained as aspexplain.explain does it, with what was decided and how kept."""
+    loaded = load(example.domain, example.problem, example.plan)
+    validate(loaded.task, loaded.plan_name)
+    return explain_task(loaded.task, decisions=decisions), loaded.task
+
+
+def _issue_26_case() -> RandomPlan:
+    # a plan whose witnesses are reused: AdlLiterals.greedy_over once took two arguments
+    # where the pool gives three, and this crashed (issue 26)
+    folder = DATA / "adl-witness-reuse"
+    return RandomPlan(*((folder / name).read_text()
+                        for name in ("domain.pddl", "problem.pddl", "plan")))
+
+
+def test_asp_equals_brute_force_on_adl(paths_taken: PathsTaken) -> None:
+    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(random_plans())
+    def check(example: RandomPlan) -> None:
+        decisions = Decisions()
+        explanation, task = _explained(example, decisions)
+        assert_agrees(explanation, task)
+        paths_taken.add(decisions)
+
+    check()
+    # necessity is off for ADL (decisions_adl.py)
+    paths_taken.require(*(p for p in PATHS if p != "necessity"))
+
+
+def test_a_plan_whose_witnesses_are_reused_agrees_with_brute_force() -> None:
+    decisions = Decisions()
+    explanation, task = _explained(_issue_26_case(), decisions)
+    assert decisions.paths["reuse"]
+    assert_agrees(explanation, task)
+
+
+def test_a_plan_whose_witnesses_are_reused_explains_on_the_command_line() -> None:
+    folder = DATA / "adl-witness-reuse"
+    result = run_cli("explain", *(str(folder / n) for n in ("domain.pddl", "problem.pddl",
+                                                              "plan")))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("0 (act2 b1)\n")
 
 
 # A step before the negated fact reads it in an effect's condition: that step must see the fact
@@ -170,9 +252,16 @@ READ_BEFORE = RandomPlan(
 )
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans())
-@example(READ_BEFORE)
-def test_plain_search_equals_shortcuts_on_adl(example: RandomPlan) -> None:
-    task = load(example.domain, example.problem, example.plan).task
-    assert explain_task(task, shortcuts=False) == explain_task(task)
+def test_plain_search_equals_shortcuts_on_adl(paths_taken: PathsTaken) -> None:
+    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(random_plans())
+    @example(READ_BEFORE)
+    @example(_issue_26_case())
+    def check(example: RandomPlan) -> None:
+        task = load(example.domain, example.problem, example.plan).task
+        decisions = Decisions()
+        assert explain_task(task, shortcuts=False) == explain_task(task, decisions=decisions)
+        paths_taken.add(decisions)
+
+    check()
+    paths_taken.require("reuse", "search")

@@ -1,0 +1,1 @@
+(define (problem random-p) (:domain random) (:init (p a) (r a a) (r a b)) (:goal (and (not (r a b)))))

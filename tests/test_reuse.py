@@ -8,26 +8,24 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aspexplain import decisions, solver
-from aspexplain.decisions import decide_all
+from aspexplain.decisions import decide_all, numbered
 from aspexplain.instance import instance_facts
-from aspexplain.literals import Literals
 from aspexplain.reuse import WitnessPool
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact
 from conftest import corpus_triples, needs_corpus
 from reference import Reference
 from test_differential import RandomPlan, random_plans
+from test_differential_adl import RandomPlan as AdlPlan
+from test_differential_adl import random_plans as adl_plans
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(random_plans(), st.data())
-def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
-        example: RandomPlan, data: st.DataObject) -> None:
+def _check_the_pool(example: RandomPlan | AdlPlan, data: st.DataObject) -> None:
     task = load(example.domain, example.problem, example.plan).task
     if not task.steps:
         return
     reference = Reference(task)
-    lits = Literals(task)
+    lits = numbered(task)
     pool = WitnessPool(lits)
     for t, _, bits in lits.states_backwards():
         pool.states[t] = bits
@@ -49,6 +47,21 @@ def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
             continue  # the search only ever hands over witnesses
         assert pool.found(question, kept, questions(question[1])) <= yes
         assert pool.settle(every) <= yes
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_plans(), st.data())
+def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
+        example: RandomPlan, data: st.DataObject) -> None:
+    _check_the_pool(example, data)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(adl_plans(), st.data())
+def test_a_reused_adl_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
+        example: AdlPlan, data: st.DataObject) -> None:
+    # the pool is written once against both semantics' runs (decisions.numbered)
+    _check_the_pool(example, data)
 
 
 TERMES = [t for t in corpus_triples() if t.name in ("termes/p01", "termes/p03")]

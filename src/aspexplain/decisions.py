@@ -239,7 +239,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     """Every demander of every step, and every superfluous step, into `decisions` (which the
     deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
-    lits = _literals(task)
+    lits = numbered(task)
     pool = WitnessPool(lits) if shortcuts else None
     decisions = Decisions() if decisions is None else decisions
     paths = decisions.paths
@@ -339,7 +339,7 @@ def _count_search(paths: Counter[str], pool: WitnessPool | None, answered: int) 
     paths["search"] += answered - reused
 
 
-def _literals(task: Task) -> Literals:
+def numbered(task: Task) -> Literals:
     """The numbered task, with the ADL runs when the task goes beyond STRIPS."""
     if not task.adl:
         return Literals(task)

@@ -8,8 +8,10 @@ from __future__ import annotations
 import codecs
 from pathlib import Path
 
+import pytest
+
 import aspexplain
-from aspexplain.lexicon import fill
+from aspexplain.lexicon import LexiconError, fill
 from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"
@@ -71,6 +73,65 @@ def test_the_entry_is_located_in_dotted_keys_and_subtables(tmp_path: Path) -> No
         result = run_cli("explain", str(COKE), "--lexicon", str(lexicon))
         assert result.returncode == 2
         assert result.stderr.startswith(f"aspexplain: {lexicon}:{where}: "), result.stderr
+
+
+# A phrase that is not one line of plain text, and where its first bad character is written:
+# escapes at their backslash, in each kind of TOML string, after a CRLF or a U+2028 in a comment.
+NOT_TEXT = [
+    ('[actions]\nServe = "serving\\n{0}"\n', "2:17", "a line break (U+000A)"),
+    ("[actions]\nServe = 'serving\t{0}'\n", "2:17", "a control character (U+0009, tab)"),
+    ('[actions]\nServe = """\nserving \\\n   {0}\\u0007"""\n', "4:7",
+     "a control character (U+0007, bell)"),
+    ('[actions]\r\nServe = """serving {0}\r\nmore"""\r\n', "2:23", "a line break (U+000A)"),
+    ('[actions]\nServe = "serving {0}\\r"\n', "2:21", "a line break (U+000D)"),
+    ("[actions]\nServe = '''serving {0}\n\n''''\n", "2:23", "a line break (U+000A)"),
+    ('# see\u2028below\n[actions]\nServe = "x\u2028{0}"\n', "3:11",
+     "a line break (U+2028)"),
+    ('[objects]\n"a\\u202eb" = "x"\ncoke = "a\\u202Eb"\n', "3:10",
+     "an invisible formatting character (U+202E, right-to-left override)"),
+    ('[predicates.served]\ntrue = "{0} served"\nfalse = "not \u2067{0}\u2069"\n', "3:14",
+     "an invisible formatting character (U+2067, right-to-left isolate)"),
+    ('[actions]\nServe = "serving\\U0000FEFF {0}"\n', "2:17",
+     "an invisible formatting character (U+FEFF, zero width no-break space)"),
+    ('[actions]\nServe = "serving \\u0085{0}"\n', "2:18", "a line break (U+0085)"),
+    ('[actions]\nServe = "serving \\u009b{0}"\n', "2:18", "a control character (U+009B)"),
+    ('[actions]\nServe = "serving \x1b{0}"\n', "2:18", None),  # raw: tomllib refuses it
+]
+
+
+@pytest.mark.parametrize(("text", "where", "what"), NOT_TEXT)
+def test_a_phrase_is_one_line_of_plain_text(tmp_path: Path, text: str, where: str,
+                                            what: str | None) -> None:
+    lexicon = tmp_path / "words.toml"
+    lexicon.write_bytes(text.encode())
+    with pytest.raises(LexiconError) as raised:
+        _coke(lexicon)
+    message = str(raised.value)
+    assert "\n" not in message and "\x1b" not in message
+    assert message.startswith(f"{lexicon}:{where}: "), message
+    if what is not None:
+        assert message.endswith(f" has {what}; a phrase is one line of plain text"), message
+
+
+def test_joiners_and_wide_spaces_are_text(tmp_path: Path) -> None:
+    lexicon = tmp_path / "words.toml"
+    lexicon.write_text('[actions]\nServe = "serving\u00a0{0} to the \U0001f469\u200d\U0001f373,'
+                       ' ba\u200cd"\n')
+    text = _coke(lexicon).explanations[1].text
+    assert "Serving\u00a0coke to the \U0001f469\u200d\U0001f373, ba\u200cd results in" in text
+
+
+def test_an_unknown_section_is_located_by_its_dotted_header_or_key(tmp_path: Path) -> None:
+    lexicon = tmp_path / "words.toml"
+    for text, where in [
+        ('[objects]\ncoke = "x"\n\n[wording . "actions"]\nServe = "y"\n', "4:1"),
+        ('[objects]\ncoke = "x"\n[[wording.list]]\n', "3:1"),
+        ('wording.actions.Serve = "y"\n', "1:1"),
+    ]:
+        lexicon.write_text(text)
+        with pytest.raises(LexiconError) as raised:
+            _coke(lexicon)
+        assert str(raised.value).startswith(f"{lexicon}:{where}: unknown section 'wording'")
 
 
 def _two_problems(folder: Path) -> None:

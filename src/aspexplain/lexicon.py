@@ -16,9 +16,13 @@ Nothing else may stand in braces: the slots are filled here, not by `str.format`
 specs and field access let a lexicon crash a run or pad a phrase to hundreds of MB. Every entry
 is optional; what a lexicon leaves out gets the default wording (the rules are in
 `aspexplain.naming`; `aspexplain lexicon DOMAIN` writes them out as a starter lexicon).
-Names match the domain case-insensitively, so two keys of a section that differ only in case
-are an error. Predicates and actions must be the domain's; objects the problem lacks are
-ignored, since one lexicon beside a domain serves all of its problems.
+A phrase is one line of plain text: line breaks, control characters (ESC, BEL, ..) and
+invisible formatting characters (bidi overrides and isolates, ..) are an error, as an auto-found
+lexicon could otherwise forge a paragraph or send terminal escapes; only the zero-width joiner
+and non-joiner are allowed, as some scripts and emoji need them. Names match the domain
+case-insensitively, so two keys of a section that differ only in case are an error. Predicates
+and actions must be the domain's; objects the problem lacks are ignored, since one lexicon
+beside a domain serves all of its problems.
 """
 
 from __future__ import annotations
@@ -140,18 +144,62 @@ def _closing(text: str, start: int) -> int | None:
 
 
 class _EntryError(Exception):
-    """A bad entry; `where` is the part of it (a predicate's `true`/`false`) to point at."""
+    """A bad entry; `where` is the part of it (a predicate's `true`/`false`) to point at, and
+    `phrase`, `index` the phrase and the place in it of the bad character, if there is one."""
 
-    def __init__(self, message: str, *where: str) -> None:
+    def __init__(self, message: str, *where: str, phrase: str | None = None,
+                 index: int = 0) -> None:
         super().__init__(message)
         self.message = message
         self.where = where
+        self.phrase = phrase
+        self.index = index
+
+
+# Characters of Unicode's Cf (format) category that are allowed in a phrase: the zero-width
+# non-joiner and joiner, which Persian, Indic scripts and emoji sequences need; they cannot
+# reorder text or reach the terminal.
+_JOINERS = frozenset("\u200c\u200d")
+# Names for the control characters (Cc) most likely met; Unicode gives them none.
+_CONTROL_NAMES = {"\t": "tab", "\a": "bell", "\b": "backspace", "\x1b": "escape",
+                  "\x7f": "delete", "\0": "null"}
+
+
+def _not_text(value: str) -> tuple[int, str] | None:
+    """The first character of `value` that a one-line phrase must not hold, with what it is.
+
+    Line breaks (of any kind Unicode has), control characters (Cc: ESC starts terminal escapes,
+    CR overwrites a line) and invisible formatting characters (Cf: bidi overrides and isolates
+    show text other than what is written) are refused; spaces of any width are text.
+    """
+    if value.isprintable():  # the usual case, and no character below is printable
+        return None
+    import unicodedata  # here, not at the top: only a phrase with an odd character needs it
+
+    for index, char in enumerate(value):
+        if char.isprintable() or char in _JOINERS:
+            continue
+        category = unicodedata.category(char)
+        code = f"U+{ord(char):04X}"
+        if category in ("Zl", "Zp") or char in "\n\r\v\f\x85":
+            return index, f"a line break ({code})"
+        if category == "Cc":
+            name = _CONTROL_NAMES.get(char)
+            return index, f"a control character ({code}{', ' + name if name else ''})"
+        if category == "Cf":
+            name = unicodedata.name(char, "").lower()
+            return index, f"an invisible formatting character ({code}{', ' + name if name else ''})"
+    return None
 
 
 def _check_phrase(value: object, arity: int, what: str, *where: str) -> str:
     """A phrase with text and plain `{0}` .. `{arity-1}` slots only, else an `_EntryError`."""
     if not isinstance(value, str):
         raise _EntryError(f"{what} must be a string", *where)
+    odd = _not_text(value)
+    if odd is not None:
+        raise _EntryError(f"{what} has {odd[1]}; a phrase is one line of plain text", *where,
+                          phrase=value, index=odd[0])
     if not value.strip():
         raise _EntryError(f"{what} is empty; give a phrase or leave the entry out", *where)
     for match in _BRACE.finditer(value):
@@ -199,15 +247,23 @@ def _key_path(dotted: str) -> tuple[str, ...]:
     return tuple(path)
 
 
-def _locate(text: str, file: str, path: tuple[str, ...]) -> Location:
+def _locate(text: str, file: str, path: tuple[str, ...], phrase: str | None = None,
+            index: int = 0) -> Location:
     """Where the entry at `path` (section, key, ..) stands, for messages: tomllib keeps no
-    positions. The first header or key line naming all of `path` wins, else the one naming the
-    most of it (an inline table's line for its `true` key). Lines inside multi-line strings can
-    mislead this, which costs only the position.
+    positions. The first header or key line naming all of `path`, or something inside it (a
+    dotted header `[a.b]` for an unknown section `a`), wins, else the one naming the most of it
+    (an inline table's line for its `true` key). Lines inside multi-line strings can mislead
+    this, which costs only the position. Given a `phrase`, the place is that of its character
+    at `index`, in the first value after the entry's place that reads as the phrase.
+
+    Lines are split at newlines only, as TOML does: `str.splitlines` also splits at U+2028 and
+    other characters a comment or string may hold, which would shift every later line.
     """
     table: tuple[str, ...] = ()
-    best, best_depth = Location(file), 0
-    for number, line in enumerate(text.splitlines(), start=1):
+    best, best_depth = (0, 0, 0), 0
+    offset = 0
+    for number, line in enumerate(text.split("\n"), start=1):
+        line_start, offset = offset, offset + len(line) + 1
         header = _HEADER.match(line)
         if header:
             table = found = _key_path(header.group(1))
@@ -218,11 +274,96 @@ def _locate(text: str, file: str, path: tuple[str, ...]) -> Location:
                 continue
             found = table + _key_path(assign.group(1))
             column = assign.start(1) + 1
-        if found == path:
-            return Location(file, number, column)
+        if found[: len(path)] == path:
+            best = (number, column, line_start + column - 1)
+            break
         if best_depth < len(found) < len(path) and path[: len(found)] == found:
-            best, best_depth = Location(file, number, column), len(found)
-    return best
+            best, best_depth = (number, column, line_start + column - 1), len(found)
+    number, column, start = best
+    if phrase is not None and number:
+        place = _phrase_place(text, start, phrase, index)
+        if place is not None:
+            number, column = place
+    return Location(file, number, column)
+
+
+# What a basic string's one-character escapes stand for.
+_ESCAPES = {"b": "\b", "t": "\t", "n": "\n", "f": "\f", "r": "\r", '"': '"', "\\": "\\"}
+
+
+def _literal(text: str, start: int) -> tuple[int, str, list[int]]:
+    """The TOML string literal at `start` of `text` (any of its four kinds): where it ends, its
+    value, and for each character of the value the offset in `text` it was written at (that of
+    its backslash for an escape). The file has been read by tomllib, so it is well formed."""
+    quote = text[start]
+    multi = text.startswith(quote * 3, start)
+    basic = quote == '"'
+    position = start + (3 if multi else 1)
+    if multi:  # a newline right after the opening quotes is not part of the value
+        position += 2 if text.startswith("\r\n", position) else text.startswith("\n", position)
+    chars: list[str] = []
+    offsets: list[int] = []
+    while position < len(text):
+        char = text[position]
+        if multi and text.startswith(quote * 3, position):
+            run = 3
+            while run < 5 and text.startswith(quote, position + run):
+                run += 1
+            chars += quote * (run - 3)  # up to two quotes before the closing three are value
+            offsets += range(position, position + run - 3)
+            return position + run, "".join(chars), offsets
+        if not multi and char in (quote, "\n"):
+            return position + 1, "".join(chars), offsets
+        if basic and char == "\\":
+            escape = text[position + 1: position + 2]
+            if escape in _ESCAPES:
+                chars.append(_ESCAPES[escape])
+                offsets.append(position)
+                position += 2
+            elif escape in ("u", "U"):
+                digits = 4 if escape == "u" else 8
+                chars.append(chr(int(text[position + 2: position + 2 + digits], 16)))
+                offsets.append(position)
+                position += 2 + digits
+            else:  # a line-ending backslash: it and all the white space after it are dropped
+                position += 1
+                while position < len(text) and text[position] in " \t\r\n":
+                    position += 1
+            continue
+        if multi and text.startswith("\r\n", position):
+            chars.append("\n")  # tomllib reads a CRLF in a multi-line string as one newline
+            offsets.append(position)
+            position += 2
+            continue
+        chars.append(char)
+        offsets.append(position)
+        position += 1
+    return position, "".join(chars), offsets
+
+
+def _phrase_place(text: str, start: int, phrase: str, index: int) -> tuple[int, int] | None:
+    """Line and column of character `index` of `phrase`, in the first string value at or after
+    offset `start` of `text` whose value is `phrase` (strings followed by `=` or `.` are keys).
+    None if there is none: a position that is not sure is not given."""
+    position = start
+    try:
+        while position < len(text):
+            char = text[position]
+            if char == "#":  # a comment, where a quote starts no string
+                end = text.find("\n", position)
+                position = len(text) if end < 0 else end
+                continue
+            if char not in "\"'":
+                position += 1
+                continue
+            position, value, offsets = _literal(text, position)
+            if value == phrase and text[position:].lstrip(" \t")[:1] not in ("=", "."):
+                offset = offsets[index]
+                return (text.count("\n", 0, offset) + 1,
+                        offset - (text.rfind("\n", 0, offset) + 1) + 1)
+    except (ValueError, IndexError):  # not as tomllib read it; no position rather than a wrong one
+        return None
+    return None
 
 
 def _read_text(path: Path) -> str:
@@ -286,8 +427,9 @@ def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon
                                       f"'{_shown(first)}' (names match case-insensitively)")
                 _add_entry(tables, section, key, value, domain, objects)
             except _EntryError as error:
-                raise LexiconError(error.message,
-                                   _locate(text, file, (section, key, *error.where))) from None
+                place = _locate(text, file, (section, key, *error.where), error.phrase,
+                                error.index)
+                raise LexiconError(error.message, place) from None
     return Lexicon(tables["objects"], tables["true"], tables["false"], tables["actions"])
 
 

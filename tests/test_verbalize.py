@@ -130,3 +130,61 @@ def test_lexicon_beside_the_domain_is_found_and_can_be_overridden(tmp_path: Path
                                lexicon=lexicon)
     assert given.explanations[1].text.startswith("Handing over coke results in coke not being in "
                                                       "fridge")
+
+
+def _door_past_its_deadline(monkeypatch: pytest.MonkeyPatch) -> aspexplain.Explanation:
+    """The door explained with a deadline that has passed before the search starts: no step is
+    examined, whatever the machine's speed."""
+    from aspexplain import api
+    from aspexplain.deadline import Deadline
+
+    monkeypatch.setattr(api, "Deadline", lambda seconds: Deadline(-1.0))
+    return aspexplain.explain(DOOR / "domain.pddl", DOOR / "problem.pddl", DOOR / "plan",
+                              timeout=5.0)
+
+
+def test_a_step_whose_questions_are_undecided_says_so(monkeypatch: pytest.MonkeyPatch) -> None:
+    explanation = _door_past_its_deadline(monkeypatch)
+    assert not explanation.complete
+    assert explanation.unexamined_steps == (0, 1, 2)
+    texts = [entry.text for entry in explanation.explanations]
+    # step 0 has no link left that is known; it said "Nothing in the plan's links explains" it
+    assert texts[0] == "Not decided within the time limit: which facts require this step."
+    for text in texts[1:]:
+        assert text.endswith(". Not decided within the time limit: which facts require this step.")
+        assert "Nothing" not in text
+    note = explanation.explanations[0].sentences[-1]
+    assert note.links == () and note.referents == ()
+
+
+def test_undecided_facts_are_named_in_their_step_and_counted_past_three() -> None:
+    from aspexplain.api import explain_task
+    from aspexplain.explanation import Demander
+    from aspexplain.lexicon import Lexicon
+    from aspexplain.sources import load
+    from aspexplain.verbalize import Words, explanations
+
+    task = load(DOOR / "domain.pddl", DOOR / "problem.pddl", DOOR / "plan").task
+    complete = explain_task(task)
+    full = [entry.text for entry in explanations(complete, task, Lexicon())]
+    # As if the search had left four facts of step 0 and one of step 1 open: their links are
+    # not known (api._link_groups leaves them out), so step 0 has no sentence of its own.
+    open_0 = ["(not (inLab))", "(not (labOpen))", "(inOffice)", "(not (soundProtected))"]
+    cut = complete._replace(
+        link_groups=tuple(g for g in complete.link_groups
+                          if g.consumer != 0 and (g.fact, g.consumer) != ("(labOpen)", 1)),
+        demanders=tuple(d for d in complete.demanders if d.step != 0),
+        undecided=(*(Demander(fact, 0) for fact in open_0), Demander("(labOpen)", 1)))
+    words = Words(task, Lexicon())
+    texts = [entry.text for entry in explanations(cut, task, Lexicon())]
+    assert texts[0] == ("Not decided within the time limit: whether each of "
+                        f"{words.fact(open_0[0])}, {words.fact(open_0[1])}, "
+                        f"{words.fact(open_0[2])} and 1 other fact requires this step.")
+    assert texts[1] == (f"{full[1]} Not decided within the time limit: whether "
+                        f"{words.fact('(labOpen)')} requires this step.")
+    assert texts[2] == full[2]
+    # a step left without sentences in a cut run, with no open question of its own, does not
+    # claim that nothing in the plan's links explains it: an undecided link might
+    only_1 = cut._replace(undecided=(Demander("(labOpen)", 1),))
+    assert explanations(only_1, task, Lexicon())[0].text == (
+        "Nothing decided within the time limit explains this step.")

@@ -219,19 +219,60 @@ def _said_once(sentences: Iterable[Sentence]) -> list[Sentence]:
     return list(merged.values())
 
 
-def paragraph(step: int, action: str, sentences: Iterable[Sentence]) -> StepExplanation:
-    """A step's explanation from its sentences, each said once."""
+NOTHING = "Nothing in the plan's links explains this step."
+# An empty paragraph when a time limit cut the search short: links of undecided questions are
+# left out, and one of them might have explained the step.
+NOTHING_DECIDED = "Nothing decided within the time limit explains this step."
+UNDECIDED = "Not decided within the time limit: "
+# Undecided facts named in a step's paragraph; the rest are counted (all are in the list of
+# what is undecided after the explanations).
+NAMED_UNDECIDED = 3
+
+
+def paragraph(step: int, action: str, sentences: Iterable[Sentence],
+              nothing: str = NOTHING) -> StepExplanation:
+    """A step's explanation from its sentences, each said once; `nothing` if there are none."""
     kept = tuple(_said_once(sentences))
-    text = " ".join(s.text for s in kept) or "Nothing in the plan's links explains this step."
+    text = " ".join(s.text for s in kept) or nothing
     return StepExplanation(step, action, text, kept)
 
 
 def _paragraphs(task: Task, sentences_of: Callable[[int], list[Sentence]],
-                closing: list[Sentence]) -> list[StepExplanation]:
-    result = [paragraph(step.index, str(step), sentences_of(step.index)) for step in task.steps]
+                closing: list[Sentence], nothing: str = NOTHING) -> list[StepExplanation]:
+    result = [paragraph(step.index, str(step), sentences_of(step.index), nothing)
+              for step in task.steps]
     if closing:
         result.append(paragraph(len(task.steps), "goal", closing))
     return result
+
+
+def _undecided_sentences(explanation: Explanation, words: Words) -> dict[int, Sentence]:
+    """For each step with questions a time limit left open, a sentence that says so.
+
+    Without it, a step whose demanders were not decided would read as if nothing required it,
+    or say that nothing in the plan's links explains it. A step none of whose facts was
+    examined says that as one sentence; otherwise up to NAMED_UNDECIDED facts are named.
+    """
+    open_facts: dict[int, list[str]] = {}
+    for demander in explanation.undecided:
+        open_facts.setdefault(demander.step, []).append(demander.fact)
+    said: dict[int, Sentence] = {}
+    for step in explanation.unexamined_steps:
+        text = f"{UNDECIDED}which facts require this step."
+        said[step] = Sentence(text, (), words.referents((), (), step))
+    for step, facts in open_facts.items():
+        if step in said:
+            continue
+        shown = facts[:NAMED_UNDECIDED]
+        named = [words.fact(fact) if fact in words.facts else fact for fact in shown]
+        rest = len(facts) - len(named)
+        if rest:
+            named.append(f"{rest} other fact{'s' if rest > 1 else ''}")
+        subject = named[0] if len(named) == 1 else f"each of {join_phrases(named)}"
+        known = [fact for fact in shown if fact in words.facts]
+        said[step] = Sentence(f"{UNDECIDED}whether {subject} requires this step.", (),
+                              words.referents((), known, step))
+    return said
 
 
 ORDERS = ("d-first", "e-first")
@@ -242,7 +283,9 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
     """One explanation per step (and one for the goal when Init alone fulfills part of it).
 
     `order` "d-first" says why a step is required before what it makes possible, as the
-    paper's demonstrator did; "e-first" the other way round (the paper's Sect. VII).
+    paper's demonstrator did; "e-first" the other way round (the paper's Sect. VII). When a
+    time limit cut the search short, a step with undecided questions ends with a sentence
+    "Not decided within the time limit: ..." (a sentence without links).
     """
     words = Words(task, lexicon)
     index = _Index(explanation.link_groups)
@@ -261,9 +304,12 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
         made = [str(fact) for fact in task.made(step)]
         enabled = [enabled_by(group) for group in index.e_produced(step, made)]
         enabled += _init_sentence(words, index, "E", step)
-        return required + enabled if order == "d-first" else enabled + required
+        said = required + enabled if order == "d-first" else enabled + required
+        return [*said, undecided[step]] if step in undecided else said
 
-    return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL))
+    undecided = _undecided_sentences(explanation, words)
+    nothing = NOTHING if explanation.complete else NOTHING_DECIDED
+    return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL), nothing)
 
 
 def causal_explanations(explanation: Explanation, task: Task,

@@ -5,7 +5,10 @@ which an audit hook (installed by a `sitecustomize`) reports through a pipe. Eve
 weight (argparse, the API, clingo) comes after that point, inside `main`'s handling. Before it
 run only Python's start-up, runpy or pip's console-script wrapper, and the package's and
 `aspexplain.cli`'s own few lines, which import nothing but `aspexplain.exitcodes`; waiting for
-the marker keeps the test deterministic when the machine is loaded.
+the marker keeps the test deterministic when the machine is loaded. For the signal that must
+find the run still starting, the hook also holds the child there until the signal has been
+sent: on a loaded machine the test itself could otherwise be kept from running until the child
+had finished.
 """
 
 from __future__ import annotations
@@ -31,36 +34,59 @@ HOOK = """import os
 import sys
 
 _fd = os.environ.pop("ASPEXPLAIN_TEST_READY_FD", None)
+_hold = os.environ.pop("ASPEXPLAIN_TEST_HOLD_FD", None)
 
 
 def _ready(event, args):
-    global _fd
+    global _fd, _hold
     if _fd is not None and event == "import" and args[0] == "signal":
-        os.write(int(_fd), b"r")
-        os.close(int(_fd))
-        _fd = None
+        ready, _fd = int(_fd), None
+        os.write(ready, b"r")
+        os.close(ready)
+        if _hold is not None:
+            # wait until the test has sent its signal (it closes the pipe then): the
+            # KeyboardInterrupt leaves from here, at main's `import signal`, at any speed
+            hold, _hold = int(_hold), None
+            os.read(hold, 1)
+            os.close(hold)
 
 
 sys.addaudithook(_ready)
 """
 
-def _interrupt(command: list[str], delay: float, hook: Path) -> subprocess.CompletedProcess[str]:
+def _interrupt(command: list[str], delay: float, hook: Path,
+               hold: bool = False) -> subprocess.CompletedProcess[str]:
+    """Run `command`, send it SIGINT `delay` seconds after its `main` began, and return how it
+    ended. With `hold`, the child waits at that point until the signal has been sent, so the
+    signal finds it there however slow the machine or late this process is scheduled."""
     read, write = os.pipe()
+    held, release = os.pipe() if hold else (-1, -1)
     env = {**os.environ, "PYTHONPATH": str(hook), "ASPEXPLAIN_TEST_READY_FD": str(write)}
-    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                             cwd=REPO, env=env, pass_fds=(write,))
-    os.close(write)
+    if hold:
+        env["ASPEXPLAIN_TEST_HOLD_FD"] = str(held)
     try:
-        # bounded: a child that never imports signal would block on its full stdout pipe
-        started = select.select([read], [], [], 60)[0] and os.read(read, 1) == b"r"
+        child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, cwd=REPO, env=env,
+                                 pass_fds=(write, held) if hold else (write,))
     finally:
-        os.close(read)
-    if not started:
-        child.kill()
-        child.communicate()
-        pytest.fail("main never began (no `import signal` within 60 s)")
-    time.sleep(delay)
-    child.send_signal(signal.SIGINT)
+        os.close(write)
+        if hold:
+            os.close(held)
+    try:
+        try:
+            # bounded: a child that never imports signal would block on its full stdout pipe
+            started = select.select([read], [], [], 60)[0] and os.read(read, 1) == b"r"
+        finally:
+            os.close(read)
+        if not started:
+            child.kill()
+            child.communicate()
+            pytest.fail("main never began (no `import signal` within 60 s)")
+        time.sleep(delay)
+        child.send_signal(signal.SIGINT)
+    finally:
+        if hold:
+            os.close(release)  # the signal is on its way (or the child is killed): let it go on
     out, err = child.communicate(timeout=120)
     return subprocess.CompletedProcess(command, child.returncode, out, err)
 
@@ -83,7 +109,9 @@ def test_sigint_during_start_up_is_one_line_exit_130(entry: str, hook: Path) -> 
     finished = subprocess.run(command, capture_output=True, text=True, check=True).stdout
     outcomes = []
     for delay in (0.0, 0.002, 0.005, 0.01, 0.02, 0.04, 0.07, 0.1, 0.15, 0.25):
-        result = _interrupt(command, delay, hook)
+        # the first signal is sent while the child is held at the start of main; the later ones
+        # land wherever the run has got to, so either outcome is right for them
+        result = _interrupt(command, delay, hook, hold=delay == 0.0)
         assert "Traceback" not in result.stderr, (delay, result.stderr)
         if result.returncode == 0:  # done before the signal came
             assert (result.stdout, result.stderr) == (finished, ""), delay

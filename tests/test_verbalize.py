@@ -188,3 +188,7 @@ def test_undecided_facts_are_named_in_their_step_and_counted_past_three() -> Non
     only_1 = cut._replace(undecided=(Demander("(labOpen)", 1),))
     assert explanations(only_1, task, Lexicon())[0].text == (
         "Nothing decided within the time limit explains this step.")
+    # an open superfluous step leaves no link out
+    steps_only = cut._replace(undecided=(), undecided_steps=(0,))
+    assert explanations(steps_only, task, Lexicon())[0].text == (
+        "Nothing in the plan's links explains this step.")

@@ -308,7 +308,9 @@ def explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
         return [*said, undecided[step]] if step in undecided else said
 
     undecided = _undecided_sentences(explanation, words)
-    nothing = NOTHING if explanation.complete else NOTHING_DECIDED
+    # only open demander questions can leave links out; an open superfluous step cannot
+    cut = bool(explanation.undecided or explanation.unexamined_steps)
+    nothing = NOTHING_DECIDED if cut else NOTHING
     return _paragraphs(task, sentences_of, _init_sentence(words, index, "E", GOAL), nothing)
 
 

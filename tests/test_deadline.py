@@ -17,8 +17,8 @@ from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.deadline import Deadline
 from aspexplain.instance import instance_facts
-from aspexplain.literals import Literals
-from aspexplain.necessity import _necessary_steps
+from aspexplain.runs.necessity import necessary_steps
+from aspexplain.runs.strips import StripsRuns, StripsStep
 from aspexplain.sources import load
 from aspexplain.task import Task
 from conftest import EXAMPLES, REPO
@@ -37,9 +37,9 @@ def _sat_task(variables: int) -> Task:
 
 
 def test_necessity_fixpoint_stops_at_the_deadline_with_a_sound_part() -> None:
-    lits = Literals(_sat_task(40))
-    full = _necessary_steps(lits, Deadline(None))
-    cut = _necessary_steps(lits, _passed())
+    lits = StripsRuns(_sat_task(40))
+    full = necessary_steps(lits, Deadline(None).passed)
+    cut = necessary_steps(lits, _passed().passed)
     assert cut < full  # stopped early, and what it found is necessary
 
 
@@ -105,8 +105,8 @@ def test_questions_of_one_step_stop_at_the_deadline(monkeypatch: pytest.MonkeyPa
 
     task = _wide_task(200)
     asked: list[int] = []
-    original = decisions._Step.demands
-    monkeypatch.setattr(decisions._Step, "demands",
+    original = StripsStep.demands
+    monkeypatch.setattr(StripsStep, "demands",
                         lambda self, negation: asked.append(self.t) or original(self, negation))
     decisions.decide_all(task, instance_facts(task), deadline=Deadline(None))
     big = max(set(asked), key=asked.count)

@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from aspexplain import solver
 from aspexplain.api import explain_task
-from aspexplain.decisions import PATHS, Decisions
+from aspexplain.decided import PATHS, Decisions
 from aspexplain.sources import load
 from aspexplain.validate import validate
 from conftest import DATA, PathsTaken

@@ -20,7 +20,7 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.api import explain_task
-from aspexplain.decisions import PATHS, Decisions
+from aspexplain.decided import PATHS, Decisions
 from aspexplain.explanation import Explanation
 from aspexplain.sources import load
 from aspexplain.task import Task

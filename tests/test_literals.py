@@ -6,7 +6,7 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.literals import Literals
+from aspexplain.runs.strips import StripsRuns
 from aspexplain.task import Atom, Fact, Step, Task
 
 ATOMS = tuple(Atom("p", (str(i),)) for i in range(6))
@@ -34,7 +34,7 @@ def long_tasks(draw: st.DrawFn) -> Task:
 @given(long_tasks(), st.data())
 def test_the_relaxed_run_without_a_step_is_the_plain_one(task: Task, data: st.DataObject
                                                          ) -> None:
-    lits = Literals(task)
+    lits = StripsRuns(task)
     n = lits.n
     for t, _, bits in lits.states_backwards():
         if t % 7 and t != n - 1:

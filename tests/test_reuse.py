@@ -8,9 +8,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aspexplain import decisions, solver
-from aspexplain.decisions import decide_all, numbered
+from aspexplain.decisions import decide_all
 from aspexplain.instance import instance_facts
 from aspexplain.reuse import WitnessPool
+from aspexplain.runs import runs_for
 from aspexplain.sources import load
 from aspexplain.task import Atom, Fact
 from conftest import corpus_triples, needs_corpus
@@ -25,7 +26,7 @@ def _check_the_pool(example: RandomPlan | AdlPlan, data: st.DataObject) -> None:
     if not task.steps:
         return
     reference = Reference(task)
-    lits = numbered(task)
+    lits = runs_for(task)
     pool = WitnessPool(lits)
     for t, _, bits in lits.states_backwards():
         pool.states[t] = bits
@@ -60,7 +61,7 @@ def test_a_reused_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
 @given(adl_plans(), st.data())
 def test_a_reused_adl_witness_says_yes_only_where_a_subsequence_reaches_the_goal(
         example: AdlPlan, data: st.DataObject) -> None:
-    # the pool is written once against both semantics' runs (decisions.numbered)
+    # the pool is written once against both semantics' runs (runs.runs_for)
     _check_the_pool(example, data)
 
 

@@ -2,13 +2,13 @@
 
 Both runs look every 16 steps whether they can stop: no when a goal literal is missing that
 no step left makes, yes when they hold what the plan's steps left read of its state
-(`Literals.needed`). The plans of test_differential are too short to reach a sixteenth step,
+(`StripsRuns.needed`). The plans of test_differential are too short to reach a sixteenth step,
 so here plans run to 48 steps and repeat earlier actions, so that a run that left the plan
 can fall back in step with it. Each exit is compared with the whole run, from random starts
 (any set of literals for the relaxed run, a state for the greedy one), at every first step,
 with and without a step skipped. The relaxed and greedy runs from s_t are made only as far as
-they are asked (Literals.relaxed_without, GreedyTrace), and the goal literals the relaxed run
-misses are found from it (_Step._missing): these are compared with the whole runs too.
+they are asked (StripsRuns.relaxed_without, GreedyTrace), and the goal literals the relaxed run
+misses are found from it (StripsStep._missing): these are compared with the whole runs too.
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.decisions import _Step
-from aspexplain.literals import GreedyTrace, Literals
+from aspexplain.runs.strips import StripsRuns, StripsStep
+from aspexplain.runs.traces import GreedyTrace
 from aspexplain.sources import load
 from test_differential import ATOMS, RandomPlan, _pddl_literal, random_plans
 
@@ -60,7 +60,7 @@ def long_plans(draw: st.DrawFn) -> RandomPlan:
     return RandomPlan(domain, problem, ";".join(plan))
 
 
-def _whole_relaxed(lits: Literals, start: int, first: int, skip: int) -> int:
+def _whole_relaxed(lits: StripsRuns, start: int, first: int, skip: int) -> int:
     literals = start
     for j in range(first, lits.n):
         if j != skip and lits.pre_bits[j] & literals == lits.pre_bits[j]:
@@ -68,7 +68,7 @@ def _whole_relaxed(lits: Literals, start: int, first: int, skip: int) -> int:
     return literals
 
 
-def _whole_greedy(lits: Literals, start: int, first: int, skip: int) -> int:
+def _whole_greedy(lits: StripsRuns, start: int, first: int, skip: int) -> int:
     literals = start
     for j in range(first, lits.n):
         if j != skip and lits.pre_bits[j] & literals == lits.pre_bits[j]:
@@ -79,7 +79,7 @@ def _whole_greedy(lits: Literals, start: int, first: int, skip: int) -> int:
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(long_plans(), st.data())
 def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.DataObject) -> None:
-    lits = Literals(load(example.domain, example.problem, example.plan).task)
+    lits = StripsRuns(load(example.domain, example.problem, example.plan).task)
     atoms = len(lits.atoms)
     states = [bits for _, _, bits in lits.states_backwards()][::-1]
     for _ in range(4):
@@ -106,9 +106,9 @@ def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.Data
 @given(st.one_of(long_plans(), random_plans()), st.sampled_from([0, 1, 2, 64]), st.data())
 def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looked_at: int,
                                                       data: st.DataObject) -> None:
-    lits = Literals(load(example.domain, example.problem, example.plan).task)
+    lits = StripsRuns(load(example.domain, example.problem, example.plan).task)
 
-    class Step(_Step):
+    class Step(StripsStep):
         LOOKED_AT = looked_at  # how many goal literals it looks at before it makes the rest
 
     for t, _, bits in lits.states_backwards():
@@ -138,9 +138,9 @@ def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looke
 @given(long_plans(), st.data())
 def test_greedy_runs_made_together_are_each_the_whole_run(example: RandomPlan,
                                                           data: st.DataObject) -> None:
-    # Literals.greedy_over runs from many starts at once, a mask of runs per literal; each
+    # StripsRuns.greedy_over runs from many starts at once, a mask of runs per literal; each
     # must answer as the greedy run over the same steps, alone and to the end
-    lits = Literals(load(example.domain, example.problem, example.plan).task)
+    lits = StripsRuns(load(example.domain, example.problem, example.plan).task)
     atoms = len(lits.atoms)
     states = [bits for _, _, bits in lits.states_backwards()][::-1]
     for _ in range(3):

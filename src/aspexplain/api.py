@@ -8,7 +8,8 @@ from pathlib import Path
 
 from aspexplain import solver
 from aspexplain.deadline import SECONDS_PER_DEMANDER, Deadline, grounding_estimate
-from aspexplain.decisions import Decisions, decide_all
+from aspexplain.decided import Decisions
+from aspexplain.decisions import decide_all
 from aspexplain.errors import positive_limit
 from aspexplain.explanation import (
     GOAL,

@@ -14,7 +14,7 @@ before and during the search, a witness K found for one question q is tried on o
   skipping any that is not applicable, from the question's start (s_t with the fact negated;
   s_t itself for the droppability question). If it reaches the goal, the steps it ran are a
   subsequence of the steps after t that does: yes. It costs a run over K, made for all the
-  tried questions of a step at once (Literals.greedy_over), and it is tried on at most
+  tried questions of a step at once (Runs.greedy_over), and it is tried on at most
   `TRIED` questions per witness found, and with the `RECENT` latest witnesses on the
   questions of each step before the search starts on it, those found for a question at most
   `REACH` steps after it (the greedy run leaves out the steps in between; on termes p04, 798
@@ -35,25 +35,14 @@ from __future__ import annotations
 
 from bisect import bisect_right
 from collections.abc import Callable, Iterable, Sequence
-from typing import NamedTuple, Protocol
+from typing import NamedTuple
 
+from aspexplain.runs import GreedyRuns, Runs
 from aspexplain.solver import Question
-from aspexplain.task import Fact
 
 RECENT = 4
 TRIED = 64
 REACH = 4
-
-
-class Runs(Protocol):
-    """What the pool needs of the numbered task (literals.Literals)."""
-
-    literal_of: dict[Fact, int]
-
-    def greedy_over(self, steps: Sequence[int]
-                    ) -> Callable[[int, Sequence[int], int], int]: ...
-
-    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]: ...
 
 
 class _Witness(NamedTuple):
@@ -62,8 +51,8 @@ class _Witness(NamedTuple):
     start: int  # the start it was found from
     read: int  # the start literals its run reads before writing them
     # the greedy runs over kept from the starts base ^ flips[q], at an index: a mask of those
-    # that reach the goal (Literals.greedy_over)
-    run: Callable[[int, Sequence[int], int], int]
+    # that reach the goal (Runs.greedy_over)
+    run: GreedyRuns
 
 
 class WitnessPool:

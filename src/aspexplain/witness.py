@@ -35,7 +35,8 @@ from collections.abc import Iterable
 
 from aspexplain import solver
 from aspexplain.deadline import Deadline
-from aspexplain.literals import GreedyTrace, Literals
+from aspexplain.runs.strips import StripsRuns
+from aspexplain.runs.traces import GreedyTrace
 from aspexplain.task import Fact, Task
 
 Witnesses = dict[tuple[Fact, int], tuple[int, ...]]
@@ -51,7 +52,7 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     shortest = shortest or getattr(task, "adl", False)  # `adl`: the ADL reader's flag
     wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
     found: Witnesses = {}
-    lits = None if shortest else Literals(task)
+    lits = None if shortest else StripsRuns(task)
     starts = {} if lits is None else _starts(lits, {t for _, t in wanted})
     if lits is not None and shortcuts:
         found = _greedy_witnesses(lits, starts, wanted)
@@ -68,7 +69,7 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     return found
 
 
-def _prune(lits: Literals, starts: dict[int, int], found: Witnesses) -> None:
+def _prune(lits: StripsRuns, starts: dict[int, int], found: Witnesses) -> None:
     """Prune every witness in place (see the module docstring)."""
     pruner = _Pruner(lits)
     # a fact whose atom nothing after t reads never counts in the pruning: the demanders of
@@ -85,12 +86,12 @@ def _prune(lits: Literals, starts: dict[int, int], found: Witnesses) -> None:
             unread[t, kept] = found[fact, t]
 
 
-def _starts(lits: Literals, steps: set[int]) -> dict[int, int]:
+def _starts(lits: StripsRuns, steps: set[int]) -> dict[int, int]:
     """s_t as bits, for each of the steps t."""
     return {t: bits for t, _, bits in lits.states_backwards() if t in steps}
 
 
-def _greedy_witnesses(lits: Literals, starts: dict[int, int],
+def _greedy_witnesses(lits: StripsRuns, starts: dict[int, int],
                       wanted: list[tuple[Fact, int]]) -> Witnesses:
     """The witnesses the greedy run gives (those whose greedy run reaches the goal)."""
     by_step: dict[int, list[Fact]] = {}
@@ -106,7 +107,7 @@ def _greedy_witnesses(lits: Literals, starts: dict[int, int],
     return found
 
 
-def _flipped_greedy(lits: Literals, t: int, fact: int, trace: GreedyTrace
+def _flipped_greedy(lits: StripsRuns, t: int, fact: int, trace: GreedyTrace
                     ) -> tuple[int, ...] | None:
     """The steps of the greedy run from s_t with literal `fact` negated, if it reaches the
     goal; `trace` is the greedy run from s_t itself."""
@@ -130,7 +131,7 @@ class _Pruner:
     """Prunes witnesses (see the module docstring). The atoms whose value must stay are held
     with both their literals, so that one `and` tells whether a step changes one of them."""
 
-    def __init__(self, lits: Literals) -> None:
+    def __init__(self, lits: StripsRuns) -> None:
         even = ((1 << 2 * len(lits.atoms)) - 1) // 3  # binary 0101...01
         self.lits = lits
         self.read = [_both_literals(pre, even) for pre in lits.pre_bits]

@@ -1,5 +1,5 @@
-"""decisions.py's shortcuts for plans beyond STRIPS (design-adl.md): formulas and conditional
-effects. decide_all uses these in place of its STRIPS runs when the task is ADL.
+"""The runs beyond STRIPS (design-adl.md: formulas and conditional effects), and the sound
+tests of one step on them: the Runs and StepTests of runs/protocol.py for an ADL task.
 
 Which tests stay, and why they stay sound:
 - Relevance. A fact is read by a later step when a literal of it is in that step's
@@ -31,11 +31,11 @@ Which tests stay, and why they stay sound:
 from __future__ import annotations
 
 from bisect import bisect_left
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import NamedTuple
 
-from aspexplain.decisions import by_the_runs
-from aspexplain.literals import Literals, bits_of
+from aspexplain.runs.numbering import Numbered, bits_of
+from aspexplain.runs.protocol import by_the_runs
 from aspexplain.task import Fact, Formula, Junction, Step, Task
 
 # a formula node: (is_and, mask of its literal parts, its node parts)
@@ -85,10 +85,8 @@ class _Action(NamedTuple):
     reads: int  # every literal the step reads (conditions' atoms both ways)
 
 
-class AdlLiterals(Literals):
-    """The task with atoms numbered, its steps compiled to masks and formula nodes."""
-
-    adl = True
+class AdlRuns(Numbered):
+    """The task with atoms numbered, its steps compiled to masks and formula nodes (Runs)."""
 
     def __init__(self, task: Task) -> None:
         super().__init__(task)
@@ -115,6 +113,22 @@ class AdlLiterals(Literals):
         # those literals, serve every run that reaches the step with the same ones
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
         self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
+
+    def step(self, bits: int, t: int) -> AdlStep:
+        return AdlStep(self, bits, t)
+
+    def necessary_steps(self, passed: Callable[[], bool]) -> set[int]:
+        """None are taken as necessary (the empty set is sound): a disjunctive precondition
+        needs no one literal, and a conditional effect that makes a literal false in the plan
+        may not fire in another subsequence."""
+        return set()
+
+    def starts_leaving_out(self) -> Iterator[tuple[int, int, int]]:
+        """The runs that leave out a step start at 0, from s_0: a conditional effect may fire
+        in the relaxed run where it did not in the plan, so the plan's prefix is no start."""
+        start = bits_of(self.init)
+        for _ in range(self.n):
+            yield start, start, 0
 
     @staticmethod
     def _unbits(bits: int) -> tuple[int, ...]:
@@ -284,7 +298,7 @@ class AdlStep:
     relaxed and greedy runs from s_t, kept before each later step, so that a run with one
     fact negated is followed only through the steps that read where it differs."""
 
-    def __init__(self, lits: AdlLiterals, bits: int, t: int) -> None:
+    def __init__(self, lits: AdlRuns, bits: int, t: int) -> None:
         self.lits, self.bits, self.t = lits, bits, t
         literals = bits
         self.relaxed_before: list[int] = []

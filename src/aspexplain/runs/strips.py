@@ -1,8 +1,8 @@
-"""The task with atoms numbered, and the runs over its steps that decisions.py's tests use.
+"""The STRIPS runs (Runs) and the sound tests of one step on them (StepTests).
 
-Literals are integers: atom i is 2i (true) and 2i+1 (false), so x ^ 1 negates x. The relaxed
-and greedy runs hold their literals as bits of one Python int, so that testing and applying a
-step are a few and/or operations. decisions_adl.py extends the runs beyond STRIPS.
+The relaxed and greedy runs hold their literals as bits of one Python int (numbering.py), so
+that testing and applying a step are a few and/or operations. adl.py has the runs beyond
+STRIPS.
 
 Catching up with the plan. `needed[j]` is what the plan's steps j.. and the goal read of s_j:
 the literals that a step k >= j requires (or the goal, k = n) whose atom no step j..k-1
@@ -22,72 +22,23 @@ later reads (visitall: the robot's other cells, which the plan never asks to be 
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 
-from aspexplain.task import Fact, Task
-
-
-def bits_of(literals: Iterable[int]) -> int:
-    bits = 0
-    for literal in literals:
-        bits |= 1 << literal
-    return bits
-
-
-def ones(bits: int) -> list[int]:
-    """The literals in `bits`, lowest first; the cost is per literal, not per bit of `bits`."""
-    literals = []
-    while bits:
-        low = bits & -bits
-        literals.append(low.bit_length() - 1)
-        bits ^= low
-    return literals
-
+from aspexplain.runs.necessity import necessary_steps
+from aspexplain.runs.numbering import Numbered, bits_of, ones
+from aspexplain.runs.protocol import by_the_runs
+from aspexplain.runs.traces import GreedyTrace, RelaxedTrace
+from aspexplain.task import Task
 
 _BLOCK = 64  # steps per block of made_between
 _DENSE = 4  # relaxed_without runs step by step once unfired steps come closer than this
 
 
-class Literals:
-    """The task with atoms numbered, so that states and runs are sets of small integers."""
-
-    adl = False  # decisions_adl.AdlLiterals: formulas and conditional effects
+class StripsRuns(Numbered):
+    """The runs over a STRIPS task's steps (Runs)."""
 
     def __init__(self, task: Task) -> None:
-        self.task = task
-        self.atoms = list(task.atoms)
-        index = {atom: i for i, atom in enumerate(self.atoms)}
-        self.fact_of = [Fact(a, positive) for a in self.atoms for positive in (True, False)]
-        self.literal_of = {fact: i for i, fact in enumerate(self.fact_of)}
-        self.pre = [tuple(self.literal_of[f] for f in s.precondition) for s in task.steps]
-        self.eff = [tuple(self.literal_of[f] for f in s.effects()) for s in task.steps]
-        self.undone = [tuple(literal ^ 1 for literal in eff) for eff in self.eff]
-        self.goal = tuple(self.literal_of[f] for f in task.goal)
-        self.goal_set = frozenset(self.goal)
-        self.n = len(task.steps)
-        self.last_producer = [-1] * (2 * len(self.atoms))
-        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
-        self.achievers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
-        for j in range(self.n):
-            for literal in self.eff[j]:
-                self.last_producer[literal] = j
-                self.achievers[literal].append(j)
-            for literal in self.pre[j]:
-                self.consumers[literal].append(j)
-        true = {index[a] for a in task.init}
-        self.init = {2 * i + (i not in true) for i in range(len(self.atoms))}
-        self.pre_bits = [bits_of(pre) for pre in self.pre]
-        self.eff_bits = [bits_of(eff) for eff in self.eff]
-        everything = (1 << 2 * len(self.atoms)) - 1
-        self.keep_bits = [everything ^ bits_of(undone) for undone in self.undone]
-        # both literals of every atom a step writes: what a run can no longer read from start
-        self.touched_bits = [bits_of(e for literal in eff for e in (literal, literal ^ 1))
-                             for eff in self.eff]
-        self.goal_bits = bits_of(self.goal)
-        # the goal literals by their last producer: which are missing first (decisions._Step)
-        self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
-        if self.adl:
-            return  # decisions_adl.py has its own runs
+        super().__init__(task)
         # per position j: what steps j.. can make true, and what they need of s_j (early exits)
         self.made_after = [0] * (self.n + 1)
         self.needed = [0] * (self.n + 1)
@@ -101,32 +52,26 @@ class Literals:
             self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
         self._blocks: tuple[list[int], list[int], list[int]] | None = None  # made_between
 
-    def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
-        """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
-        keep."""
-        state = set(self.init)
-        changes: list[list[int]] = []
-        for j in range(self.n):
-            changed = [literal for literal in self.eff[j] if literal not in state]
-            for literal in changed:
-                state.discard(literal ^ 1)
-                state.add(literal)
-            changes.append(changed)
-        bits = bits_of(state)
-        for t in reversed(range(self.n)):
-            for literal in changes[t]:
-                state.discard(literal)
-                state.add(literal ^ 1)
-                bits ^= 1 << literal | 1 << (literal ^ 1)
-            yield t, state, bits
 
-    def first_consumer_after(self, literal: int, t: int) -> int:
-        """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
-        consumers = self.consumers[literal]  # sorted, as built in plan order
-        i = bisect_right(consumers, t)
-        if i < len(consumers):
-            return consumers[i]
-        return self.n if literal in self.goal_set else self.n + 1
+    def step(self, bits: int, t: int) -> StripsStep:
+        return StripsStep(self, bits, t)
+
+    def necessary_steps(self, passed: Callable[[], bool]) -> set[int]:
+        return necessary_steps(self, passed)
+
+    def starts_leaving_out(self) -> Iterator[tuple[int, int, int]]:
+        """The relaxed and greedy runs that leave out step t start at t: before it, both run
+        every step as the plan does (each step j < t is applicable in the plan's state s_j,
+        which the relaxed run's literals include and the greedy run's are), so there the
+        relaxed run holds s_0 and the effects of steps 0..t-1, and the greedy run holds s_t.
+        Neither could have stopped before t: no goal literal is missing that no step makes
+        (the plan reaches the goal), and the stop on what the plan needs looks only past the
+        step left out."""
+        relaxed = bits_of(self.init)
+        for t in range(self.n):
+            if t:
+                relaxed |= self.eff_bits[t - 1]
+            yield relaxed, self.plan_bits[t], t
 
     def relaxed_final(self, start: int, first: int, skip: int = -1) -> int:
         """The literals (as bits) the relaxed run from `start` holds after the last step, or,
@@ -241,12 +186,6 @@ class Literals:
                     break
         return earliest
 
-    def first_reader_after(self, literal: int, t: int) -> int:
-        """The first step after t that reads the atom of `literal` either way (n: the goal,
-        n+1: nothing reads it)."""
-        return min(self.first_consumer_after(literal, t),
-                   self.first_consumer_after(literal ^ 1, t))
-
     def greedy_reaches(self, start: int, first: int, skip: int = -1) -> bool:
         """Whether the greedy run from `start` (bits) reaches the goal. Every 16 steps it
         stops when a goal literal is false that no step left makes (no), and when it holds
@@ -350,70 +289,127 @@ class Literals:
         return final & self.goal_bits == self.goal_bits
 
 
-class RelaxedTrace:
-    """Literals.relaxed_without's run from s_t. Up to `cut`, the steps after t fire in
-    stretches, each from one of `starts` with the literals `held` there and each ended by a
-    step that does not fire (`unfired`). From `cut` on it is made step by step, only as far as
-    it is asked. before(j) is what it holds before step j (j = n: after the last step); step
-    j fired exactly when its preconditions are among those."""
+class StripsStep:
+    """What the tests need to know about one step t, computed once (StepTests): the sound
+    tests of decide.demanders' docstring, on the STRIPS runs."""
 
-    def __init__(self, lits: Literals, starts: list[int], held: list[int], unfired: set[int],
-                 cut: int, literals: int) -> None:
-        self.lits, self.starts, self.held, self.unfired = lits, starts, held, unfired
-        self.cut = cut
-        self.after = [literals]  # the literals before steps cut, cut + 1, ...: made so far
+    LOOKED_AT = 64  # goal literals _missing looks at one by one before it reads them all
 
-    def before(self, j: int) -> int:
-        if j < self.cut:
-            i = bisect_right(self.starts, j) - 1
-            return self.held[i] | self.lits.made_between(self.starts[i], j)
-        after = self.after
-        if j - self.cut >= len(after):
-            made = self.cut + len(after) - 1  # the next step to run
-            literals = after[-1]
-            keep = after.append  # ints are immutable: this keeps a reference, no copy
-            for pre, eff in zip(self.lits.pre_bits[made:j], self.lits.eff_bits[made:j],
-                                strict=True):
-                if pre & literals == pre:
-                    literals |= eff
-                keep(literals)
-        return after[j - self.cut]
+    def __init__(self, lits: StripsRuns, bits: int, t: int) -> None:
+        self.lits, self.bits, self.t = lits, bits, t
+        self.relaxed = lits.relaxed_without(t, bits)
+        self._greedy: GreedyTrace | None = None
+        self._greedy_asked = False
+        self.missing = self._missing()
+        # whether the greedy run without step t reaches the goal: not if the relaxed run
+        # misses it (the greedy run only ever holds literals the relaxed run holds)
+        self.greedy_reaches_goal = not self.missing and lits.greedy_reaches(self.bits, t + 1)
+        if self.missing:
+            self.droppable: bool | None = False
+        else:
+            self.droppable = True if self.greedy_reaches_goal else None
 
-    def fired(self, j: int) -> bool:
-        """Whether step j (after t) fired."""
-        if j < self.cut:
-            return j not in self.unfired
-        pre = self.lits.pre_bits[j]
-        return pre & self.before(j) == pre
+    def _missing(self) -> list[tuple[int, int]]:
+        """The (at most two) goal facts the relaxed run without step t misses whose last
+        producers come first, with those producers: Literals.earliest_missing of the run's
+        final literals, with the run made only as far as it takes to tell.
 
+        The relaxed run removes nothing, so a goal literal is in its final literals exactly
+        when it is in them after its last producer, or, if no step after t makes it, in s_t.
+        Those of s_t come first (their last producers are at most t), all at once; the rest
+        are looked at in the order of their last producers, each where its last producer has
+        run, until two are missing. In visitall, where the run without t fires no later step
+        until the robot comes back to its cell, that is a few steps after t, not the plan's
+        end; if that takes many goal literals, the run is made to the end and read as one.
+        """
+        lits, t = self.lits, self.t
+        missing = lits.earliest_missing(lits.goal_bits & ~self.bits & ~lits.made_after[t + 1])
+        by_last = lits.goal_by_last
+        later = bisect_left(by_last, (t + 1, -1))
+        for last, goal in by_last[later:later + self.LOOKED_AT]:
+            if len(missing) == 2:
+                return missing
+            # step `last` makes the goal literal: it holds after it if the step fired
+            if not (self.relaxed.fired(last) or self.relaxed.before(last) >> goal & 1):
+                missing.append((last, goal))
+        if len(missing) == 2 or later + self.LOOKED_AT >= len(by_last):
+            return missing
+        return lits.earliest_missing(lits.goal_bits & ~self.relaxed.before(lits.n))
 
-class GreedyTrace:
-    """The greedy run from `start` over the steps `first`.., made only as far as it is
-    asked: before(j) is what it holds before step j (j = n: after the last step), ran(j)
-    whether it ran step j, and `steps` the steps it ran so far, in order."""
+    def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
+        """The negations (consumed later, false in s_t) that `demands` does not refute by its
+        first bound alone, found in bulk rather than by a question each.
 
-    def __init__(self, lits: Literals, start: int, first: int) -> None:
-        self.lits, self.first = lits, first
-        self.held = [start]  # the literals before steps first, first + 1, ...: made so far
-        self.steps: list[int] = []
+        With a goal fact g missing from the relaxed run without t, and p its last producer, a
+        negation other than g whose first consumer after t comes after p is refuted (see
+        `demands`). So only the preconditions of steps t+1..p, and g, are worth asking: when
+        those are fewer than the consumed literals, they are what is asked.
+        """
+        if self.missing:
+            last, goal = self.missing[0]
+            pre = self.lits.pre
+            window = {goal}
+            budget = len(consumed)
+            for j in range(self.t + 1, last + 1):
+                budget -= len(pre[j])
+                if budget < 0:
+                    break
+                window.update(pre[j])
+            else:
+                return [n for n in sorted(window) if n not in state]
+        return [n for n in consumed if n not in state]
 
-    def before(self, j: int) -> int:
-        held = self.held
-        if j - self.first >= len(held):
-            made = self.first + len(held) - 1  # the next step to run
-            lits, literals, ran = self.lits, held[-1], self.steps.append
-            keep = held.append
-            for k, pre, eff, kept in zip(range(made, j), lits.pre_bits[made:j],
-                                         lits.eff_bits[made:j], lits.keep_bits[made:j],
-                                         strict=True):
-                if pre & literals == pre:
-                    ran(k)
-                    literals = (literals & kept) | eff
-                keep(literals)
-        return held[j - self.first]
+    def demands(self, negation: int) -> bool | None:
+        """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
+        lits, t = self.lits, self.t
+        first = lits.first_consumer_after(negation, t)
+        # facts that fire only thanks to `negation` come from steps >= first
+        for last_producer, goal in self.missing:
+            if goal != negation:
+                if last_producer < first:
+                    return False
+                break
+        return by_the_runs(self, negation)
 
-    def ran(self, j: int) -> bool:
-        self.before(j + 1)
-        steps = self.steps
-        i = bisect_left(steps, j)
-        return i < len(steps) and steps[i] == j
+    def flipped_relaxed_reaches(self, negation: int) -> bool:
+        """Whether the relaxed run from s_t with negation ^ 1 negated reaches the goal.
+
+        Up to the first step that reads the atom either way, it fires the steps the run from
+        s_t fires, so it starts there, from that run's literals: the negated fact taken out
+        (unless a step that fired before put it back) and its negation put in.
+        """
+        lits, t, run = self.lits, self.t, self.relaxed
+        fact = negation ^ 1
+        first = min(lits.first_reader_after(fact, t), lits.n)
+        literals = run.before(first)
+        achievers = lits.achievers[fact]
+        back = any(run.fired(j) for j in
+                   achievers[bisect_right(achievers, t):bisect_left(achievers, first)])
+        if not back:
+            literals &= ~(1 << fact)
+        literals |= 1 << negation
+        return lits.reaches_goal(lits.relaxed_final(literals, first))
+
+    def flipped_greedy_reaches(self, negation: int) -> bool:
+        """Whether the greedy run from s_t with negation ^ 1 negated reaches the goal.
+
+        It runs as the greedy run from s_t until a step reads the atom, or one that runs
+        writes it (Literals.departure). A write first makes the two runs equal from there on;
+        a read first is where it starts, from that run's literals with the fact negated. The
+        run from s_t is kept from the second question that gets here (for one alone, the
+        question's own run stops early where that run could not: 3SAT's steps ask one each),
+        and made only up to the first readers asked about (GreedyTrace); where the two runs
+        are one, whether it reaches the goal is known from the start (`greedy_reaches_goal`).
+        """
+        lits, t = self.lits, self.t
+        if self._greedy is None:
+            if not self._greedy_asked:
+                self._greedy_asked = True
+                fact = negation ^ 1
+                return lits.greedy_reaches((self.bits & ~(1 << fact)) | 1 << negation, t + 1)
+            self._greedy = GreedyTrace(lits, self.bits, t + 1)
+        departure = lits.departure(negation ^ 1, t, self._greedy)
+        if departure is None:
+            return self.greedy_reaches_goal
+        first, literals = departure
+        return lits.greedy_reaches(literals, first)

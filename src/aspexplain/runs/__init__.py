@@ -1,0 +1,25 @@
+"""The runs: a ground task's atoms numbered, and the relaxed and greedy runs over its steps.
+
+Takes a `Task` (task.py); gives its `Runs` (protocol.py), the one interface the deciders
+(decisions.py, superfluous.py, reuse.py) ask, with one implementation per semantics:
+strips.StripsRuns (bit-set runs, the necessity fixpoint) and adl.AdlRuns (formulas compiled
+to tests of the bits, conditional effects). `runs_for` picks the implementation; it is the
+only place that tells the semantics apart.
+
+Public names: runs_for, Runs, StepTests, GreedyRuns, bits_of, ones.
+"""
+
+from __future__ import annotations
+
+from aspexplain.runs.adl import AdlRuns
+from aspexplain.runs.numbering import bits_of, ones
+from aspexplain.runs.protocol import GreedyRuns, Runs, StepTests
+from aspexplain.runs.strips import StripsRuns
+from aspexplain.task import Task
+
+__all__ = ["GreedyRuns", "Runs", "StepTests", "bits_of", "ones", "runs_for"]
+
+
+def runs_for(task: Task) -> Runs:
+    """The runs of the task's semantics: ADL when it goes beyond STRIPS (task.adl)."""
+    return AdlRuns(task) if task.adl else StripsRuns(task)

@@ -247,7 +247,9 @@ def _say(message: str) -> None:
     that is left."""
     import contextlib
 
-    line = f"aspexplain: {message}\n"
+    from aspexplain.errors import brief
+
+    line = f"aspexplain: {brief(message)}\n"
     if sys.stderr is None:  # started with stderr closed (2>&-)
         return
     with contextlib.suppress(OSError):

@@ -144,8 +144,10 @@ def build_parser() -> argparse.ArgumentParser:
         def error(self, message: str) -> NoReturn:
             """One line instead of argparse's usage block, pointing to this command's help
             (`aspexplain explain --help` for an error in explain's options)."""
+            from aspexplain.errors import brief  # an argument a megabyte long: cut
+
             self.exit(EXIT_BAD_INPUT,
-                      f"aspexplain: error: {message} (see {self.prog} --help)\n")
+                      f"aspexplain: error: {brief(message)} (see {self.prog} --help)\n")
 
     parser = Parser(
         prog="aspexplain", formatter_class=_lazy_width(argparse.HelpFormatter),

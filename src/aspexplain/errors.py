@@ -24,6 +24,34 @@ if TYPE_CHECKING:
         def line_column(self, offset: int) -> tuple[int, int]: ...
 
 
+# A message shows a name as given, but a name may be a megabyte long (an action, a file): each
+# run of non-space characters is cut to SHOWN_MAX, and the whole line to LINE_MAX, so that every
+# line said stays one short line (`brief`).
+SHOWN_MAX = 100
+LINE_MAX = 500
+
+
+def cut(text: str, limit: int = SHOWN_MAX) -> str:
+    """`text` whole when it has at most `limit` characters, else its start and its end around
+    '…', `limit` characters in all: the start says which name it is, the end keeps a closing
+    quote or parenthesis and a file's own name."""
+    if len(text) <= limit:
+        return text
+    tail = limit // 4
+    return text[: limit - tail - 1] + "\N{HORIZONTAL ELLIPSIS}" + text[len(text) - tail:]
+
+
+def brief(line: str) -> str:
+    """`line` with every run of more than SHOWN_MAX non-space characters (a name, a token, a
+    path) cut, and then the whole line cut to LINE_MAX: what every message goes through."""
+    if len(line) <= SHOWN_MAX:
+        return line
+    import re  # here: most runs never say anything, and re costs start-up time
+
+    line = re.sub(rf"\S{{{SHOWN_MAX + 1},}}", lambda run: cut(run.group()), line)
+    return cut(line, LINE_MAX)
+
+
 class Location:
     """A place in an input file: 1-based line and column; 0 means unknown.
 
@@ -97,8 +125,8 @@ class AspexplainError(Exception):
 
     def __str__(self) -> str:
         if self.location is None:
-            return self.message
-        return f"{self.location}: {self.message}"
+            return brief(self.message)
+        return brief(f"{self.location}: {self.message}")
 
 
 class InputError(AspexplainError):

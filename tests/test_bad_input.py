@@ -7,8 +7,12 @@ start of the message. `{case}`, `{domain}`, `{problem}` and `{plan}` stand for p
 
 from __future__ import annotations
 
+import contextlib
+import os
 import re
 import subprocess
+import sys
+import threading
 import tomllib
 from pathlib import Path
 
@@ -128,3 +132,104 @@ def test_every_run_of_a_message_is_cut_and_so_is_the_line() -> None:
     error = AspexplainError(f"unknown action '{'y' * 10**6}'", Location("z" * 10**4, 1, 2))
     assert len(str(error)) <= 2 * SHOWN_MAX + 40
     assert str(error).endswith("yyy'")
+
+
+COKE_FILES = {"domain": COKE / "domain.pddl", "problem": COKE / "problem.pddl",
+              "plan": COKE / "plan"}
+
+
+def _run_bounded(*args: str) -> subprocess.CompletedProcess[str]:
+    """run_cli with the child's memory capped at 1 GB: a reader that does not stop at the
+    input limit then fails at once (MemoryError) instead of filling the machine."""
+    import resource
+
+    def cap() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (2**30, 2**30))
+
+    return subprocess.run([sys.executable, "-m", "aspexplain", *args], capture_output=True,
+                          text=True, cwd=REPO, timeout=600, check=False, preexec_fn=cap)
+
+
+def _feed_forever(fifo: Path) -> threading.Thread:
+    """A writer that fills `fifo` until its reader goes away."""
+
+    def write() -> None:
+        with contextlib.suppress(OSError), fifo.open("wb") as out:
+            while True:
+                out.write(b"(Serve coke)\n" * 4096)
+
+    writer = threading.Thread(target=write, daemon=True)
+    writer.start()
+    return writer
+
+
+@pytest.mark.skipif(not Path("/dev/zero").exists() or not hasattr(os, "mkfifo"),
+                    reason="needs /dev/zero, /dev/urandom and FIFOs")
+@pytest.mark.parametrize("kind", ["domain", "problem", "plan", "lexicon"])
+def test_a_non_regular_input_is_read_only_up_to_the_limit(kind: str, tmp_path: Path) -> None:
+    # the domain is /dev/zero, the problem a link to /dev/urandom, the plan a FIFO that never
+    # ends, the lexicon /dev/zero: none has a size up front, and none may be read past 1 MB
+    files: dict[str, Path] = dict(COKE_FILES)
+    writer = None
+    if kind == "problem":
+        files[kind] = tmp_path / "problem.pddl"
+        files[kind].symlink_to("/dev/urandom")
+    elif kind == "plan":
+        files[kind] = tmp_path / "plan"
+        os.mkfifo(files[kind])
+        writer = _feed_forever(files[kind])
+    else:
+        files[kind] = Path("/dev/zero")
+    args = ["explain", str(files["domain"]), str(files["problem"]), str(files["plan"]),
+            "--max-input-mb", "1"]
+    if kind == "lexicon":
+        args += ["--lexicon", str(files["lexicon"])]
+    result = _run_bounded(*args)
+    if writer is not None:  # free a writer still waiting for a reader, were the FIFO unread
+        with contextlib.suppress(OSError):
+            os.close(os.open(files["plan"], os.O_RDONLY | os.O_NONBLOCK))
+        writer.join()
+    assert result.returncode == 2, result.stderr
+    assert result.stderr == (f"aspexplain: {files[kind]}: is over the input limit of 1 MB "
+                             "(--max-input-mb raises it)\n")
+    assert result.stdout == ""
+
+
+def test_a_lexicon_over_the_limit_is_refused_unread(tmp_path: Path) -> None:
+    lexicon = tmp_path / "lexicon.toml"
+    with lexicon.open("wb") as out:
+        out.truncate(294 * 2**20)  # sparse: only its size is looked at
+    result = run_cli("explain", str(COKE), "--lexicon", str(lexicon), "--max-input-mb", "1")
+    assert result.returncode == 2
+    assert result.stderr == (f"aspexplain: {lexicon}: is 294.0 MB, over the input limit of 1 MB "
+                             "(--max-input-mb raises it)\n")
+
+
+LONG_NAME = "n" * 5000
+
+
+@pytest.mark.parametrize("args", [
+    ["validate", str(COKE / "domain.pddl"), str(COKE / "problem.pddl"), LONG_NAME],
+    ["explain", LONG_NAME, str(COKE / "problem.pddl"), str(COKE / "plan")],
+    ["explain", LONG_NAME],
+    ["lexicon", LONG_NAME],
+    ["explain", str(COKE), "--lexicon", LONG_NAME],
+], ids=["plan", "domain", "folder", "lexicon-command", "lexicon"])
+def test_a_file_name_too_long_is_one_short_line(args: list[str]) -> None:
+    _one_short_line(run_cli(*args))
+
+
+@pytest.mark.parametrize("as_path", [False, True], ids=["str", "Path"])
+def test_the_api_refuses_a_file_name_too_long_with_an_input_error(as_path: bool) -> None:
+    import aspexplain
+    from aspexplain.errors import InputError
+
+    name = Path(LONG_NAME) if as_path else LONG_NAME
+    for call in (aspexplain.validate_plan, aspexplain.explain):
+        with pytest.raises(InputError, match="the name is too long") as raised:
+            call(COKE / "domain.pddl", COKE / "problem.pddl", name)
+        assert len(str(raised.value)) <= 200
+    with pytest.raises(InputError, match="the name is too long"):
+        aspexplain.explain(name, COKE / "problem.pddl", COKE / "plan")
+    with pytest.raises(InputError, match="the name holds a NUL character"):
+        aspexplain.validate_plan(COKE / "domain.pddl", COKE / "problem.pddl", "plan\0")

@@ -118,7 +118,8 @@ def explain_task(
 
 
 def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:
-    """The lexicon given, else `lexicon.toml` beside the domain file, else the default wording."""
+    """The lexicon given, else `lexicon.toml` beside the domain file, else the default wording;
+    read under the input limit the inputs were read with."""
     if lexicon is None:
         beside = Path(loaded.domain.file).parent / LEXICON_NAME
         if loaded.domain.file.startswith("<") or not beside.is_file():
@@ -126,7 +127,7 @@ def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:
         lexicon = beside
     objects = {**loaded.domain.constants, **loaded.problem.objects}
     return load_lexicon(Path(lexicon), loaded.domain,
-                        {key: entry.name.text for key, entry in objects.items()})
+                        {key: entry.name.text for key, entry in objects.items()}, loaded.max_mb)
 
 
 def _time_limit(timeout: float | None) -> float | None:

@@ -168,8 +168,8 @@ def build_parser() -> argparse.ArgumentParser:
         sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                         help="refuse an input (a file or standard input) larger than this "
-                         f"(default: {DEFAULT_MAX_INPUT_MB})")
+                         help="refuse an input (a file, the lexicon or standard input) larger "
+                         f"than this (default: {DEFAULT_MAX_INPUT_MB})")
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]

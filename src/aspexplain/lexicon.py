@@ -24,6 +24,7 @@ ignored, since one lexicon beside a domain serves all of its problems.
 from __future__ import annotations
 
 import codecs
+import os
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -31,8 +32,10 @@ from types import MappingProxyType
 from typing import NamedTuple
 
 from aspexplain.errors import AspexplainError, Location
+from aspexplain.limits import DEFAULT_MAX_INPUT_MB
 from aspexplain.naming import action_template, object_words, predicate_template, words
 from aspexplain.pddl import Domain
+from aspexplain.sources import read_limited
 from aspexplain.task import Fact, Step
 
 LEXICON_NAME = "lexicon.toml"
@@ -225,7 +228,7 @@ def _locate(text: str, file: str, path: tuple[str, ...]) -> Location:
     return best
 
 
-def _read_text(path: Path) -> str:
+def _read_text(path: Path, max_mb: float) -> str:
     """The lexicon's text, with the PDDL reader's one-line messages for a file that is not text.
 
     A UTF-8 byte order mark is skipped, as editors on Windows write one and the PDDL reader
@@ -233,11 +236,11 @@ def _read_text(path: Path) -> str:
     """
     file = str(path)
     try:
-        data = path.read_bytes()
+        data = read_limited(path, max_mb, LexiconError)  # bounded, as the inputs are
     except FileNotFoundError:
         raise LexiconError("no such file", Location(file)) from None
     except OSError as error:
-        if isinstance(error, IsADirectoryError) or path.is_dir():
+        if isinstance(error, IsADirectoryError) or os.path.isdir(path):  # never raises
             raise LexiconError("is a directory, expected a file", Location(file)) from None
         raise LexiconError(f"cannot be read: {error.strerror or error}", Location(file)) from None
     if b"\0" in data:
@@ -252,11 +255,13 @@ def _read_text(path: Path) -> str:
         raise LexiconError("is not UTF-8 text", Location(file, line, column)) from None
 
 
-def load_lexicon(path: Path, domain: Domain, objects: dict[str, str]) -> Lexicon:
+def load_lexicon(path: Path, domain: Domain, objects: dict[str, str],
+                 max_mb: float = DEFAULT_MAX_INPUT_MB) -> Lexicon:
     """Read and check a lexicon against the domain; `objects` (lower -> name) are the problem's
-    objects and the domain's constants, the only ones whose entries are kept."""
+    objects and the domain's constants, the only ones whose entries are kept. A lexicon over
+    `max_mb` (the inputs' limit) is refused, as an input would be."""
     file = str(path)
-    text = _read_text(path)
+    text = _read_text(path, max_mb)
     import tomllib  # here, not at the top: explaining without a lexicon file never reads TOML
 
     try:

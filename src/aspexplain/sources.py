@@ -15,10 +15,11 @@ import errno
 import gc
 import os
 import re
+import stat
 from pathlib import Path
 from typing import BinaryIO, NamedTuple
 
-from aspexplain.errors import InputError, Location
+from aspexplain.errors import AspexplainError, InputError, Location
 from aspexplain.grounding import ground
 from aspexplain.limits import DEFAULT_MAX_INPUT_MB as DEFAULT_MAX_INPUT_MB
 from aspexplain.pddl import Domain, Problem, parse_domain, parse_problem
@@ -71,40 +72,74 @@ def _missing(path: Path) -> InputError:
     return InputError("no such file", Location(name))
 
 
+def _over(name: str, max_mb: float, error: type[AspexplainError]) -> AspexplainError:
+    return error(f"is over the input limit of {max_mb:g} MB (--max-input-mb raises it)",
+                 Location(name))
+
+
+def read_bounded(stream: BinaryIO, max_mb: float, name: str,
+                 error: type[AspexplainError] = InputError, size: int = 0) -> bytes:
+    """At most `max_mb` of `stream`'s bytes, refused with one `error` line as soon as there are
+    more: a pipe, a FIFO or a device such as /dev/zero has no size up front and may never end.
+    `size` is what the stream is expected to hold (a regular file's), read in one go."""
+    limit = int(max_mb * 2**20)
+    chunks: list[bytes] = []
+    total = 0
+    want = max(size + 1, 2**20)  # a regular file's whole text at once: one buffer, no join
+    while total <= limit and (chunk := stream.read(min(want, limit + 1 - total))):
+        chunks.append(chunk)
+        total += len(chunk)
+    if total > limit:
+        raise _over(name, max_mb, error)
+    return chunks[0] if len(chunks) == 1 else b"".join(chunks)
+
+
+def read_limited(path: Path, max_mb: float, error: type[AspexplainError] = InputError) -> bytes:
+    """The bytes of the file at `path`, kept to the input limit: a regular file over it is
+    refused by its size, unread; anything else (a FIFO, /dev/zero, a link to one) is read only
+    up to the limit. An `OSError` (missing, a directory, no permission) is the caller's to say."""
+    with path.open("rb") as file:
+        info = os.fstat(file.fileno())
+        size = info.st_size if stat.S_ISREG(info.st_mode) else 0
+        if size > max_mb * 2**20:
+            raise error(f"is {size / 2**20:.1f} MB, over the input limit of {max_mb:g} MB "
+                        "(--max-input-mb raises it)", Location(str(path)))
+        return read_bounded(file, max_mb, str(path), error, size)
+
+
 def read_file(path: Path, max_mb: float = DEFAULT_MAX_INPUT_MB) -> Text:
     name = str(path)
-    if not path.exists():
-        raise _missing(path)
-    if path.is_dir():
-        raise InputError("is a directory, expected a file", Location(name))
+    if "\0" in name:  # only from Python callers: no command-line argument holds one
+        raise InputError("names no file: the name holds a NUL character", Location(repr(name)))
     try:
-        size = path.stat().st_size
-        if size > max_mb * 2**20:
-            raise InputError(f"is {size / 2**20:.1f} MB, over the input limit of {max_mb:g} MB "
-                             "(--max-input-mb raises it)", Location(name))
-        data = path.read_bytes()
+        if not path.exists():
+            raise _missing(path)
+        if path.is_dir():
+            raise InputError("is a directory, expected a file", Location(name))
+        data = read_limited(path, max_mb)
     except OSError as error:
-        raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
+        raise _unreadable(error, name) from None
     return _decode(data, name)
+
+
+def _unreadable(error: OSError, name: str) -> InputError:
+    """An input that the system refuses to open, as one line: a name too long to be a file's
+    (the system's error would echo the whole name), no permission, ..."""
+    if error.errno == errno.ENAMETOOLONG:
+        return InputError(f"names no file: the name is too long ({len(name):,} characters)",
+                          Location(name))
+    return InputError(f"cannot be read: {error.strerror or error}", Location(name))
 
 
 def read_stream(stream: BinaryIO, max_mb: float = DEFAULT_MAX_INPUT_MB,
                 name: str = STDIN_NAME) -> Text:
     """Standard input (`-` on the command line), bounded like a file. It has no size up front,
     so it is read in chunks, and refused as soon as it holds more than the limit."""
-    limit = max_mb * 2**20
-    chunks: list[bytes] = []
-    size = 0
     try:
-        while chunk := stream.read(2**20):
-            chunks.append(chunk)
-            size += len(chunk)
-            if size > limit:
-                raise InputError(f"is over the input limit of {max_mb:g} MB (--max-input-mb "
-                                 "raises it)", Location(name))
+        data = read_bounded(stream, max_mb, name)
     except OSError as error:
         raise InputError(f"cannot be read: {error.strerror}", Location(name)) from None
-    return _decode(b"".join(chunks), name)
+    return _decode(data, name)
 
 
 def _names_a_file(source: str) -> bool:
@@ -133,6 +168,7 @@ class Loaded(NamedTuple):
     task: Task
     plan_name: str
     warnings: tuple[str, ...]
+    max_mb: float = DEFAULT_MAX_INPUT_MB  # the input limit they were read with: the lexicon's too
 
 
 def _plan_steps(plan: Source | Text, max_mb: float) -> tuple[list[PlanStep], str]:
@@ -177,11 +213,18 @@ def load(
         if collecting:
             gc.enable()
     warnings = tuple(domain_warnings + problem_warnings)
-    return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings)
+    return Loaded(parsed_domain, parsed_problem, task, plan_name, warnings, max_mb)
 
 
 def folder_triple(folder: Path) -> tuple[Path, Path, Path]:
     """domain.pddl, the one problem and the plan inside an example folder."""
+    try:
+        return _folder_triple(folder)
+    except OSError as error:  # a name too long, a folder that cannot be listed
+        raise _unreadable(error, str(error.filename or folder)) from None
+
+
+def _folder_triple(folder: Path) -> tuple[Path, Path, Path]:
     if not folder.is_dir():
         raise InputError("is not a folder; give DOMAIN PROBLEM PLAN or a FOLDER",
                          Location(str(folder)))

@@ -214,7 +214,8 @@ LONG_NAME = "n" * 5000
     ["explain", LONG_NAME],
     ["lexicon", LONG_NAME],
     ["explain", str(COKE), "--lexicon", LONG_NAME],
-], ids=["plan", "domain", "folder", "lexicon-command", "lexicon"])
+    ["report", str(COKE), "-o", LONG_NAME],
+], ids=["plan", "domain", "folder", "lexicon-command", "lexicon", "output"])
 def test_a_file_name_too_long_is_one_short_line(args: list[str]) -> None:
     _one_short_line(run_cli(*args))
 
@@ -233,3 +234,12 @@ def test_the_api_refuses_a_file_name_too_long_with_an_input_error(as_path: bool)
         aspexplain.explain(name, COKE / "problem.pddl", COKE / "plan")
     with pytest.raises(InputError, match="the name holds a NUL character"):
         aspexplain.validate_plan(COKE / "domain.pddl", COKE / "problem.pddl", "plan\0")
+
+
+def test_the_api_keeps_a_blank_plan_as_the_empty_plan() -> None:
+    import aspexplain
+    from aspexplain.errors import InvalidPlanError
+
+    for blank in ("", "  "):  # as documented: the command line refuses it, the API does not
+        with pytest.raises(InvalidPlanError, match=r"after 0 step\(s\)"):
+            aspexplain.validate_plan(COKE / "domain.pddl", COKE / "problem.pddl", blank)

@@ -41,12 +41,14 @@ def _check_usage(arguments: argparse.Namespace) -> None:
     from aspexplain import cli_why, cli_words
 
     if cli_words.check_usage(arguments):
+        _refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
         return
     command = arguments.command_parser
     inputs = arguments.inputs
     cli_why.take_step(arguments)
     if len(inputs) not in (1, 3):
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+    _refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))
     if inputs.count(STDIN) > 1:
         command.error("at most one of DOMAIN, PROBLEM and PLAN can be '-' (standard input)")
     if inputs == [STDIN]:
@@ -56,6 +58,41 @@ def _check_usage(arguments: argparse.Namespace) -> None:
                       "not compute: use --format json or text with --links causal")
     if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
         command.error("--format dot draws the whole plan: it does not go with --step")
+
+
+# what to give instead of an empty argument, by the argument
+_BLANK_HINTS = {"PLAN": " (the empty plan is an empty file)",
+                "-o": " (standard output is '-', the default)"}
+
+
+def _refuse_blank(arguments: argparse.Namespace, roles: tuple[str, ...]) -> None:
+    """An empty or blank file argument is a slip (`"$PLAN"` with PLAN unset), not the empty
+    plan nor the current folder: refuse it, naming the argument (a blank name that exists is a
+    file, as any name that exists is). An output name too long for any file is refused here
+    too, before a report is computed for it (an input's is, as it is read)."""
+    import errno
+    import os
+
+    from aspexplain.errors import cut
+
+    named = list(zip(roles, arguments.inputs, strict=False))
+    named += [(option, getattr(arguments, attribute, None))
+              for option, attribute in (("--lexicon", "lexicon"), ("-o", "output"))]
+    for role, name in named:
+        if name is None or name == STDIN:
+            continue
+        try:
+            os.lstat(name)
+            exists = True
+        except OSError as error:
+            exists = False
+            if role == "-o" and error.errno == errno.ENAMETOOLONG:
+                arguments.command_parser.error(f"-o {cut(name, 60)}: the name is too long for "
+                                               f"a file ({len(name):,} characters)")
+        if not name.strip() and not exists:
+            arguments.command_parser.error(
+                f"{role} {name!r} is {'blank' if name else 'empty'}, so it names no file"
+                + _BLANK_HINTS.get(role, ""))
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:

@@ -144,8 +144,10 @@ def build_parser() -> argparse.ArgumentParser:
         def error(self, message: str) -> NoReturn:
             """One line instead of argparse's usage block, pointing to this command's help
             (`aspexplain explain --help` for an error in explain's options)."""
+            from aspexplain.errors import brief  # an argument a megabyte long: cut
+
             self.exit(EXIT_BAD_INPUT,
-                      f"aspexplain: error: {message} (see {self.prog} --help)\n")
+                      f"aspexplain: error: {brief(message)} (see {self.prog} --help)\n")
 
     parser = Parser(
         prog="aspexplain", formatter_class=_lazy_width(argparse.HelpFormatter),
@@ -166,8 +168,8 @@ def build_parser() -> argparse.ArgumentParser:
         sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                         help="refuse an input (a file or standard input) larger than this "
-                         f"(default: {DEFAULT_MAX_INPUT_MB})")
+                         help="refuse an input (a file, the lexicon or standard input) larger "
+                         f"than this (default: {DEFAULT_MAX_INPUT_MB})")
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]

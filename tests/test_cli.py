@@ -173,6 +173,24 @@ def test_closed_standard_streams_are_no_internal_error() -> None:
     assert run(f'validate "{COKE / "nowhere"}" 2>&-').returncode == 2
 
 
+def test_explain_report_and_why_work_with_standard_error_closed() -> None:
+    """`2>&-` leaves sys.stderr None: the progress bar and the warnings must not end the run
+    (it was exit 70 with nothing printed, issue 26); stdout and the exit code are as usual."""
+    def closed(args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(["bash", "-c", f'"{sys.executable}" -m aspexplain {args} 2>&-'],
+                              capture_output=True, text=True, check=False)
+
+    for args, expected in ((f'explain "{COKE}"', (COKE / "expected.txt").read_text()),
+                           (f'why "{COKE}" 1', run_cli("why", str(COKE), "1").stdout)):
+        result = closed(args)
+        assert (result.returncode, result.stdout) == (0, expected), args
+    report = closed(f'report "{COKE}"')
+    assert report.returncode == 0
+    assert report.stdout.startswith("<!DOCTYPE html>")
+    out_of_range = closed(f'explain "{COKE}" --step 9')
+    assert (out_of_range.returncode, out_of_range.stdout) == (2, "")
+
+
 def test_a_closed_pipe_stops_quietly() -> None:
     child = subprocess.Popen([sys.executable, "-m", "aspexplain", "facts", str(EXAMPLES / "door")],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -56,6 +56,9 @@ def _check_usage(arguments: argparse.Namespace) -> None:
                       "not compute: use --format json or text with --links causal")
     if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
         command.error("--format dot draws the whole plan: it does not go with --step")
+    from aspexplain import cli_usage
+
+    cli_usage.check(arguments)
 
 
 def _load(inputs: list[str], max_mb: float) -> Loaded:
@@ -139,7 +142,8 @@ def _run(arguments: argparse.Namespace) -> int:
 
 
 def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
-    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain import cli_usage
+    from aspexplain.api import explain_task
     from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
@@ -150,7 +154,7 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
         undecided_text,
     )
 
-    lexicon = find_lexicon(loaded, arguments.lexicon)
+    lexicon = cli_usage.lexicon(arguments, loaded)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
                                    progress=progress, causal_only=arguments.links == "causal",
@@ -192,14 +196,15 @@ def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
     """The HTML report, to standard output or to the file of -o."""
     from pathlib import Path
 
-    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain import cli_usage
+    from aspexplain.api import explain_task
     from aspexplain.pictures import fact_phrases
     from aspexplain.progress import ProgressBar
     from aspexplain.render import superfluous_warnings
     from aspexplain.report import ReportExtras, to_html
     from aspexplain.summary import summarize
 
-    lexicon = find_lexicon(loaded, arguments.lexicon)
+    lexicon = cli_usage.lexicon(arguments, loaded)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
                                    progress=progress)

@@ -188,8 +188,10 @@ def build_parser() -> argparse.ArgumentParser:
                          f"is listed, and the exit code is {EXIT_TIMEOUT}")
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                         "domain, if there is one)")
-    from aspexplain import cli_why
+                         "domain, if there is one; --no-lexicon: none)")
+    from aspexplain import cli_usage, cli_why
+
+    cli_usage.add_no_lexicon(explain)
 
     cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
     report = subparsers["report"]
@@ -198,6 +200,7 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                         help="stop deciding demanders after this long, as explain --timeout")
     report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+    cli_usage.add_no_lexicon(report)
     report.add_argument("--why", action="store_true",
                         help="under each step, what would have happened had a demander not "
                         "held (the counterfactual sentences of explain --why; on long plans "

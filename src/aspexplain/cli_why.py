@@ -33,7 +33,10 @@ def add_options(subparsers: dict[str, argparse.ArgumentParser],
                      help="text (default) or json")
     why.add_argument("--lexicon", metavar="FILE",
                      help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                     "domain, if there is one)")
+                     "domain, if there is one; --no-lexicon: none)")
+    from aspexplain import cli_usage
+
+    cli_usage.add_no_lexicon(why)
     why.add_argument("--shortest-witness", action="store_true",
                      help="witnesses of the fewest steps (an ASP optimisation per demander)")
     minimize = subparsers["minimize"]
@@ -65,13 +68,14 @@ def _dump(data: object) -> str:
 def why(arguments: argparse.Namespace, loaded: Loaded, write: Callable[[str], None],
         say: Callable[[str], None]) -> None:
     """`aspexplain why`: everything about one step, as text or JSON."""
-    from aspexplain.api import explain_task, find_lexicon
+    from aspexplain import cli_usage
+    from aspexplain.api import explain_task
     from aspexplain.progress import ProgressBar
     from aspexplain.render import superfluous_warnings
     from aspexplain.why import answer, answer_text, demander_witnesses, step_number
 
     step = step_number(loaded.task, arguments.step_text)
-    lexicon = find_lexicon(loaded, arguments.lexicon)
+    lexicon = cli_usage.lexicon(arguments, loaded)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress)
     for warning in superfluous_warnings(explanation):

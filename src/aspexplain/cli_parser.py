@@ -175,10 +175,14 @@ def build_parser() -> argparse.ArgumentParser:
                          default="text",
                          help="text (default), json, the JSON of the paper's plan-explainer "
                          "(not with --links causal: it holds D- and E-links), or a Graphviz "
-                         "graph of the links (dot; render it with 'dot -Tsvg')")
+                         "graph of the links (dot; render it with 'dot -Tsvg'; it draws the "
+                         "whole plan's links, so not with --step, --steps, --object, --order, "
+                         "--summary, --why or --shortest-witness)")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
-                         "standard approach reads them, for contrast")
+                         "standard approach reads them, for contrast (causal computes no "
+                         "demanders, so not with --why, --shortest-witness, --order, --summary "
+                         "or --timeout)")
     explain.add_argument("--step", type=_step_number, metavar="N",
                          help="explain only step N (from 0); with --format json or "
                          "plan-explainer only the explanations are filtered, the links, "
@@ -196,7 +200,8 @@ def build_parser() -> argparse.ArgumentParser:
     cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
     report = subparsers["report"]
     report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
-                        help="the HTML file to write (default: '-', standard output)")
+                        help="the HTML file to write (default: '-', standard output); not one "
+                        "of the inputs, which it would replace")
     report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                         help="stop deciding demanders after this long, as explain --timeout")
     report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")

@@ -1,5 +1,8 @@
 """Usage the command line refuses before any input is read, across its commands (issue 26):
 
+- an option that the format or mode asked for cannot honour (`--format dot --steps 1..2`,
+  `--why --links causal`, `--step 1` with a text `--summary`): each would have been silently
+  ignored, so the user believed it was applied; now it is one line naming both options;
 - an output (`report -o FILE`) that names one of the inputs, the lexicon included: the
   report would have replaced the domain with HTML;
 - `--no-lexicon`, the way to turn off the `lexicon.toml` found beside the domain (and
@@ -29,6 +32,22 @@ def add_no_lexicon(command: argparse.ArgumentParser) -> None:
                          f"a {LEXICON_NAME} beside the domain")
 
 
+def _explain_options(arguments: argparse.Namespace) -> list[tuple[str, str]]:
+    """The options of explain given on this command line that choose what is said, each as
+    (its name for a message, what it acts on), in the order of `explain --help`."""
+    given = [("--step", arguments.step is not None), ("--why", arguments.why),
+             ("--shortest-witness", arguments.shortest_witness),
+             ("--summary", arguments.summary), ("--object", arguments.focus_object is not None),
+             ("--steps", arguments.steps is not None), ("--order", arguments.order is not None)]
+    return [(name, _ACTS[name]) for name, present in given if present]
+
+
+# what each of these options does to explain's paragraphs, for the messages
+_ACTS = {"--step": "chooses", "--steps": "chooses", "--object": "cuts down",
+         "--order": "orders", "--why": "adds to", "--shortest-witness": "adds to",
+         "--summary": "replaces"}
+
+
 def check(arguments: argparse.Namespace) -> None:
     """Refuse, with one usage line, what these options cannot mean together (see the module's
     docstring); called by cli._check_usage after its own checks, before any input is read."""
@@ -39,7 +58,39 @@ def check(arguments: argparse.Namespace) -> None:
               "default wording")
     if lexicon is not None and getattr(arguments, "no_lexicon", False):
         error("--lexicon FILE and --no-lexicon choose the wording both: give one of them")
+    if arguments.command == "explain":
+        _check_explain(arguments)
     _check_output(arguments)
+
+
+def _check_explain(arguments: argparse.Namespace) -> None:
+    """explain's options that its --format or --links cannot honour; then --order's default."""
+    error = arguments.command_parser.error
+    options = _explain_options(arguments)
+    causal = arguments.links == "causal"
+    if arguments.format == "dot":
+        for name, _ in options:
+            if name != "--step":  # refused before, in cli._check_usage
+                error(f"--format dot draws the whole plan's links, not paragraphs: it does not "
+                      f"go with {name} (use --format text or json with {name})")
+    if causal:
+        for name, _ in options:
+            if name in ("--why", "--shortest-witness"):
+                error(f"{name} gives the demanders (of D-links) a witness, and --links causal "
+                      "computes no demanders: drop one of them")
+            if name == "--order":
+                error("--order places D-links and E-links, which --links causal does not "
+                      "compute: drop one of them")
+        if arguments.timeout is not None:
+            error("--timeout limits deciding the demanders, which --links causal does not "
+                  "compute (it does not search): drop one of them")
+    if arguments.summary and arguments.format == "text":
+        for name, acts in options:
+            if name != "--summary" and name != "--object":  # --object cuts the summary too
+                error(f"--summary prints the summary alone in text, not the paragraphs "
+                      f"{name} {acts}: add --format json for both, or drop one of them")
+    if arguments.order is None:  # not given: explain's default
+        arguments.order = "d-first"
 
 
 def _check_output(arguments: argparse.Namespace) -> None:

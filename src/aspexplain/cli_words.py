@@ -39,13 +39,14 @@ def add_word_options(explain: argparse.ArgumentParser,
     explain.add_argument("--summary", action="store_true",
                          help="a short account of the whole plan instead of every link: the "
                          "steps that serve each goal fact through E-links, then the repairs "
-                         "(D-links); JSON adds it as \"summary\"")
+                         "(D-links); JSON adds it as \"summary\" (in text it is alone, so not "
+                         "with --step, --steps, --order, --why or --shortest-witness)")
     explain.add_argument("--object", metavar="NAME", dest="focus_object",
                          help="keep only the sentences whose fact or steps mention object NAME")
     explain.add_argument("--steps", type=step_range, metavar="A..B",
                          help="keep only the paragraphs of steps A to B (from 0); like --step, "
                          "JSON filters only its explanations")
-    explain.add_argument("--order", choices=("d-first", "e-first"), default="d-first",
+    explain.add_argument("--order", choices=("d-first", "e-first"),  # None: d-first, see cli_usage
                          help="per step, why it is required (D-links) before what it makes "
                          "possible (E-links), as the paper's demonstrator did (default), or "
                          "the other way round")

@@ -96,3 +96,22 @@ def test_an_empty_lexicon_name_points_to_no_lexicon() -> None:
                       "--no-lexicon for the default wording (see aspexplain explain --help)\n")
     helped = " ".join(run_cli("explain", "--help").stdout.split())
     assert "--no-lexicon use the default wording" in helped
+
+
+def test_minimize_help_says_what_exit_3_means_for_it() -> None:
+    """minimize has nothing undecided: exit 3 means its plan is not proven shortest (it said,
+    as explain's help does, that "the output lists what is undecided")."""
+    def exit_codes(command: str) -> dict[int, str]:
+        text = run_cli(command, "--help").stdout.split("exit codes:\n", 1)[1]
+        return {int(code): meaning for code, meaning in
+                (line.split(maxsplit=1) for line in text.strip().splitlines())}
+
+    minimize, explain = exit_codes("minimize"), exit_codes("explain")
+    assert minimize[3] == "--timeout was reached: the plan printed is the shortest found in time"
+    assert minimize[0] == "minimized (the plan printed is proven shortest)"
+    assert "undecided" in explain[3]
+    assert {code: text for code, text in minimize.items() if code not in (0, 3)} == \
+        {code: text for code, text in explain.items() if code not in (0, 3)}
+    timed_out = _main("minimize", str(COKE), "--timeout", "1e-9")
+    assert timed_out[0] == 3 and timed_out[1].endswith("the shortest valid subsequence found "
+                                                       "in time\n")

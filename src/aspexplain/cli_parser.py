@@ -37,6 +37,13 @@ _EXIT_MEANINGS = {
     EXIT_BROKEN_PIPE: "the output's reader went away (as in '| head'); nothing is said",
 }
 
+# what a code means for one command, where it differs from the above: minimize has nothing
+# undecided; its time limit cuts the proof that the plan printed is shortest
+_COMMAND_MEANINGS = {
+    "minimize": {EXIT_TIMEOUT: "--timeout was reached: the plan printed is the shortest found "
+                 "in time"},
+}
+
 _INPUTS_HELP = (
     "DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one plan (plan, "
     "plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that exists is a file. "
@@ -112,10 +119,14 @@ _COMMANDS = {
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
 
-def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
+def _epilog(examples: Sequence[str], done: str, codes: Sequence[int],
+            meanings: dict[int, str] | None = None) -> str:
+    """The examples and exit codes of a command's --help; `meanings` overrides what a code
+    means for this command (one line each, as the others)."""
+    meanings = {**_EXIT_MEANINGS, **(meanings or {})}
     lines = ["examples:", *(f"  {example}" for example in examples), "", "exit codes:",
              f"  {EXIT_OK:<4} {done}"]
-    lines += [f"  {code:<4} {_EXIT_MEANINGS[code]}" for code in (*codes, *_ALWAYS)]
+    lines += [f"  {code:<4} {meanings[code]}" for code in (*codes, *_ALWAYS)]
     return "\n".join(lines)
 
 
@@ -162,7 +173,9 @@ def build_parser() -> argparse.ArgumentParser:
     raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():
         sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
-                                  epilog=_epilog(examples, done, codes), formatter_class=raw)
+                                  epilog=_epilog(examples, done, codes,
+                                                 _COMMAND_MEANINGS.get(name)),
+                                  formatter_class=raw)
         sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",

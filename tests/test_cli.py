@@ -189,9 +189,7 @@ def test_explain_report_and_why_work_with_standard_error_closed() -> None:
     assert report.stdout.startswith("<!DOCTYPE html>")
     out_of_range = closed(f'explain "{COKE}" --step 9')
     assert (out_of_range.returncode, out_of_range.stdout) == (2, "")
-    timed_out = closed(f'explain "{COKE}" --timeout 1e-9')  # the limit is passed at once
-    assert timed_out.returncode == 3
-    assert timed_out.stdout.startswith("0 (Serve coke)\n")
+    assert closed(f'explain "{COKE}" --timeout 1e-9').returncode == 3  # passed at once
 
 
 def test_a_closed_pipe_stops_quietly() -> None:

@@ -34,7 +34,8 @@ def add_no_lexicon(command: argparse.ArgumentParser) -> None:
 
 def _explain_options(arguments: argparse.Namespace) -> list[tuple[str, str]]:
     """The options of explain given on this command line that choose what is said, each as
-    (its name for a message, what it acts on), in the order of `explain --help`."""
+    (its name, what it does to the paragraphs: for the messages), in `explain --help`'s
+    order."""
     given = [("--step", arguments.step is not None), ("--why", arguments.why),
              ("--shortest-witness", arguments.shortest_witness),
              ("--summary", arguments.summary), ("--object", arguments.focus_object is not None),

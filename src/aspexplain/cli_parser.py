@@ -37,6 +37,13 @@ _EXIT_MEANINGS = {
     EXIT_BROKEN_PIPE: "the output's reader went away (as in '| head'); nothing is said",
 }
 
+# what a code means for one command, where it differs from the above: minimize has nothing
+# undecided; its time limit cuts the proof that the plan printed is shortest
+_COMMAND_MEANINGS = {
+    "minimize": {EXIT_TIMEOUT: "--timeout was reached: the plan printed is the shortest found "
+                 "in time"},
+}
+
 _INPUTS_HELP = (
     "DOMAIN PROBLEM PLAN, or one FOLDER holding domain.pddl, one problem and one plan (plan, "
     "plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that exists is a file. "
@@ -112,10 +119,14 @@ _COMMANDS = {
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
 
-def _epilog(examples: Sequence[str], done: str, codes: Sequence[int]) -> str:
+def _epilog(examples: Sequence[str], done: str, codes: Sequence[int],
+            meanings: dict[int, str] | None = None) -> str:
+    """The examples and exit codes of a command's --help; `meanings` overrides what a code
+    means for this command (one line each, as the others)."""
+    meanings = {**_EXIT_MEANINGS, **(meanings or {})}
     lines = ["examples:", *(f"  {example}" for example in examples), "", "exit codes:",
              f"  {EXIT_OK:<4} {done}"]
-    lines += [f"  {code:<4} {_EXIT_MEANINGS[code]}" for code in (*codes, *_ALWAYS)]
+    lines += [f"  {code:<4} {meanings[code]}" for code in (*codes, *_ALWAYS)]
     return "\n".join(lines)
 
 
@@ -164,7 +175,9 @@ def build_parser() -> argparse.ArgumentParser:
     raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():
         sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
-                                  epilog=_epilog(examples, done, codes), formatter_class=raw)
+                                  epilog=_epilog(examples, done, codes,
+                                                 _COMMAND_MEANINGS.get(name)),
+                                  formatter_class=raw)
         sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",
@@ -177,10 +190,14 @@ def build_parser() -> argparse.ArgumentParser:
                          default="text",
                          help="text (default), json, the JSON of the paper's plan-explainer "
                          "(not with --links causal: it holds D- and E-links), or a Graphviz "
-                         "graph of the links (dot; render it with 'dot -Tsvg')")
+                         "graph of the links (dot; render it with 'dot -Tsvg'; it draws the "
+                         "whole plan's links, so not with --step, --steps, --object, --order, "
+                         "--summary, --why or --shortest-witness)")
     explain.add_argument("--links", choices=("ed", "causal"), default="ed",
                          help="word the E- and D-links (default), or the causal links as the "
-                         "standard approach reads them, for contrast")
+                         "standard approach reads them, for contrast (causal computes no "
+                         "demanders, so not with --why, --shortest-witness, --order, --summary "
+                         "or --timeout)")
     explain.add_argument("--step", type=_step_number, metavar="N",
                          help="explain only step N (from 0); with --format json or "
                          "plan-explainer only the explanations are filtered, the links, "
@@ -190,16 +207,20 @@ def build_parser() -> argparse.ArgumentParser:
                          f"is listed, and the exit code is {EXIT_TIMEOUT}")
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                         "domain, if there is one)")
-    from aspexplain import cli_why
+                         "domain, if there is one; --no-lexicon: none)")
+    from aspexplain import cli_usage, cli_why
+
+    cli_usage.add_no_lexicon(explain)
 
     cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
     report = subparsers["report"]
     report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
-                        help="the HTML file to write (default: '-', standard output)")
+                        help="the HTML file to write (default: '-', standard output); not one "
+                        "of the inputs, which it would replace")
     report.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
                         help="stop deciding demanders after this long, as explain --timeout")
     report.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+    cli_usage.add_no_lexicon(report)
     report.add_argument("--why", action="store_true",
                         help="under each step, what would have happened had a demander not "
                         "held (the counterfactual sentences of explain --why; on long plans "

@@ -5,23 +5,54 @@ With an indent, the standard library leaves its C encoder for a generator per co
 second of the CPU time on visitall p06's 900,000 values. Here each container is one loop that
 appends to one list, and strings go through the C string encoder; anything else (floats, and
 types json would refuse) is handed to json.dumps itself, so nothing reads differently.
+
+An iterator (a generator) is written as an array whose items are made as they are reached;
+`write` hands the text on in pieces as it goes, so a long array of links made one at a time
+is never held whole, neither as values nor as text (`explain --format json` of 2,000 toggles:
+330 MB of text, 2 million links).
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Callable, Iterator
 from json.encoder import encode_basestring  # type: ignore[attr-defined]  # the C encoder
 from typing import Any
 
+_SPILL = 8192  # pieces of text held before `write` hands them on: some 100 kB
+
+
+class _Parts(list[str]):
+    """The pieces of text made so far; `spill` hands them to `out`, if there is one, once
+    there are many (checked between the items of an iterator, where long arrays are)."""
+
+    def __init__(self, out: Callable[[str], None] | None = None) -> None:
+        super().__init__()
+        self.out = out
+
+    def spill(self) -> None:
+        if self.out is not None and len(self) >= _SPILL:
+            self.out("".join(self))
+            self.clear()
+
 
 def dumps(data: Any) -> str:
-    parts: list[str] = []
+    parts = _Parts()
     _value(data, "\n", parts)
     parts.append("\n")
     return "".join(parts)
 
 
-def _value(value: Any, pad: str, parts: list[str]) -> None:
+def write(data: Any, out: Callable[[str], None]) -> None:
+    """Write the text of `dumps(data)` to `out`, in pieces, as it is made: `out` gets the
+    same text in total, but never all of it at once."""
+    parts = _Parts(out)
+    _value(data, "\n", parts)
+    parts.append("\n")
+    out("".join(parts))
+
+
+def _value(value: Any, pad: str, parts: _Parts) -> None:
     kind = type(value)
     if kind is str:
         parts.append(encode_basestring(value))
@@ -57,5 +88,14 @@ def _value(value: Any, pad: str, parts: list[str]) -> None:
             _value(item, inner, parts)
             opening = "," + inner
         parts.append(pad + "]")
+    elif isinstance(value, Iterator):  # as a list, but each item is dropped once written
+        inner = pad + "  "
+        opening = "[" + inner
+        for item in value:
+            parts.append(opening)
+            _value(item, inner, parts)
+            opening = "," + inner
+            parts.spill()
+        parts.append("[]" if opening[0] == "[" else pad + "]")
     else:
         parts.append(json.dumps(value, ensure_ascii=False))

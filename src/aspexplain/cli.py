@@ -144,10 +144,10 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     from aspexplain.progress import ProgressBar
     from aspexplain.render import (
         superfluous_warnings,
-        to_json,
-        to_plan_explainer,
         to_text,
         undecided_text,
+        write_json,
+        write_plan_explainer,
     )
 
     lexicon = find_lexicon(loaded, arguments.lexicon)
@@ -164,12 +164,13 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     entries = (explanation.causal_explanations if arguments.links == "causal"
                else explanation.explanations)
     entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
+    output = ""  # JSON is written as it is made: its links can be quadratic in the plan
     if arguments.format == "json" and found is not None:
-        output = cli_why.witness_json(explanation, entries, summary, loaded, found)
+        cli_why.write_witness_json(explanation, entries, summary, loaded, found, _write)
     elif arguments.format == "json":
-        output = to_json(explanation, entries, summary)
+        write_json(explanation, entries, summary, _write)
     elif arguments.format == "plan-explainer":
-        output = to_plan_explainer(explanation, entries)
+        write_plan_explainer(explanation, entries, _write)
     elif arguments.format == "dot":
         from aspexplain.dot import to_dot
         from aspexplain.pictures import fact_phrases

@@ -109,10 +109,14 @@ def with_why(arguments: argparse.Namespace, loaded: Loaded, explanation: Explana
     return with_counterfactuals(explanation, sentences), found
 
 
-def witness_json(explanation: Explanation, entries: Sequence[StepExplanation],
-                 summary: StepExplanation | None, loaded: Loaded, found: Witnesses) -> str:
-    """`--format json` with a witness in each demander and D-link."""
-    from aspexplain.render import to_json_data
+def write_witness_json(explanation: Explanation, entries: Sequence[StepExplanation],
+                       summary: StepExplanation | None, loaded: Loaded, found: Witnesses,
+                       write: Callable[[str], None]) -> None:
+    """`--format json` with a witness in each demander and D-link, handed to `write` in
+    pieces as it is made (render.write_json)."""
+    from aspexplain import jsontext
+    from aspexplain.render import json_stream
     from aspexplain.why import with_witnesses
 
-    return _dump(with_witnesses(to_json_data(explanation, entries, summary), loaded.task, found))
+    jsontext.write(with_witnesses(json_stream(explanation, entries, summary), loaded.task,
+                                  found), write)

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Iterator, Sequence
 from functools import cached_property
+from itertools import chain, pairwise
 from typing import Any, Literal, NamedTuple, overload
 
 INIT: Literal["init"] = "init"
@@ -156,12 +158,23 @@ class Sentence(NamedTuple):
         return name.lower() in (referent.lower() for referent in self.referents)
 
     def to_json(self) -> dict[str, Any]:
-        links = [{"type": entry.kind, "fact": entry.fact, "consumer": entry.consumer,
-                  "producers": list(entry.producers)} if isinstance(entry, LinkGroup)
-                 else {"fact": entry.fact, "consumer": entry.consumer,
-                       "producers": [entry.producer]}
-                 for entry in self.links]
+        links = [{**link, "producers": list(link["producers"])} for link in self._links_json()]
         return {"text": self.text, "links": links, "referents": list(self.referents)}
+
+    def json_stream(self) -> dict[str, Any]:
+        """`to_json()` with its links and their producers as iterators (for jsontext.write):
+        a summary's sentence can name thousands of groups of thousands of producers."""
+        return {"text": self.text, "links": self._links_json(),
+                "referents": list(self.referents)}
+
+    def _links_json(self) -> Iterator[dict[str, Any]]:
+        for entry in self.links:
+            if isinstance(entry, LinkGroup):
+                yield {"type": entry.kind, "fact": entry.fact, "consumer": entry.consumer,
+                       "producers": chain((INIT,) if entry.init else (), entry.steps)}
+            else:
+                yield {"fact": entry.fact, "consumer": entry.consumer,
+                       "producers": iter((entry.producer,))}
 
 
 class StepExplanation(NamedTuple):
@@ -179,6 +192,11 @@ class StepExplanation(NamedTuple):
     def to_json(self) -> dict[str, Any]:
         return {"step": self.step, "action": self.action, "text": self.text,
                 "sentences": [sentence.to_json() for sentence in self.sentences]}
+
+    def json_stream(self) -> dict[str, Any]:
+        """`to_json()` with iterators for its sentences and their links (jsontext.write)."""
+        return {"step": self.step, "action": self.action, "text": self.text,
+                "sentences": (sentence.json_stream() for sentence in self.sentences)}
 
 
 class _ExplanationFields(NamedTuple):
@@ -217,14 +235,31 @@ class Explanation(_ExplanationFields):
         """Every E-link and D-link, one per producer, sorted by consumer, producer and fact.
 
         Spelled out from `link_groups` on first use: a plan that re-produces one fact many
-        times can have producers times consumers links.
+        times can have producers times consumers links. `iter_links()` gives them one at a
+        time instead, without keeping them.
         """
-        by_consumer: dict[Consumer, list[Link]] = {}
+        return tuple(self.iter_links())
+
+    def iter_links(self) -> Iterator[Link]:
+        """The links of `links`, in its order, made one at a time from `link_groups`.
+
+        What `--format json` writes: the spelled-out links can be quadratic in the plan (2,000
+        toggles, 2 million links, took 3.8 GB as a tuple), the groups are linear. A consumer's
+        groups each give their links in producer order (Init, then steps in plan order), so a
+        merge of them is that consumer's links sorted, holding one link per group; groups
+        whose steps are not in plan order (made by hand) are sorted instead.
+        """
+        by_consumer: dict[Consumer, list[LinkGroup]] = {}
         for group in self.link_groups:
-            by_consumer.setdefault(group.consumer, []).extend(group.links())
-        ordered = sorted(by_consumer, key=_consumer_key)
-        return tuple(link for consumer in ordered
-                     for link in sorted(by_consumer[consumer], key=Link.sort_key))
+            by_consumer.setdefault(group.consumer, []).append(group)
+        ascending: dict[int, bool] = {}  # by id of a StepSpan's shared tuple, checked once
+        for consumer in sorted(by_consumer, key=_consumer_key):
+            groups = by_consumer[consumer]
+            if all(_in_plan_order(group.steps, ascending) for group in groups):
+                yield from heapq.merge(*(group.links() for group in groups), key=Link.sort_key)
+            else:
+                yield from sorted((link for group in groups for link in group.links()),
+                                  key=Link.sort_key)
 
     @property
     def e_links(self) -> tuple[Link, ...]:
@@ -246,9 +281,19 @@ class Explanation(_ExplanationFields):
         """The JSON form as a dict, not a string: `json.dumps(explanation.to_json())` gives what
         `--format json` prints (without `--step`); it holds only lists, dicts, strings and
         ints. A dict, so that callers can pick parts or add to it before dumping it."""
+        return self._json(stream=False)
+
+    def json_stream(self) -> dict[str, Any]:
+        """`to_json()` with its arrays of links and of explanations as iterators, each item
+        made as `jsontext.write` reaches it and dropped once written: the links come from
+        `iter_links()`, so `links` is never spelled out. Each iterator can be read once."""
+        return self._json(stream=True)
+
+    def _json(self, stream: bool) -> dict[str, Any]:
         data: dict[str, Any] = {"plan": list(self.plan)}
         if not self.causal_only:
-            data["links"] = [link.to_json() for link in self.links]
+            links = (link.to_json() for link in self.iter_links())
+            data["links"] = links if stream else list(links)
         data["causal_links"] = [link.to_json() for link in self.causal_links]
         if not self.causal_only:
             data["demanders"] = [demander.to_json() for demander in self.demanders]
@@ -259,5 +304,17 @@ class Explanation(_ExplanationFields):
                 "steps": list(self.unexamined_steps),
                 "superfluous": list(self.undecided_steps),
             }
-        data["explanations"] = [entry.to_json() for entry in self.explanations]
+        data["explanations"] = ((entry.json_stream() for entry in self.explanations) if stream
+                                else [entry.to_json() for entry in self.explanations])
         return data
+
+
+def _in_plan_order(steps: Sequence[int], checked: dict[int, bool]) -> bool:
+    """Whether `steps` ascend, as a merge of link groups needs; a StepSpan is a slice of a
+    tuple that many groups share, so that tuple is checked once (in `checked`)."""
+    if isinstance(steps, StepSpan):
+        shared = steps._steps
+        if id(shared) not in checked:
+            checked[id(shared)] = all(a <= b for a, b in pairwise(shared))
+        return checked[id(shared)]
+    return all(a <= b for a, b in pairwise(steps))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from aspexplain.explanation import GOAL, INIT, Explanation, Link, StepExplanation
@@ -39,18 +39,34 @@ def _dump(data: dict[str, Any]) -> str:
     return jsontext.dumps(data)
 
 
+def _stream(data: dict[str, Any], write: Callable[[str], None]) -> None:
+    from aspexplain import jsontext
+
+    jsontext.write(data, write)
+
+
 def to_json(explanation: Explanation, entries: Sequence[StepExplanation],
             summary: StepExplanation | None = None) -> str:
-    return _dump(to_json_data(explanation, entries, summary))
+    return _dump(json_stream(explanation, entries, summary))
 
 
-def to_json_data(explanation: Explanation, entries: Sequence[StepExplanation],
+def write_json(explanation: Explanation, entries: Sequence[StepExplanation],
+               summary: StepExplanation | None, write: Callable[[str], None]) -> None:
+    """The text of to_json, handed to `write` in pieces as it is made: the links are made
+    one at a time from the link groups, so memory stays that of the groups, however many
+    links they spell out."""
+    _stream(json_stream(explanation, entries, summary), write)
+
+
+def json_stream(explanation: Explanation, entries: Sequence[StepExplanation],
                  summary: StepExplanation | None = None) -> dict[str, Any]:
-    """What to_json prints, as a dict (`explain --why` adds the witnesses to it)."""
-    data = explanation.to_json()
-    data["explanations"] = [entry.to_json() for entry in entries]
+    """What to_json prints, as a dict whose links and explanations are iterators
+    (`Explanation.json_stream`), for jsontext to write once; `explain --why` adds the
+    witnesses to it."""
+    data = explanation.json_stream()
+    data["explanations"] = (entry.json_stream() for entry in entries)
     if summary is not None:
-        data["summary"] = summary.to_json()
+        data["summary"] = summary.json_stream()
     return data
 
 
@@ -61,6 +77,18 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
     `--timeout` cut the search short, an "UNDECIDED" key (as our JSON's "undecided") is added,
     since otherwise the missing links would read as decided absences.
     """
+    return _dump(plan_explainer_stream(explanation, entries))
+
+
+def write_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanation],
+                         write: Callable[[str], None]) -> None:
+    """The text of to_plan_explainer, handed to `write` in pieces as it is made."""
+    _stream(plan_explainer_stream(explanation, entries), write)
+
+
+def plan_explainer_stream(explanation: Explanation,
+                          entries: Sequence[StepExplanation]) -> dict[str, Any]:
+    """to_plan_explainer's data, its links as iterators for jsontext to write once."""
     goal_step = len(explanation.plan)
 
     def row(link: Link) -> list[Any]:
@@ -75,8 +103,9 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
         return [*producer, link.fact.lower(), *consumer]
 
     data: dict[str, Any] = {
-        "D-LINKS": [row(link) for link in explanation.d_links],
-        "E-LINKS": [row(link) for link in explanation.e_links],
+        # two passes over the links made one at a time, not `d_links` and `e_links`
+        "D-LINKS": (row(link) for link in explanation.iter_links() if link.kind == "D"),
+        "E-LINKS": (row(link) for link in explanation.iter_links() if link.kind == "E"),
         "VERBALIZATION": {f"ACTION{e.step}": e.text for e in entries if e.action != "goal"},
     }
     if not explanation.complete:
@@ -85,7 +114,7 @@ def to_plan_explainer(explanation: Explanation, entries: Sequence[StepExplanatio
             "steps": list(explanation.unexamined_steps),
             "superfluous": list(explanation.undecided_steps),
         }
-    return _dump(data)
+    return data
 
 
 def superfluous_warnings(explanation: Explanation) -> list[str]:

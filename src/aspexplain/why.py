@@ -11,6 +11,7 @@ goal facts it serves through chains of E-links (src/aspexplain/chains.py).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Any, NamedTuple
 
 from aspexplain import solver
@@ -86,18 +87,24 @@ def with_counterfactuals(explanation: Explanation, sentences: dict[int, list[Sen
 
 
 def with_witnesses(data: dict[str, Any], task: Task, found: Witnesses) -> dict[str, Any]:
-    """The JSON with a "witness" (step numbers) in each demander and D-link."""
+    """The JSON with a "witness" (step numbers) in each demander and D-link; `data`'s links
+    may be a list or an iterator (then the witnesses are added as it is read)."""
     facts = fact_index(task)
 
     def witness(fact: str, step: Consumer) -> list[int] | None:
         kept = found.get((facts[fact], int(step)))
         return None if kept is None else list(kept)
 
-    for demander in data.get("demanders", []):
-        demander["witness"] = witness(demander["fact"], demander["step"])
-    for link in data.get("links", []):
+    def with_witness(link: dict[str, Any]) -> dict[str, Any]:
         if link["type"] == "D":
             link["witness"] = witness(link["fact"], link["consumer"])
+        return link
+
+    for demander in data.get("demanders", []):
+        demander["witness"] = witness(demander["fact"], demander["step"])
+    if "links" in data:  # links made one at a time (render.json_stream) stay so
+        links = map(with_witness, data["links"])
+        data["links"] = links if isinstance(data["links"], Iterator) else list(links)
     return data
 
 

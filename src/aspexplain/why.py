@@ -177,10 +177,14 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
         d_links += [{"producer": producer, "fact": group.fact,
                      "witness": None if kept is None else list(kept),
                      "counterfactual": sentence} for producer in group.producers]
-    e_in = [{"producer": link.producer, "fact": link.fact} for link in explanation.e_links
-            if link.consumer == step]
-    e_out = [{"fact": link.fact, "consumer": link.consumer} for link in explanation.e_links
-             if link.producer == step]
+    e_in: list[dict[str, Any]] = []
+    e_out: list[dict[str, Any]] = []
+    for link in explanation.iter_links():  # one pass, not `e_links`: the links of a repeated
+        if link.kind == "E":               # plan spelled out can take gigabytes
+            if link.consumer == step:
+                e_in.append({"producer": link.producer, "fact": link.fact})
+            if link.producer == step:
+                e_out.append({"fact": link.fact, "consumer": link.consumer})
     superfluous = step in explanation.superfluous_steps
     plan_without = None
     if superfluous:

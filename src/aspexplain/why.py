@@ -11,6 +11,7 @@ goal facts it serves through chains of E-links (src/aspexplain/chains.py).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Any, NamedTuple
 
 from aspexplain import solver
@@ -86,18 +87,24 @@ def with_counterfactuals(explanation: Explanation, sentences: dict[int, list[Sen
 
 
 def with_witnesses(data: dict[str, Any], task: Task, found: Witnesses) -> dict[str, Any]:
-    """The JSON with a "witness" (step numbers) in each demander and D-link."""
+    """The JSON with a "witness" (step numbers) in each demander and D-link; `data`'s links
+    may be a list or an iterator (then the witnesses are added as it is read)."""
     facts = fact_index(task)
 
     def witness(fact: str, step: Consumer) -> list[int] | None:
         kept = found.get((facts[fact], int(step)))
         return None if kept is None else list(kept)
 
-    for demander in data.get("demanders", []):
-        demander["witness"] = witness(demander["fact"], demander["step"])
-    for link in data.get("links", []):
+    def with_witness(link: dict[str, Any]) -> dict[str, Any]:
         if link["type"] == "D":
             link["witness"] = witness(link["fact"], link["consumer"])
+        return link
+
+    for demander in data.get("demanders", []):
+        demander["witness"] = witness(demander["fact"], demander["step"])
+    if "links" in data:  # links made one at a time (render.json_stream) stay so
+        links = map(with_witness, data["links"])
+        data["links"] = links if isinstance(data["links"], Iterator) else list(links)
     return data
 
 
@@ -170,10 +177,14 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
         d_links += [{"producer": producer, "fact": group.fact,
                      "witness": None if kept is None else list(kept),
                      "counterfactual": sentence} for producer in group.producers]
-    e_in = [{"producer": link.producer, "fact": link.fact} for link in explanation.e_links
-            if link.consumer == step]
-    e_out = [{"fact": link.fact, "consumer": link.consumer} for link in explanation.e_links
-             if link.producer == step]
+    e_in: list[dict[str, Any]] = []
+    e_out: list[dict[str, Any]] = []
+    for link in explanation.iter_links():  # one pass, not `e_links`: the links of a repeated
+        if link.kind == "E":               # plan spelled out can take gigabytes
+            if link.consumer == step:
+                e_in.append({"producer": link.producer, "fact": link.fact})
+            if link.producer == step:
+                e_out.append({"fact": link.fact, "consumer": link.consumer})
     superfluous = step in explanation.superfluous_steps
     plan_without = None
     if superfluous:

@@ -92,8 +92,8 @@ def test_an_empty_lexicon_name_points_to_no_lexicon() -> None:
     """`--lexicon ''` read the current directory (". is a directory")."""
     code, stdout, stderr = _main("explain", str(COKE), "--lexicon", "")
     assert (code, stdout) == (2, "")
-    assert stderr == ("aspexplain: error: --lexicon '' names no file: give a lexicon file, or "
-                      "--no-lexicon for the default wording (see aspexplain explain --help)\n")
+    assert stderr == ("aspexplain: error: --lexicon '' is empty, so it names no file "
+                      "(--no-lexicon words without one) (see aspexplain explain --help)\n")
     helped = " ".join(run_cli("explain", "--help").stdout.split())
     assert "--no-lexicon use the default wording" in helped
 

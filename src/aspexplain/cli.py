@@ -65,6 +65,7 @@ def _check_usage(arguments: argparse.Namespace) -> None:
 
 # what to give instead of an empty argument, by the argument
 _BLANK_HINTS = {"PLAN": " (the empty plan is an empty file)",
+                "--lexicon": " (--no-lexicon words without one)",
                 "-o": " (standard output is '-', the default)"}
 
 

@@ -53,10 +53,7 @@ def check(arguments: argparse.Namespace) -> None:
     """Refuse, with one usage line, what these options cannot mean together (see the module's
     docstring); called by cli._check_usage after its own checks, before any input is read."""
     error = arguments.command_parser.error
-    lexicon = getattr(arguments, "lexicon", None)
-    if lexicon == "":
-        error("--lexicon '' names no file: give a lexicon file, or --no-lexicon for the "
-              "default wording")
+    lexicon = getattr(arguments, "lexicon", None)  # an empty one: cli._refuse_blank
     if lexicon is not None and getattr(arguments, "no_lexicon", False):
         error("--lexicon FILE and --no-lexicon choose the wording both: give one of them")
     if arguments.command == "explain":

@@ -194,6 +194,9 @@ NAMES = st.from_regex(r"[A-Za-z][A-Za-z0-9]{0,7}([-_][A-Za-z0-9]{1,7}){0,3}", fu
 @given(name=NAMES, arity=st.integers(0, 4), positive=st.booleans())
 @example(name="S", arity=2, positive=False)  # once "{0} does not  {1}"
 @example(name="has", arity=2, positive=False)  # once "{0} does not ha {1}"
+@example(name="_", arity=1, positive=True)  # separators only: once an IndexError
+@example(name="__", arity=0, positive=False)
+@example(name="-_", arity=2, positive=True)
 def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
                                                        positive: bool) -> None:
     """Whatever the name, a default phrase names every argument exactly once and is a phrase
@@ -211,3 +214,38 @@ def test_a_verb_in_the_third_person_negates_by_its_base_form() -> None:
     assert predicate_template("owns", 2, False) == "{0} does not own {1}"
     assert predicate_template("has", 2, False) == "{0} does not have {1}"
     assert predicate_template("S", 2, False) == "the s of {0} not being {1}"
+
+
+# names of separators only: the reader takes them (it takes any name but `-`, `?x` and `:k`),
+# so every command words them, as written
+SEPARATOR_DOMAIN = """(define (domain d) (:requirements :strips :negative-preconditions)
+  (:predicates (__ ?d) (-_ ?d))
+  (:action _ :parameters (?d) :precondition (__ ?d) :effect (and (not (__ ?d)) (-_ ?d))))
+"""
+SEPARATOR_PROBLEM = "(define (problem p) (:domain d) (:objects o) (:init (__ o)) (:goal (-_ o)))"
+
+
+def test_a_name_of_separators_only_is_its_own_word() -> None:
+    assert words("_") == ["_"] and words("-_") == ["-_"]
+    assert action_template("_", 1) == "_ {0}"
+    assert predicate_template("__", 1) == "{0} being __"
+    assert predicate_template("__", 0, False) == "not __"
+
+
+def test_an_action_and_a_predicate_named_by_separators_are_explained(tmp_path: Path) -> None:
+    """`validate` takes `_` and `__`, so explain and lexicon word them (once an IndexError)."""
+    (tmp_path / "domain.pddl").write_text(SEPARATOR_DOMAIN)
+    (tmp_path / "problem.pddl").write_text(SEPARATOR_PROBLEM)
+    (tmp_path / "plan").write_text("(_ o)\n")
+    explained = run_cli("explain", str(tmp_path))
+    assert explained.returncode == 0, explained.stderr
+    assert explained.stdout.startswith("0 (_ o)\n")
+    assert "_ o results in o being -_, which fulfills the goal." in explained.stdout
+    made = run_cli("lexicon", str(tmp_path / "domain.pddl"))
+    assert made.returncode == 0, made.stderr
+    assert '_ = "_ {0}"' in made.stdout.splitlines()
+    assert '__ = { true = "{0} being __", false = "{0} not being __" }' in made.stdout
+    (tmp_path / "lexicon.toml").write_text(made.stdout)
+    again = run_cli("explain", str(tmp_path))
+    assert again.returncode == 0, again.stderr
+    assert again.stdout == explained.stdout

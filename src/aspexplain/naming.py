@@ -5,6 +5,8 @@ The rules, in order (each a phrase template with `{0}`, `{1}` .. slots, as a lex
 - Words: camelCase, kebab-case and snake_case split into words (`RefillFridge` -> `refill
   fridge`, `drive-truck` -> `drive truck`); a name that is all upper case is lower-cased
   (`INFRIDGE` -> `infridge`), elsewhere an upper-case part stays (`openURL` -> `open URL`).
+  A name of separators only (`_`, `__`, `-_`), which the reader accepts as any other, is one
+  word as written, so that every name the reader takes is worded.
   A lower-case word glued to a leading "on", "in" or "at" (`ontable`, `INFRIDGE`) is split
   (`on table`, `in fridge`) when at least five letters follow and it ends neither in "-ed" nor
   in "-ing" (`attached`, `incoming` stay).
@@ -79,7 +81,7 @@ def words(name: str) -> list[str]:
             result += [glued.group(1), glued.group(2)]
         else:
             result.append(part)
-    return result
+    return result or [name]  # `_` has no word between its separators: it is its own
 
 
 def object_words(name: str) -> str:

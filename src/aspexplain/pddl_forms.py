@@ -18,7 +18,7 @@ from aspexplain.pddl_model import (
     Name,
     TypedName,
 )
-from aspexplain.requirements import FeatureUses, refuse_construct
+from aspexplain.requirements import UNSUPPORTED_CONSTRUCTS, FeatureUses, refuse_construct
 from aspexplain.sexpr import SExpr, SList, Token, parse
 
 
@@ -169,6 +169,8 @@ def conjuncts(node: SExpr, what: str) -> Iterator[SList]:
 
 
 CONNECTIVES = ("and", "or", "not", "imply", "exists", "forall")
+# the heads of what is not an atom: in an effect, `not` of any of them is refused as such
+NOT_ATOMS = frozenset((*CONNECTIVES, "when", "increase", "decrease", *UNSUPPORTED_CONSTRUCTS))
 # the feature of FeatureUses each connective is a use of
 CONNECTIVE_FEATURES = {"or": ("disjunction", "disjunction ('or')"),
                        "imply": ("disjunction", "implication ('imply')"),
@@ -276,7 +278,12 @@ def read_effect(node: SExpr, uses: FeatureUses | None = None
             if len(current.items) != 2:
                 raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
             inner = expect_list(current.items[1], "an atom after not")
-            refuse_construct(inner, "effects")
+            if inner.head() in NOT_ATOMS or (inner.items and isinstance(inner.items[0], SList)):
+                # a delete is of one atom: without this, (not (when ..)) read as "conditional
+                # effects are not supported" and (not (and (q))) as a bad argument of 'and'
+                raise PDDLSyntaxError(
+                    f"'not' in an effect must hold one atom, not {describe(inner)}",
+                    current.location)
             delete.append(read_atom(inner, True))
         else:
             add.append(read_atom(current, True))

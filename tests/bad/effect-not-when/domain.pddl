@@ -1,0 +1,18 @@
+; The coke-serving robot of Lindner & Olz (RO-MAN 2022), Sect. IV-B.1.
+; The fridge holds one coke at a time, so refilling needs an empty fridge.
+(define (domain coke)
+  (:requirements :strips :negative-preconditions :typing)
+  (:types drink)
+  (:predicates
+    (inFridge ?d - drink)
+    (served ?d - drink))
+
+  (:action Serve
+    :parameters (?d - drink)
+    :precondition (inFridge ?d)
+    :effect (and (not (when (inFridge ?d) (inFridge ?d))) (served ?d)))
+
+  (:action RefillFridge
+    :parameters (?d - drink)
+    :precondition (not (inFridge ?d))
+    :effect (inFridge ?d)))

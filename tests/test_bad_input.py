@@ -81,3 +81,96 @@ def test_a_problem_over_the_limit_is_refused_unread(tmp_path: Path) -> None:
     assert result.returncode == 2
     assert result.stderr == (f"aspexplain: {problem}: is 250.0 MB, over the input limit of 200 MB "
                              "(--max-input-mb raises it)\n")
+
+
+# Deep formulas (issue 26, class 8): coke's Serve with its precondition or its effect nested
+# LEVELS deep in one connective. Past the limit it is refused at the first list too deep,
+# before any stage recurses (700 levels were a RecursionError); at the limit, every stage runs.
+NESTING = {
+    "or": "(or (served ?d) {})",
+    "not": "(not {})",
+    "imply": "(imply (served ?d) {})",
+    "exists": "(exists (?x{k} - drink) {})",
+    "forall": "(forall (?x{k} - drink) {})",
+    "when": "(when (inFridge ?d) {})",
+}
+
+
+def _nested_domain(op: str, levels: int) -> str:
+    """Serve's precondition (line 5) or its effect (line 6, `when`) `levels` deep."""
+    formula = "(served ?d)" if op == "when" else "(inFridge ?d)"
+    if op == "not" and levels % 2:
+        formula = "(served ?d)"  # an odd number of nots: Serve's precondition still holds
+    count = levels - 1 if op == "when" else levels  # the effect's `and` is a level too
+    for k in range(count):
+        formula = NESTING[op].replace("{k}", str(k)).replace("{}", formula)
+    precondition, effect = ("(inFridge ?d)", formula) if op == "when" else (formula, "(served ?d)")
+    return ("(define (domain coke) (:requirements :adl)\n  (:types drink)\n"
+            "  (:predicates (inFridge ?d - drink) (served ?d - drink))\n"
+            "  (:action Serve :parameters (?d - drink)\n"
+            f"    :precondition {precondition}\n"
+            f"    :effect (and (not (inFridge ?d)) {effect}))\n"
+            "  (:action RefillFridge :parameters (?d - drink)\n"
+            "    :precondition (not (inFridge ?d)) :effect (inFridge ?d)))\n")
+
+
+@pytest.mark.parametrize("op", sorted(NESTING))
+def test_a_formula_past_the_nesting_limit_is_one_line(op: str, tmp_path: Path) -> None:
+    from aspexplain.pddl_forms import MAX_NESTING
+
+    text = _nested_domain(op, MAX_NESTING + 1)
+    domain = tmp_path / "domain.pddl"
+    domain.write_text(text)
+    line = 6 if op == "when" else 5
+    column = text.splitlines()[line - 1].rfind(f"({op} ") + 1
+    result = run_cli("validate", str(domain), str(EXAMPLES / "coke" / "problem.pddl"),
+                     str(EXAMPLES / "coke" / "plan"))
+    assert result.returncode == 2, result.stderr
+    assert result.stderr == (f"aspexplain: {domain}:{line}:{column}: '{op}' nested "
+                             f"{MAX_NESTING + 1} levels deep: conditions and effects may nest "
+                             f"at most {MAX_NESTING}\n")
+    assert result.stdout == ""
+
+
+def test_a_formula_at_the_nesting_limit_is_explained(tmp_path: Path) -> None:
+    """The deepest shape: or and and alternating (nothing merges them), in the precondition,
+    the goal and a when's condition, MAX_NESTING levels each, through every stage."""
+    from aspexplain.pddl_forms import MAX_NESTING
+
+    def alternating(levels: int, d: str = "?d") -> str:
+        formula = f"(inFridge {d})"
+        for k in range(levels):
+            formula = (f"(or (served {d}) {formula})" if k % 2 == 0
+                       else f"(and (inFridge {d}) {formula})")
+        return formula
+
+    (tmp_path / "domain.pddl").write_text(
+        "(define (domain coke) (:requirements :adl)\n  (:types drink)\n"
+        "  (:predicates (inFridge ?d - drink) (served ?d - drink))\n"
+        f"  (:action Serve :parameters (?d - drink) :precondition {alternating(MAX_NESTING)}\n"
+        # the effect's and and the when are two levels
+        f"    :effect (and (not (inFridge ?d)) (when {alternating(MAX_NESTING - 2)} "
+        "(served ?d))))\n"
+        "  (:action RefillFridge :parameters (?d - drink)\n"
+        "    :precondition (not (inFridge ?d)) :effect (inFridge ?d)))\n")
+    # inside the goal's and: one level less (alternating's outer `or`, as MAX_NESTING is even)
+    assert MAX_NESTING % 2 == 0
+    (tmp_path / "problem.pddl").write_text(
+        "(define (problem serve-coke) (:domain coke) (:objects coke - drink)\n"
+        "  (:init (inFridge coke))\n"
+        f"  (:goal (and (served coke) {alternating(MAX_NESTING - 1, 'coke')} (inFridge coke))))\n")
+    (tmp_path / "plan").write_text((EXAMPLES / "coke" / "plan").read_text())
+    assert run_cli("validate", str(tmp_path)).returncode == 0
+    explained = run_cli("explain", str(tmp_path))
+    assert explained.returncode == 0, explained.stderr
+    assert explained.stdout.startswith("0 (Serve coke)\n")
+
+
+def test_an_and_right_inside_an_and_adds_no_level(tmp_path: Path) -> None:
+    """3,000 nested `and`s read as one, in a formula as at the top of a condition."""
+    text = _nested_domain("or", 1).replace(
+        "(inFridge ?d))", "(and " * 3000 + "(inFridge ?d)" + ")" * 3000 + ")", 1)
+    (tmp_path / "domain.pddl").write_text(text)
+    result = run_cli("validate", str(tmp_path / "domain.pddl"),
+                     str(EXAMPLES / "coke" / "problem.pddl"), str(EXAMPLES / "coke" / "plan"))
+    assert result.returncode == 0, result.stderr

@@ -178,16 +178,43 @@ CONNECTIVE_FEATURES = {"or": ("disjunction", "disjunction ('or')"),
                        "forall": ("universal", "universal quantifier ('forall')")}
 
 
+# How deep conditions and effects may nest and, or, not, imply, exists, forall and when (an
+# `and` right inside an `and` is merged into it, so it adds no level). Real domains nest a few
+# levels; the limit is checked while reading, before any stage recurses, and every stage after
+# the reader (negation normal form, grounding, the compiled tests, the ASP instance) handles
+# this depth within Python's default recursion limit.
+MAX_NESTING = 100
+
+
+def _level(node: SList, depth: int) -> int:
+    """The nesting level of the connective `node` inside `depth` levels, refused past
+    MAX_NESTING (a deeper formula once ended in a RecursionError)."""
+    level = depth + 1
+    if level > MAX_NESTING:
+        first = node.items[0]
+        head = first.text if isinstance(first, Token) else node.head()
+        raise PDDLSyntaxError(f"'{head}' nested {level} levels deep: conditions and effects "
+                              f"may nest at most {MAX_NESTING}", node.location)
+    return level
+
+
+def _top_level(node: SExpr, depth: int) -> int:
+    """The level of the parts of a condition or effect: one more if it is an `and`."""
+    return _level(node, depth) if isinstance(node, SList) and node.head() == "and" else depth
+
+
 def read_condition(
-    node: SExpr, variables: bool, where: str, uses: FeatureUses | None = None
+    node: SExpr, variables: bool, where: str, uses: FeatureUses | None = None, depth: int = 0
 ) -> tuple[list[LiteralTemplate], list[FormulaTemplate]]:
     """Read a condition: the literals of its top conjunction, and the conjuncts that are
     formulas (ADL); `where` ("preconditions", "goals") is for messages. Negations,
-    equalities, disjunctions and quantifiers are noted in `uses`."""
+    equalities, disjunctions and quantifiers are noted in `uses`. `depth`: the levels of
+    connectives around it (in a `when`)."""
     literals: list[LiteralTemplate] = []
     formulas: list[FormulaTemplate] = []
+    level = _top_level(node, depth)
     for current in conjuncts(node, "a condition in parentheses"):
-        part = read_formula(current, variables, where, uses)
+        part = read_formula(current, variables, where, uses, level)
         if isinstance(part, LiteralTemplate):
             literals.append(part)
         else:
@@ -195,28 +222,49 @@ def read_condition(
     return literals, formulas
 
 
+def _and_parts(node: SList) -> list[SExpr]:
+    """The parts of an `and` with the `and`s right inside it opened up, without recursion
+    (3,000 nested `and`s read as one)."""
+    parts: list[SExpr] = []
+    todo = list(reversed(node.items[1:]))
+    while todo:
+        item = todo.pop()
+        if isinstance(item, SList) and item.head() == "and":
+            todo.extend(reversed(item.items[1:]))
+        else:
+            parts.append(item)
+    return parts
+
+
 def read_formula(node: SExpr, variables: bool, where: str,
-                 uses: FeatureUses | None = None) -> Condition:
-    """A literal, or a formula of and, or, not, imply, exists, forall over literals."""
+                 uses: FeatureUses | None = None, depth: int = 0) -> Condition:
+    """A literal, or a formula of and, or, not, imply, exists, forall over literals, inside
+    `depth` levels of them (see MAX_NESTING)."""
     current = expect_list(node, "a condition in parentheses")
     head = current.head()
+    if head in CONNECTIVES:
+        depth = _level(current, depth)
     if uses is not None and head in CONNECTIVE_FEATURES:
         uses.note(*CONNECTIVE_FEATURES[head], current.location)
     if head in ("and", "or"):
-        parts = tuple(read_formula(item, variables, where, uses) for item in current.items[1:])
-        return FormulaTemplate(head, parts, current.location)
+        items = _and_parts(current) if head == "and" else current.items[1:]
+        parts: list[Condition] = []
+        for item in items:  # a loop, not a generator: one frame per level
+            parts.append(read_formula(item, variables, where, uses, depth))
+        return FormulaTemplate(head, tuple(parts), current.location)
     if head == "imply":
         if len(current.items) != 3:
             raise PDDLSyntaxError("(imply ...) takes exactly two conditions", current.location)
-        parts = tuple(read_formula(item, variables, where, uses) for item in current.items[1:])
-        return FormulaTemplate(head, parts, current.location)
+        condition = read_formula(current.items[1], variables, where, uses, depth)
+        then = read_formula(current.items[2], variables, where, uses, depth)
+        return FormulaTemplate(head, (condition, then), current.location)
     if head in ("exists", "forall"):
         if len(current.items) != 3:
             raise PDDLSyntaxError(f"expected ({head} (?x - type ...) CONDITION)",
                                   current.location)
         bound = expect_list(current.items[1], "a variable list (?x - type ...)")
         params = typed_list(bound.items, "variable", variables=True, uses=uses)
-        body = read_formula(current.items[2], True, where, uses)
+        body = read_formula(current.items[2], True, where, uses, depth)
         return FormulaTemplate(head, (body,), current.location, tuple(params))
     refuse_construct(current, where)
     if head == "not":
@@ -224,7 +272,7 @@ def read_formula(node: SExpr, variables: bool, where: str,
             raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
         inner = expect_list(current.items[1], "an atom after not")
         if inner.head() in CONNECTIVES:
-            return FormulaTemplate("not", (read_formula(inner, variables, where, uses),),
+            return FormulaTemplate("not", (read_formula(inner, variables, where, uses, depth),),
                                    current.location)
         refuse_construct(inner, where)
         literal = LiteralTemplate(read_atom(inner, variables), False)
@@ -238,24 +286,28 @@ def read_formula(node: SExpr, variables: bool, where: str,
     return literal
 
 
-def read_effect(node: SExpr, uses: FeatureUses | None = None
+def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0
                 ) -> tuple[list[AtomTemplate], list[AtomTemplate], list[EffectTemplate]]:
     """Read a conjunction of effects into add and delete lists, and the when and forall
-    effects (noted in `uses` as conditional effects)."""
+    effects (noted in `uses` as conditional effects); `depth` as for read_condition."""
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
     nested: list[EffectTemplate] = []
+    level = _top_level(node, depth)
     for current in conjuncts(node, "an effect in parentheses"):
         head = current.head()
         if head in ("when", "forall"):
+            inner_level = _level(current, level)
             if uses is not None:
                 uses.note("conditional", f"conditional effect ('{head}')", current.location)
             if len(current.items) != 3:
                 shape = "CONDITION" if head == "when" else "(?x - type ...)"
                 raise PDDLSyntaxError(f"expected ({head} {shape} EFFECT)", current.location)
-            inner_add, inner_delete, inner_nested = read_effect(current.items[2], uses)
+            inner_add, inner_delete, inner_nested = read_effect(current.items[2], uses,
+                                                                inner_level)
             if head == "when":
-                literals, formulas = read_condition(current.items[1], True, "conditions", uses)
+                literals, formulas = read_condition(current.items[1], True, "conditions", uses,
+                                                    inner_level)
                 condition: tuple[Condition, ...] = (*literals, *formulas)
                 variables: tuple[TypedName, ...] = ()
             else:
@@ -275,6 +327,7 @@ def read_effect(node: SExpr, uses: FeatureUses | None = None
             )
         refuse_construct(current, "effects")
         if head == "not":
+            _level(current, level)
             if len(current.items) != 2:
                 raise PDDLSyntaxError("(not ...) takes exactly one atom", current.location)
             inner = expect_list(current.items[1], "an atom after not")

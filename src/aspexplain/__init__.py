@@ -14,7 +14,7 @@ if TYPE_CHECKING:
     from typing import Any
 
     from aspexplain.api import explain, explain_task, facts, validate_plan
-    from aspexplain.errors import AspexplainError, InvalidPlanError
+    from aspexplain.errors import AspexplainError, InvalidPlanError, TimeLimitError
     from aspexplain.explanation import (
         GOAL,
         INIT,
@@ -37,6 +37,7 @@ _HOMES = {
     "validate_plan": "api",
     "AspexplainError": "errors",
     "InvalidPlanError": "errors",
+    "TimeLimitError": "errors",
     "GOAL": "explanation",
     "INIT": "explanation",
     "CausalLink": "explanation",
@@ -62,6 +63,7 @@ __all__ = [
     "Sentence",
     "StepExplanation",
     "StepSpan",
+    "TimeLimitError",
     "__version__",
     "explain",
     "explain_task",

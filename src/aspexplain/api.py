@@ -68,6 +68,7 @@ def explain_task(
     progress: Callable[[int, int], None] = lambda done, total: None,
     causal_only: bool = False,
     causal_words: bool = True,
+    deadline: Deadline | None = None,
 ) -> Explanation:
     """Explain a ground task whose plan is valid (see `validate`), worded by `lexicon`.
 
@@ -76,8 +77,11 @@ def explain_task(
     `causal_only` computes the causal links alone (the standard approach), no demanders.
     `causal_words=False` leaves `causal_explanations` empty: the causal links are still
     computed, but not worded (a command that does not show the wording saves that time).
+    `deadline` is the `timeout` started earlier (by `explain` and the command line, before
+    reading); when it passes before the search starts, a TimeLimitError says so.
     """
-    instance = instance_facts(task)
+    deadline = deadline or Deadline(timeout)
+    instance = instance_facts(task, deadline)
     decided = Decisions()
     fixed = 2 * grounding_estimate(instance)
 
@@ -85,11 +89,11 @@ def explain_task(
         # the links and words come after the search and must be done: leave room for them,
         # for the instance (twice the links' grounding) and for each demander found so far,
         # but never more than most of the limit
-        return min(fixed + SECONDS_PER_DEMANDER * len(decided.demanders), 0.8 * (timeout or 0))
+        return min(fixed + SECONDS_PER_DEMANDER * len(decided.demanders),
+                   0.8 * (deadline.seconds or 0))
 
     if not causal_only:
-        decide_all(task, instance, shortcuts, Deadline(timeout).reserving(room), progress,
-                   decided)
+        decide_all(task, instance, shortcuts, deadline.reserving(room), progress, decided)
     windows = solver.link_windows(task, instance, decided.demanders)
     groups = [] if causal_only else _link_groups(task, windows, decided)
     causal = [
@@ -151,13 +155,17 @@ def explain(
     `(a x);(b y)`; a blank plan is the empty plan); else it is a missing file. The wording
     comes from `lexicon` (a TOML file), else from `lexicon.toml` beside the domain file.
     With `timeout` (seconds, a finite number above 0; None: no limit), what is not decided in
-    time is listed in `undecided`. Raises an `AspexplainError` subclass, whose `str()` is one
-    line, for a bad argument, unreadable input or an invalid plan.
+    time is listed in `undecided`; the time counts from the call, and when it is over before
+    anything is decided (a large task still grounding), `TimeLimitError` is raised. Raises an
+    `AspexplainError` subclass, whose `str()` is one line, for a bad argument, unreadable
+    input or an invalid plan.
     """
     limit = _time_limit(timeout)  # before reading anything, as the command line does
-    loaded = load(domain, problem, plan)
+    deadline = Deadline(limit)
+    loaded = load(domain, problem, plan, deadline=deadline)
     validate(loaded.task, loaded.plan_name)
-    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon), limit)
+    return explain_task(loaded.task, shortcuts, find_lexicon(loaded, lexicon), limit,
+                        deadline=deadline)
 
 
 def validate_plan(domain: Source, problem: Source, plan: Source) -> int:

@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     import argparse
     from collections.abc import Sequence
 
+    from aspexplain.deadline import Deadline
     from aspexplain.sources import Loaded
 
 __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
@@ -58,19 +59,19 @@ def _check_usage(arguments: argparse.Namespace) -> None:
         command.error("--format dot draws the whole plan: it does not go with --step")
 
 
-def _load(inputs: list[str], max_mb: float) -> Loaded:
+def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
     from pathlib import Path
 
     from aspexplain.errors import InputError, Location
     from aspexplain.sources import STDIN_NAME, Text, folder_triple, load, read_stream
 
     if len(inputs) == 1:
-        return load(*folder_triple(Path(inputs[0])), max_mb)
+        return load(*folder_triple(Path(inputs[0])), max_mb, deadline)
     if STDIN in inputs and sys.stdin is None:  # started with standard input closed (<&-)
         raise InputError("is closed, so '-' has nothing to read", Location(STDIN_NAME))
     sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
                                  for name in inputs]
-    return load(*sources, max_mb)
+    return load(*sources, max_mb, deadline)
 
 
 def _write(text: str) -> None:
@@ -98,8 +99,11 @@ class _OutputError(Exception):
 
 def _run(arguments: argparse.Namespace) -> int:
     from aspexplain import cli_words
+    from aspexplain.deadline import Deadline
     from aspexplain.validate import validate
 
+    # --timeout counts from here, before any input is read: grounding polls it too
+    deadline = Deadline(getattr(arguments, "timeout", None))
     command = arguments.command_parser
     if arguments.command == "lexicon":
         lexicon, warnings = cli_words.starter(arguments, sys.stdin)
@@ -107,7 +111,7 @@ def _run(arguments: argparse.Namespace) -> int:
             _say(f"warning: {warning}")
         _write(lexicon)
         return EXIT_OK
-    loaded = _load(arguments.inputs, arguments.max_input_mb)
+    loaded = _load(arguments.inputs, arguments.max_input_mb, deadline)
     for warning in loaded.warnings:
         _say(f"warning: {warning}")
     steps = len(loaded.task.steps)
@@ -134,11 +138,11 @@ def _run(arguments: argparse.Namespace) -> int:
 
         return EXIT_OK if cli_why.minimize(arguments, loaded, _write, _say) else EXIT_TIMEOUT
     if arguments.command == "report":
-        return _report(arguments, loaded)
-    return _explain(arguments, loaded)
+        return _report(arguments, loaded, deadline)
+    return _explain(arguments, loaded, deadline)
 
 
-def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
+def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
     from aspexplain.api import explain_task, find_lexicon
     from aspexplain.cli_words import chosen_words
     from aspexplain.progress import ProgressBar
@@ -154,7 +158,7 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
                                    progress=progress, causal_only=arguments.links == "causal",
-                                   causal_words=arguments.links == "causal")
+                                   causal_words=arguments.links == "causal", deadline=deadline)
     for warning in superfluous_warnings(explanation):
         _say(warning)
     from aspexplain import cli_why, cli_words
@@ -188,7 +192,7 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded) -> int:
     return EXIT_OK
 
 
-def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
+def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
     """The HTML report, to standard output or to the file of -o."""
     from pathlib import Path
 
@@ -202,7 +206,7 @@ def _report(arguments: argparse.Namespace, loaded: Loaded) -> int:
     lexicon = find_lexicon(loaded, arguments.lexicon)
     with ProgressBar() as progress:
         explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
-                                   progress=progress)
+                                   progress=progress, deadline=deadline)
     for warning in superfluous_warnings(explanation):
         _say(warning)
     title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"

@@ -224,7 +224,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     """Every demander of every step, and every superfluous step, into `decisions` (which the
     deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
-    lits = _literals(task)
+    lits = _literals(task, deadline)
     pool = WitnessPool(lits) if shortcuts else None
     decisions = Decisions() if decisions is None else decisions
     open_questions: list[Question] = []
@@ -309,13 +309,14 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     return decisions
 
 
-def _literals(task: Task) -> Literals:
-    """The numbered task, with the ADL runs when the task goes beyond STRIPS."""
+def _literals(task: Task, deadline: Deadline | None = None) -> Literals:
+    """The numbered task, with the ADL runs when the task goes beyond STRIPS (whose
+    compilation polls `deadline`)."""
     if not task.adl:
         return Literals(task)
     from aspexplain.decisions_adl import AdlLiterals  # it builds on Literals
 
-    return AdlLiterals(task)
+    return AdlLiterals(task, deadline)
 
 
 def _step(lits: Literals, bits: int, t: int) -> _Step:

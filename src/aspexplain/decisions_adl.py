@@ -34,6 +34,7 @@ from bisect import bisect_left
 from collections.abc import Callable, Iterable, Sequence
 from typing import NamedTuple
 
+from aspexplain.deadline import Deadline
 from aspexplain.decisions import by_the_runs
 from aspexplain.literals import Literals, bits_of
 from aspexplain.task import Fact, Formula, Junction, Step, Task
@@ -90,8 +91,11 @@ class AdlLiterals(Literals):
 
     adl = True
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, deadline: Deadline | None = None) -> None:
         super().__init__(task)
+        # compiling a formula of a million nodes takes seconds: polled per node (_tree)
+        self.deadline = deadline or Deadline(None)
+        self._tree_size = 0
         self.actions = [self._action(s) for s in task.steps]
         self.pre = [self._unbits(a.reads) for a in self.actions]
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
@@ -122,9 +126,16 @@ class AdlLiterals(Literals):
 
 
     def _node(self, formula: Junction) -> _Node:
-        return _compile(self._tree(formula))
+        self._tree_size = 0
+        tree = self._tree(formula)
+        # Python compiles the whole tree in one call, which no poll can cut: it starts only
+        # when it fits in the time left (about 4 microseconds per part: n40's 64,000 or-nodes)
+        self.deadline.starting(self._tree_size, 4e-6, "compiling the plan's formulas")
+        return _compile(tree)
 
     def _tree(self, formula: Junction) -> _Tree:
+        self._tree_size += 1 + len(formula.parts)
+        self.deadline.poll(1 + len(formula.parts), lambda: "compiling the plan's formulas")
         facts = [p for p in formula.parts if isinstance(p, Fact)]
         nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
         return formula.kind == "and", bits_of(self.literal_of[f] for f in facts), nodes

@@ -131,6 +131,15 @@ class UsageError(AspexplainError):
     """An argument that cannot mean anything, such as a time limit that is not above 0."""
 
 
+class TimeLimitError(AspexplainError):
+    """`--timeout` (or `timeout=`) was reached before anything was decided: while reading,
+    grounding the plan's steps, checking the plan or preparing the search. There is nothing
+    to show then, so the run ends with this one line; past that point the output holds what
+    was decided instead (Explanation.complete is False)."""
+
+    exit_code = EXIT_TIMEOUT
+
+
 def positive_limit(value: object, name: str, unit: str, hint: str = "") -> float:
     """`value` as a float when it is a finite number above 0, else a one-line `UsageError`.
 

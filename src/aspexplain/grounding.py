@@ -1,10 +1,13 @@
 """Ground the plan's steps against the domain, and the problem's init and goal, into a `Task`.
 
 Only the plan's own actions are grounded: each step's arguments are substituted into its schema.
+An action's quantifiers are bounded once, at its first step (grounding_adl.MAX_GROUND_LITERALS),
+and with a deadline (`--timeout`, counted from the start of the command) grounding stops at it.
 """
 
 from __future__ import annotations
 
+from aspexplain.deadline import Deadline
 from aspexplain.errors import InvalidPlanError, PlanError
 from aspexplain.grounding_adl import FormulaGrounder, ground_effects, split
 from aspexplain.pddl import AtomTemplate, Domain, GroundLiteral, Problem, TypedName
@@ -16,10 +19,12 @@ from aspexplain.task import Atom, Fact, Step, Task
 class _Names:
     """Canonical spellings of the problem's objects and the domain's predicates."""
 
-    def __init__(self, domain: Domain, problem: Problem) -> None:
+    def __init__(self, domain: Domain, problem: Problem, deadline: Deadline) -> None:
         self.domain = domain
         self.objects: dict[str, TypedName] = {**domain.constants, **problem.objects}
-        self.formulas = FormulaGrounder(domain, self.objects, self.atom)
+        self.formulas = FormulaGrounder(domain, self.objects, self.atom, deadline)
+        self.deadline = deadline
+        self.bounded: set[str] = set()  # the actions whose expansion was bounded
 
     def atom(self, predicate: str, args: tuple[str, ...]) -> Atom:
         name = self.domain.predicates[predicate].name.text
@@ -69,6 +74,11 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
                 written.location,
             )
         binding[parameter.name.text.lower()] = arg.lower()
+    if action.name.text not in names.bounded and (action.formulas or action.effects):
+        names.formulas.refuse_blow_up((*action.formulas, *action.effects),
+                                      f"action '{action.name.text}'")
+        names.bounded.add(action.name.text)
+    names.formulas.doing = f"grounding step {index} {label}"
     precondition: list[Fact] = []
     failed_equalities: list[str] = []
     for literal in action.precondition:
@@ -122,9 +132,12 @@ def _shown(template: Condition, binding: dict[str, str], names: _Names) -> str:
     return f"({template.op} {inner})"
 
 
-def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
-    """Build the ground task: closed-world init, goal facts and the plan's steps."""
-    names = _Names(domain, problem)
+def ground(domain: Domain, problem: Problem, plan: list[PlanStep],
+           deadline: Deadline | None = None) -> Task:
+    """Build the ground task: closed-world init, goal facts and the plan's steps; past the
+    deadline, a TimeLimitError."""
+    deadline = deadline or Deadline(None)
+    names = _Names(domain, problem, deadline)
     init = names.init_atoms(problem.init)
     goal: list[Fact] = []
     for lit in problem.goal:
@@ -138,6 +151,9 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
                 f"the goal can never be reached: it asks for {shown}",
                 lit.location,
             )
+    if problem.goal_formulas:
+        names.formulas.refuse_blow_up(tuple(problem.goal_formulas), "the goal")
+        names.formulas.doing = "grounding the goal"
     parts = names.formulas.conjuncts(problem.goal_formulas, {})
     if parts is None:
         shown = " ".join(_shown(f, {}, names) for f in problem.goal_formulas)
@@ -145,5 +161,8 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep]) -> Task:
                                problem.goal_formulas[0].location)
     facts, goal_formulas = split(parts)
     goal += facts
-    steps = [_ground_step(i, written, domain, names) for i, written in enumerate(plan)]
+    steps = []
+    for i, written in enumerate(plan):
+        deadline.poll(1, lambda done=i: f"grounding the plan's steps ({done} of {len(plan)} done)")
+        steps.append(_ground_step(i, written, domain, names))
     return Task.build(init, goal, steps, goal_formulas)

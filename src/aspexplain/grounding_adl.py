@@ -4,13 +4,22 @@ Quantifiers are expanded over the objects and constants of their types, formulas
 negation normal form (`imply` rewritten, `not` pushed to the literals), equalities are
 evaluated, and the constants true and false they leave are propagated away: a formula comes
 out as True, False, a Fact, or a Junction with no constant inside.
+
+Expansion is the one part of reading whose cost is not bounded by the input's size: three
+nested quantifiers over 100 objects are a million instances. So before a step is grounded its
+expansion is bounded (`expansion_size`: the ground literals it would make before simplifying,
+also the measure of the work), and one beyond MAX_GROUND_LITERALS is refused, naming its
+formula; below that, expanding polls the deadline (`--timeout`) as it goes.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from itertools import product
+from math import prod
 
+from aspexplain.deadline import Deadline
+from aspexplain.errors import UnsupportedError
 from aspexplain.pddl_model import (
     Condition,
     Domain,
@@ -24,6 +33,11 @@ from aspexplain.task import Atom, Conditional, Fact, Formula, Junction
 Ground = Formula | bool
 # (predicate, lower-case arguments) -> the atom in canonical spelling
 AtomNamer = Callable[[str, tuple[str, ...]], Atom]
+
+# the ground literals (before simplification) one step's formulas and effects, or the goal's
+# formulas, may expand to: a million is about 2 GB of memory and a minute of work through
+# the whole explanation, far beyond any real domain (the IPC ADL domains stay below 10,000)
+MAX_GROUND_LITERALS = 1_000_000
 
 
 def junction(kind: str, parts: list[Ground], quantified: bool = False) -> Ground:
@@ -52,11 +66,14 @@ def junction(kind: str, parts: list[Ground], quantified: bool = False) -> Ground
 class FormulaGrounder:
     """Grounds formulas and effects against one problem's objects."""
 
-    def __init__(self, domain: Domain, objects: dict[str, TypedName], atom: AtomNamer) -> None:
+    def __init__(self, domain: Domain, objects: dict[str, TypedName], atom: AtomNamer,
+                 deadline: Deadline | None = None) -> None:
         self.domain = domain
         self.objects = objects
         self.atom = atom
         self._of_type: dict[tuple[str, ...], list[str]] = {}
+        self.deadline = deadline or Deadline(None)
+        self.doing = "grounding"  # what is being grounded, for the time limit's message
 
     def of_type(self, types: tuple[str, ...]) -> list[str]:
         """The objects and constants (lower-case keys) of any of `types`, with subtypes."""
@@ -70,8 +87,46 @@ class FormulaGrounder:
     def bindings(self, variables: tuple[TypedName, ...],
                  binding: dict[str, str]) -> Iterator[dict[str, str]]:
         names = [v.name.text.lower() for v in variables]
+        poll, doing = self.deadline.poll, self._doing
         for values in product(*(self.of_type(v.types) for v in variables)):
+            poll(1, doing)
             yield {**binding, **dict(zip(names, values, strict=True))}
+
+    def _doing(self) -> str:
+        return self.doing
+
+    def instances(self, variables: tuple[TypedName, ...]) -> int:
+        """How many bindings a quantifier over `variables` has."""
+        return prod(len(self.of_type(v.types)) for v in variables)
+
+    def expansion_size(self, template: Condition | EffectTemplate) -> int:
+        """The ground literals a formula or a when/forall effect expands to before its
+        constants are propagated: a bound on the result, and the measure of the work."""
+        if isinstance(template, LiteralTemplate):
+            return 1
+        if isinstance(template, EffectTemplate):
+            inner = (sum(self.expansion_size(c) for c in template.condition)
+                     + len(template.add) + len(template.delete)
+                     + sum(self.expansion_size(n) for n in template.nested))
+            return self.instances(template.variables) * inner
+        inner = sum(self.expansion_size(p) for p in template.parts)
+        return self.instances(template.variables) * inner if template.variables else inner
+
+    def refuse_blow_up(self, templates: tuple[FormulaTemplate | EffectTemplate, ...],
+                       whose: str) -> None:
+        """Refuse (one line naming the largest formula) what would expand to more than
+        MAX_GROUND_LITERALS ground literals: it would take gigabytes, not an explanation."""
+        sizes = [self.expansion_size(t) for t in templates]
+        if sum(sizes) <= MAX_GROUND_LITERALS:
+            return
+        largest = max(range(len(sizes)), key=sizes.__getitem__)
+        kind = "effect" if isinstance(templates[largest], EffectTemplate) else "formula"
+        total = sum(sizes)
+        rest = f" ({total:,} with its other formulas and effects)" if total > sizes[largest] else ""
+        raise UnsupportedError(
+            f"{whose}: this {kind} would expand to {sizes[largest]:,} ground literals over the "
+            f"problem's objects{rest}, over the limit of {MAX_GROUND_LITERALS:,}",
+            templates[largest].location)
 
     def formula(self, template: Condition, binding: dict[str, str],
                 positive: bool = True) -> Ground:
@@ -96,8 +151,13 @@ class FormulaGrounder:
             kind = op if positive else ("or" if op == "and" else "and")
             return junction(kind, [self.formula(p, binding, positive) for p in template.parts])
         kind = "and" if (op == "forall") == positive else "or"
-        instances = [self.formula(template.parts[0], b, positive)
-                     for b in self.bindings(template.variables, binding)]
+        absorbing = kind == "or"
+        instances = []
+        for inner in self.bindings(template.variables, binding):
+            instance = self.formula(template.parts[0], inner, positive)
+            if isinstance(instance, bool) and instance == absorbing:
+                return absorbing  # the rest cannot change it: not expanded
+            instances.append(instance)
         return junction(kind, instances, quantified=True)
 
     def conjuncts(self, templates: tuple[Condition, ...] | list[FormulaTemplate],

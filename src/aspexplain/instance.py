@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from aspexplain.deadline import Deadline
 from aspexplain.task import Atom, Fact, Formula, Junction, Task
+
+_WRITING = "writing the plan's ASP instance"
 
 
 def quote(text: str) -> str:
@@ -22,9 +25,10 @@ def atom_term(atom: Atom) -> str:
 class _Nodes:
     """Numbers the and/or nodes of formulas, each distinct node once, and writes them."""
 
-    def __init__(self, lines: list[str]) -> None:
+    def __init__(self, lines: list[str], deadline: Deadline) -> None:
         self.lines = lines
         self.numbers: dict[Junction, int] = {}
+        self.deadline = deadline
 
     def term(self, formula: Formula) -> str:
         """The term for a formula: a fact term, or its node's number (written first)."""
@@ -32,6 +36,7 @@ class _Nodes:
             return fact_term(formula)
         number = self.numbers.get(formula)
         if number is None:
+            self.deadline.poll(1 + len(formula.parts), lambda: _WRITING)
             parts = [self.term(part) for part in formula.parts]
             number = self.numbers[formula] = len(self.numbers)
             self.lines.append(f"formula({number},{formula.kind}).")
@@ -39,12 +44,15 @@ class _Nodes:
         return str(number)
 
 
-def instance_facts(task: Task) -> str:
+def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
     """The instance: plan length, steps, fact universe, init, goal, preconditions and effects.
 
     The first line says what follows, every predicate with its arity, and where the format is
-    described, so a file of facts read on its own says what it is.
+    described, so a file of facts read on its own says what it is. Past `deadline`, polled as
+    the lines are made, a TimeLimitError.
     """
+    deadline = deadline or Deadline(None)
+    deadline.poll(len(task.atoms) + len(task.init), lambda: _WRITING)
     lines = [
         "% aspexplain facts: one valid plan as ASP instance facts: length/1, atom/1 (the fact "
         "universe), init/1, goal/1, and per step step/2, pre/2, add/2, del/2 "
@@ -56,11 +64,13 @@ def instance_facts(task: Task) -> str:
     if task.adl:
         lines.insert(1, "% beyond STRIPS: formula/2, part/2, pre_formula/2, goal_formula/1, "
                         "cond/2, cond_pre/3, cond_formula/3, cond_add/3, cond_del/3")
-    nodes = _Nodes(lines)
+    nodes = _Nodes(lines, deadline)
     lines += [f"goal({fact_term(f)})." for f in task.goal]
     lines += [f"goal_formula({nodes.term(f)})." for f in task.goal_formulas]
     for step in task.steps:
         t = step.index
+        deadline.poll(1 + len(step.precondition) + len(step.add) + len(step.delete)
+                      + len(step.conditional), lambda: _WRITING)
         lines.append(f"% step {t}")
         lines.append(f"step({t},{quote(str(step))}).")
         lines += [f"pre({fact_term(f)},{t})." for f in step.precondition]

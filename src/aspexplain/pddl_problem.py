@@ -3,6 +3,7 @@ objects, init, goal, and the names the files use without declaring them."""
 
 from __future__ import annotations
 
+from aspexplain.deadline import Deadline
 from aspexplain.errors import PDDLSemanticError, PDDLSyntaxError
 from aspexplain.pddl_adl import check_goal_formulas, formula_atoms
 from aspexplain.pddl_facts import GroundUses, read_init
@@ -25,8 +26,11 @@ from aspexplain.pddl_model import (
 from aspexplain.requirements import FeatureUses, read_requirements, refuse_section
 
 
-def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[str]]:
-    """Read a problem file against its domain; return it and any warnings."""
+def parse_problem(text: str, file: str, domain: Domain,
+                  deadline: Deadline | None = None) -> tuple[Problem, list[str]]:
+    """Read a problem file against its domain; return it and any warnings. A problem of a
+    hundred thousand objects takes seconds: `deadline` is polled after each section."""
+    deadline = deadline or Deadline(None)
     warnings: list[str] = []
     name, sections, define_location = read_define(text, file, "problem")
     domain_name = ""
@@ -84,6 +88,7 @@ def parse_problem(text: str, file: str, domain: Domain) -> tuple[Problem, list[s
             continue  # plan quality plays no part in the explanation
         else:
             refuse_section(section)
+        deadline.poll(len(section.items), lambda: f"reading {file}")
     if not seen_goal:
         raise PDDLSyntaxError("the problem has no (:goal ...) section", define_location)
     if not seen_init:

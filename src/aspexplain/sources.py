@@ -18,6 +18,7 @@ import re
 from pathlib import Path
 from typing import BinaryIO, NamedTuple
 
+from aspexplain.deadline import Deadline
 from aspexplain.errors import InputError, Location
 from aspexplain.grounding import ground
 from aspexplain.limits import DEFAULT_MAX_INPUT_MB as DEFAULT_MAX_INPUT_MB
@@ -34,6 +35,8 @@ _NUMBERED_PLAN = re.compile(r"sas_plan\.\d+")
 # how text starts, as opposed to a file name: a '(', a ';' comment, or a plan's `N:` prefix
 _TEXT_START = re.compile(r"\s*(?:[(;]|\d+(?:\.\d*)?\s*:)")
 STDIN_NAME = "<stdin>"
+# how much text read counts as one unit of work between two looks at the deadline
+_BYTES_PER_POLL_UNIT = 64
 
 
 class Text(NamedTuple):
@@ -152,13 +155,14 @@ def load(
     problem: Source | Text,
     plan: Source | Text,
     max_mb: float = DEFAULT_MAX_INPUT_MB,
+    deadline: Deadline | None = None,
 ) -> Loaded:
     """Parse domain, problem and plan, and ground the plan's steps.
 
     A `Path` is a file. A `str` is a file when it names one that exists; else it is the text
     itself when it spans lines or starts with '(' (or ';', or a plan's `N:`; for the plan, a
     blank string is the empty plan too); else it is a file that is missing. A `Text` was read
-    already (standard input).
+    already (standard input). Grounding the steps stops at `deadline` (a TimeLimitError).
     """
     # Reading makes millions of objects for a large problem and no reference cycles, so the
     # cycle collector, which would walk them all again each time a generation fills, is off
@@ -166,13 +170,17 @@ def load(
     collecting = gc.isenabled()
     gc.disable()
     try:
+        deadline = deadline or Deadline(None)
         domain_text = read_pddl(domain, "domain", max_mb)
         problem_text = read_pddl(problem, "problem", max_mb)
         parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
+        deadline.poll(len(domain_text.text) // _BYTES_PER_POLL_UNIT,
+                      lambda: f"reading {domain_text.name}")
         parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
-                                                         parsed_domain)
+                                                         parsed_domain, deadline)
         steps, plan_name = _plan_steps(plan, max_mb)
-        task = ground(parsed_domain, parsed_problem, steps)
+        deadline.poll(len(steps), lambda: f"reading {plan_name}")
+        task = ground(parsed_domain, parsed_problem, steps, deadline)
     finally:
         if collecting:
             gc.enable()

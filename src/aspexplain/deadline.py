@@ -67,9 +67,7 @@ class Deadline:
         """Stop the run (TimeLimitError) if the deadline has passed, `doing` saying where:
         for work before anything is decided, which has nothing to show when it is cut."""
         if self._over():
-            raise TimeLimitError(f"the time limit of {self.seconds or 0:g} s was reached "
-                                 f"while {doing}, before anything was decided (a larger "
-                                 "--timeout gives the run more time)")
+            raise self._stop(f"was reached while {doing}")
 
     def poll(self, work: int, doing: Callable[[], str]) -> None:
         """`check` once every POLL_EVERY units of `work` done since the last look; `doing`
@@ -80,7 +78,7 @@ class Deadline:
         if self._work >= POLL_EVERY:
             self._work = 0
             if self._over():
-                self.check(doing())
+                raise self._stop(f"was reached while {doing()}")
 
     def starting(self, work: int, seconds_per_unit: float, doing: str) -> None:
         """Before `work` units that cannot be polled (one call into Python's compiler): stop
@@ -89,9 +87,11 @@ class Deadline:
         if self.end is None or work < POLL_EVERY:
             return
         if self.end + GROUNDING_SLACK - time.monotonic() < work * seconds_per_unit:
-            raise TimeLimitError(f"the time limit of {self.seconds or 0:g} s leaves too little "
-                                 f"time for {doing}, before anything was decided (a larger "
-                                 "--timeout gives the run more time)")
+            raise self._stop(f"leaves too little time for {doing}")
+
+    def _stop(self, what: str) -> TimeLimitError:
+        return TimeLimitError(f"the time limit of {self.seconds or 0:g} s {what}, before "
+                              "anything was decided (a larger --timeout gives the run more time)")
 
     def earlier(self, seconds: float) -> Deadline:
         """This deadline moved `seconds` earlier (no limit stays no limit)."""

@@ -43,6 +43,9 @@ from aspexplain.task import Fact, Formula, Junction, Step, Task
 _Tree = tuple[bool, int, tuple["_Tree", ...]]
 # a formula compiled to a test of a state or set of literals (as bits)
 _Node = Callable[[int], bool]
+# what compiling costs per node and part of a formula (a forall of 64,000 two-literal ors,
+# 260,000 parts: 0.85 s)
+SECONDS_PER_COMPILED_PART = 4e-6
 
 
 def _compile(tree: _Tree) -> _Node:
@@ -129,8 +132,9 @@ class AdlLiterals(Literals):
         self._tree_size = 0
         tree = self._tree(formula)
         # Python compiles the whole tree in one call, which no poll can cut: it starts only
-        # when it fits in the time left (about 4 microseconds per part: n40's 64,000 or-nodes)
-        self.deadline.starting(self._tree_size, 4e-6, "compiling the plan's formulas")
+        # when it fits in the time left
+        self.deadline.starting(self._tree_size, SECONDS_PER_COMPILED_PART,
+                               "compiling the plan's formulas")
         return _compile(tree)
 
     def _tree(self, formula: Junction) -> _Tree:

@@ -184,8 +184,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "plan-explainer only the explanations are filtered, the links, "
                          "demanders and superfluous steps are always those of the whole plan")
     explain.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
-                         help="stop deciding demanders after this long; what is left undecided "
-                         f"is listed, and the exit code is {EXIT_TIMEOUT}")
+                         help="stop deciding demanders after this long, counted from the start; "
+                         "what is left undecided is listed, and the exit code is "
+                         f"{EXIT_TIMEOUT} (reached while still reading or grounding: one line, "
+                         "no output)")
     explain.add_argument("--lexicon", metavar="FILE",
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one)")

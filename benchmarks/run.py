@@ -19,7 +19,9 @@ against steps per domain. `large` does the same for
 `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
-reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1).
+reduction with 120 variables (--timeout 0.5) and the 1,000-toggle plan (--timeout 1); then,
+by the CLI from the start of the command, where the time goes before the search: a 3-level
+nested forall over 40 and 60 objects (--timeout 1, 2) and 100,000 objects (--timeout 1).
 `startup` times `aspexplain --version` and `aspexplain explain examples/coke` beside
 `python -c pass` (medians of 21).
 `why` times `explain --format json` with and without `--why` (witnesses) on the corpus, and
@@ -395,6 +397,44 @@ def overshoot() -> None:
               f"{after - limit:11.2f} {explanation.complete!s:>8}", flush=True)
 
 
+def _before_search_cases(folder: Path) -> list[tuple[str, float, list[str]]]:
+    """Issue 26's cases where the time went before the search: a 3-level nested forall over
+    40 and 60 objects, and a 1-step plan in a problem of 100,000 objects."""
+    nested = ("(define (domain nest) (:requirements :adl :typing) (:types t)\n"
+              " (:predicates (p ?a ?b - t) (q ?c - t) (done))\n"
+              " (:action go :parameters () :precondition (forall (?a - t) (forall (?b - t)\n"
+              "  (forall (?c - t) (or (p ?a ?b) (q ?c))))) :effect (done)))\n")
+    wide = ("(define (domain wide) (:requirements :strips) (:predicates (at ?x) (done))\n"
+            " (:action go :parameters (?x) :precondition (at ?x) :effect (done)))\n")
+    cases = []
+    for name, domain, n, fact, step, limit in (
+            ("forall-40", nested, 40, "q", "(go)", 1.0),
+            ("forall-60", nested, 60, "q", "(go)", 2.0),
+            ("objects-1e5", wide, 100_000, "at", "(go o0)", 1.0)):
+        paths = [folder / f"{name}-{file}" for file in ("domain.pddl", "problem.pddl", "plan")]
+        objects = " ".join(f"o{i}" for i in range(n))
+        facts = " ".join(f"({fact} o{i})" for i in range(n))
+        typed = " - t" if domain is nested else ""
+        paths[0].write_text(domain)
+        paths[1].write_text(f"(define (problem p) (:domain {domain.split()[2][:-1]}) "
+                            f"(:objects {objects}{typed})\n (:init {facts}) (:goal (done)))\n")
+        paths[2].write_text(step + "\n")
+        cases.append((name, limit, [str(path) for path in paths]))
+    return cases
+
+
+def before_search_overshoot() -> None:
+    """--timeout T from the start of the command (the CLI), when the time goes before the
+    search: wall seconds, peak memory and exit code (3: stopped by the limit)."""
+    print(f"{'case':12} {'timeout':>7} {'wall s':>7} {'overshoot s':>11} {'peak MB':>7} "
+          f"{'exit':>4}")
+    with tempfile.TemporaryDirectory() as folder:
+        for name, limit, paths in _before_search_cases(Path(folder)):
+            seconds, peak, code, _ = run_cli("explain", *paths, "--timeout", f"{limit:g}")
+            print(f"{name:12} {limit:7.1f} {seconds:7.2f} {seconds - limit:11.2f} {peak:7d} "
+                  f"{code:4d}", flush=True)
+
+
 def _corpus_rows(folder: Path) -> list[tuple[str, str, list[str]]]:
     """(domain, triple name, [domain, problem, plan paths]) for each line of INDEX.tsv."""
     rows = []
@@ -612,6 +652,7 @@ def main() -> int:
         repeats()
     if "timeout" in parts:
         overshoot()
+        before_search_overshoot()
     if "startup" in parts:
         startup()
     if "why" in parts:

@@ -63,7 +63,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     """Every demander of every step, and every superfluous step, into `decisions` (which the
     deadline may look at while they are found)."""
     deadline = deadline or Deadline(None)
-    lits = runs_for(task)
+    lits = runs_for(task, deadline)
     pool = WitnessPool(lits) if shortcuts else None
     decisions = Decisions() if decisions is None else decisions
     paths = decisions.paths

@@ -11,6 +11,7 @@ Public names: runs_for, Runs, StepTests, GreedyRuns, bits_of, ones.
 
 from __future__ import annotations
 
+from aspexplain.deadline import Deadline
 from aspexplain.runs.adl import AdlRuns
 from aspexplain.runs.numbering import bits_of, ones
 from aspexplain.runs.protocol import GreedyRuns, Runs, StepTests
@@ -20,6 +21,7 @@ from aspexplain.task import Task
 __all__ = ["GreedyRuns", "Runs", "StepTests", "bits_of", "ones", "runs_for"]
 
 
-def runs_for(task: Task) -> Runs:
-    """The runs of the task's semantics: ADL when it goes beyond STRIPS (task.adl)."""
-    return AdlRuns(task) if task.adl else StripsRuns(task)
+def runs_for(task: Task, deadline: Deadline | None = None) -> Runs:
+    """The runs of the task's semantics: ADL when it goes beyond STRIPS (task.adl), whose
+    compilation of the formulas polls `deadline`."""
+    return AdlRuns(task, deadline) if task.adl else StripsRuns(task)

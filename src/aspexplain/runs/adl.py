@@ -34,6 +34,7 @@ from bisect import bisect_left
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import NamedTuple
 
+from aspexplain.deadline import Deadline
 from aspexplain.runs.numbering import Numbered, bits_of
 from aspexplain.runs.protocol import by_the_runs
 from aspexplain.task import Fact, Formula, Junction, Step, Task
@@ -42,6 +43,9 @@ from aspexplain.task import Fact, Formula, Junction, Step, Task
 _Tree = tuple[bool, int, tuple["_Tree", ...]]
 # a formula compiled to a test of a state or set of literals (as bits)
 _Node = Callable[[int], bool]
+# what compiling costs per node and part of a formula (a forall of 64,000 two-literal ors,
+# 260,000 parts: 0.85 s)
+SECONDS_PER_COMPILED_PART = 4e-6
 
 
 def _compile(tree: _Tree) -> _Node:
@@ -88,8 +92,11 @@ class _Action(NamedTuple):
 class AdlRuns(Numbered):
     """The task with atoms numbered, its steps compiled to masks and formula nodes (Runs)."""
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, deadline: Deadline | None = None) -> None:
         super().__init__(task)
+        # compiling a formula of a million nodes takes seconds: polled per node (_tree)
+        self.deadline = deadline or Deadline(None)
+        self._tree_size = 0
         self.actions = [self._action(s) for s in task.steps]
         self.pre = [self._unbits(a.reads) for a in self.actions]
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
@@ -136,9 +143,17 @@ class AdlRuns(Numbered):
 
 
     def _node(self, formula: Junction) -> _Node:
-        return _compile(self._tree(formula))
+        self._tree_size = 0
+        tree = self._tree(formula)
+        # Python compiles the whole tree in one call, which no poll can cut: it starts only
+        # when it fits in the time left
+        self.deadline.starting(self._tree_size, SECONDS_PER_COMPILED_PART,
+                               "compiling the plan's formulas")
+        return _compile(tree)
 
     def _tree(self, formula: Junction) -> _Tree:
+        self._tree_size += 1 + len(formula.parts)
+        self.deadline.poll(1 + len(formula.parts), lambda: "compiling the plan's formulas")
         facts = [p for p in formula.parts if isinstance(p, Fact)]
         nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
         return formula.kind == "and", bits_of(self.literal_of[f] for f in facts), nodes

@@ -311,7 +311,7 @@ class StripsStep:
 
     def _missing(self) -> list[tuple[int, int]]:
         """The (at most two) goal facts the relaxed run without step t misses whose last
-        producers come first, with those producers: Literals.earliest_missing of the run's
+        producers come first, with those producers: StripsRuns.earliest_missing of the run's
         final literals, with the run made only as far as it takes to tell.
 
         The relaxed run removes nothing, so a goal literal is in its final literals exactly
@@ -394,7 +394,7 @@ class StripsStep:
         """Whether the greedy run from s_t with negation ^ 1 negated reaches the goal.
 
         It runs as the greedy run from s_t until a step reads the atom, or one that runs
-        writes it (Literals.departure). A write first makes the two runs equal from there on;
+        writes it (StripsRuns.departure). A write first makes the two runs equal from there on;
         a read first is where it starts, from that run's literals with the fact negated. The
         run from s_t is kept from the second question that gets here (for one alone, the
         question's own run stops early where that run could not: 3SAT's steps ask one each),

@@ -21,7 +21,7 @@ import random
 import time
 from dataclasses import dataclass
 
-from aspexplain.task import Atom, Fact, Step, Task
+from aspexplain.task.model import Atom, Fact, Step, Task
 
 
 @dataclass(frozen=True)

@@ -72,15 +72,15 @@ from families import (
     toggles,
 )
 
-from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.deadline import Deadline
-from aspexplain.decisions import decide_all
-from aspexplain.instance import instance_facts
-from aspexplain.render import to_text
-from aspexplain.reuse import WitnessPool
-from aspexplain.sources import load
-from aspexplain.task import Atom, Fact
+from aspexplain.decide.demanders import decide_all
+from aspexplain.decide.reuse import WitnessPool
+from aspexplain.show.render import to_text
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.task.model import Atom, Fact
+from aspexplain.task.sources import load
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -338,8 +338,8 @@ def _reading_cpu(domain: str, problem: str, plan: str) -> tuple[float, float]:
     cycle collection), and of the whole `load`: that, the plan, grounding and the task."""
     import gc
 
-    from aspexplain.pddl import parse_domain, parse_problem
-    from aspexplain.sources import read_pddl
+    from aspexplain.pddl.domain import parse_domain, parse_problem
+    from aspexplain.task.sources import read_pddl
 
     gc.disable()
     started = time.process_time()

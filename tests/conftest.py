@@ -13,7 +13,7 @@ from typing import ClassVar
 
 import pytest
 
-from aspexplain.decided import PATHS, Decisions
+from aspexplain.decide.decided import PATHS, Decisions
 
 # reference.assert_agrees asserts for the tests: let pytest show what differs, as in a test
 pytest.register_assert_rewrite("reference")

@@ -12,7 +12,7 @@ from __future__ import annotations
 from functools import cache
 
 from aspexplain.explanation import GOAL, INIT, CausalLink, Demander, Explanation, Link
-from aspexplain.task import Atom, Fact, Formula, Task
+from aspexplain.task.model import Atom, Fact, Formula, Task
 
 
 def support(formula: Formula, state: frozenset[Atom]) -> set[Fact]:

@@ -11,8 +11,8 @@ import pytest
 import aspexplain
 from aspexplain import GOAL, INIT
 from aspexplain.errors import InvalidPlanError, UnsupportedError
-from aspexplain.sources import load
-from aspexplain.task import Atom, Fact, Junction
+from aspexplain.task.model import Atom, Fact, Junction
+from aspexplain.task.sources import load
 from conftest import EXAMPLES, REPO, run_cli
 
 DOMAIN = """(define (domain d) (:requirements :adl) (:types thing ghost)

@@ -11,7 +11,7 @@ import pytest
 
 import aspexplain
 from aspexplain.explanation import Demander
-from aspexplain.render import to_plan_explainer
+from aspexplain.show.render import to_plan_explainer
 from conftest import EXAMPLES
 
 COKE = EXAMPLES / "coke"
@@ -96,7 +96,7 @@ def test_importing_the_package_does_not_import_clingo() -> None:
     import subprocess
     import sys
 
-    code = ("import sys, aspexplain, aspexplain.cli; "
+    code = ("import sys, aspexplain, aspexplain.cli.run; "
             "print(sorted(m for m in ('clingo', 'argparse', 'aspexplain.api') if m in sys.modules))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True)

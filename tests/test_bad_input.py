@@ -277,7 +277,7 @@ def _nested_domain(op: str, levels: int) -> str:
 
 @pytest.mark.parametrize("op", sorted(NESTING))
 def test_a_formula_past_the_nesting_limit_is_one_line(op: str, tmp_path: Path) -> None:
-    from aspexplain.pddl_forms import MAX_NESTING
+    from aspexplain.pddl.forms import MAX_NESTING
 
     text = _nested_domain(op, MAX_NESTING + 1)
     domain = tmp_path / "domain.pddl"
@@ -296,7 +296,7 @@ def test_a_formula_past_the_nesting_limit_is_one_line(op: str, tmp_path: Path) -
 def test_a_formula_at_the_nesting_limit_is_explained(tmp_path: Path) -> None:
     """The deepest shape: or and and alternating (nothing merges them), in the precondition,
     the goal and a when's condition, MAX_NESTING levels each, through every stage."""
-    from aspexplain.pddl_forms import MAX_NESTING
+    from aspexplain.pddl.forms import MAX_NESTING
 
     def alternating(levels: int, d: str = "?d") -> str:
         formula = f"(inFridge {d})"

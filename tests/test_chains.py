@@ -3,7 +3,7 @@
 from pathlib import Path
 
 from aspexplain import api
-from aspexplain.chains import goal_facts_served
+from aspexplain.words.chains import goal_facts_served
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 

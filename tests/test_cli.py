@@ -249,10 +249,10 @@ def test_the_version_is_the_installed_packages() -> None:
 
 def test_version_and_help_import_neither_the_reader_nor_clingo() -> None:
     # start-up time: the reader's model and clingo cost most of it, importlib.metadata 50 ms
-    check = ("import sys\nfrom aspexplain.cli import main\n"
+    check = ("import sys\nfrom aspexplain.cli.run import main\n"
              "for argv in (['--version'], ['--help'], ['explain', '--help']):\n"
              "    assert main(argv) == 0\n"
-             "heavy = {'aspexplain.sources', 'aspexplain.pddl', 'aspexplain.task', 'clingo',\n"
+             "heavy = {'aspexplain.task.sources', 'aspexplain.pddl.domain', 'aspexplain.task.model', 'clingo',\n"
              "         'importlib.metadata'}\n"
              "print(sorted(heavy & set(sys.modules)))\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,

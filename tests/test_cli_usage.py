@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from aspexplain.cli import main
+from aspexplain.cli.run import main
 from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"

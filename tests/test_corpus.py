@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from aspexplain.api import explain_task
-from aspexplain.sources import load
-from aspexplain.validate import validate
+from aspexplain.task.sources import load
+from aspexplain.task.validate import validate
 from conftest import Triple, corpus_triples, needs_corpus
 from reference import assert_agrees
 

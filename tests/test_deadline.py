@@ -13,14 +13,14 @@ from collections.abc import Callable
 import pytest
 
 from aspexplain import deadline as deadline_module
-from aspexplain import solver
 from aspexplain.api import explain_task
 from aspexplain.deadline import Deadline
-from aspexplain.instance import instance_facts
-from aspexplain.runs.necessity import necessary_steps
-from aspexplain.runs.strips import StripsRuns, StripsStep
-from aspexplain.sources import load
-from aspexplain.task import Task
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.task.model import Task
+from aspexplain.task.runs.necessity import necessary_steps
+from aspexplain.task.runs.strips import StripsRuns, StripsStep
+from aspexplain.task.sources import load
 from conftest import EXAMPLES, REPO
 
 sys.path.insert(0, str(REPO / "benchmarks"))
@@ -101,7 +101,7 @@ def _wide_task(width: int) -> Task:
 
 
 def test_questions_of_one_step_stop_at_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
-    from aspexplain import decisions
+    from aspexplain.decide import demanders as decisions
 
     task = _wide_task(200)
     asked: list[int] = []

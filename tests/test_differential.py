@@ -15,11 +15,11 @@ from dataclasses import dataclass
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from aspexplain import solver
 from aspexplain.api import explain_task
-from aspexplain.decided import PATHS, Decisions
-from aspexplain.sources import load
-from aspexplain.validate import validate
+from aspexplain.decide.decided import PATHS, Decisions
+from aspexplain.solve import solver
+from aspexplain.task.sources import load
+from aspexplain.task.validate import validate
 from conftest import DATA, PathsTaken
 from reference import assert_agrees
 

@@ -20,11 +20,11 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.api import explain_task
-from aspexplain.decided import PATHS, Decisions
+from aspexplain.decide.decided import PATHS, Decisions
 from aspexplain.explanation import Explanation
-from aspexplain.sources import load
-from aspexplain.task import Task
-from aspexplain.validate import validate
+from aspexplain.task.model import Task
+from aspexplain.task.sources import load
+from aspexplain.task.validate import validate
 from conftest import DATA, PathsTaken, run_cli
 from reference import assert_agrees
 

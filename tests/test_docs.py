@@ -176,14 +176,15 @@ def test_readme_usage_commands_run_with_the_documented_exit_code(command: str, c
 
 
 def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
-    from aspexplain import cli_parser, exitcodes
+    from aspexplain import exitcodes
+    from aspexplain.cli import parser as cli_parser
     from test_bad_input import documented_exit_codes
 
     constants = {value for name, value in vars(exitcodes).items() if name.startswith("EXIT_")}
     assert documented_exit_codes() == constants
     assert set(cli_parser._EXIT_MEANINGS) == constants  # what each command's --help lists
     source = "\n".join((REPO / "src" / "aspexplain" / name).read_text()
-                       for name in ("cli.py", "cli_parser.py", "__main__.py"))
+                       for name in ("cli/run.py", "cli/parser.py", "__main__.py"))
     assert not re.search(r"(return|exit\(|exit_code =)\s*\d", source), \
         "exit codes are written as EXIT_* constants only"
     errors = (REPO / "src" / "aspexplain" / "errors.py").read_text()
@@ -246,9 +247,9 @@ def _witness_commands(folder: Path) -> list[str]:
 def test_asp_readme_witness_commands_give_the_python_answers(example: str,
                                                             tmp_path: Path) -> None:
     from aspexplain.api import explain_task
-    from aspexplain.minimize import minimize_task
-    from aspexplain.sources import load
-    from aspexplain.why import demander_witnesses, fact_index
+    from aspexplain.decide.minimize import minimize_task
+    from aspexplain.task.sources import load
+    from aspexplain.words.why import demander_witnesses, fact_index
     from conftest import DATA
     from reference import Reference
 

@@ -11,10 +11,10 @@ from pathlib import Path
 import clingo
 import pytest
 
-from aspexplain.encodings import encoding
-from aspexplain.instance import fact_term, instance_facts
-from aspexplain.sources import load
-from aspexplain.task import Atom, Fact
+from aspexplain.solve.encodings import encoding
+from aspexplain.solve.instance import fact_term, instance_facts
+from aspexplain.task.model import Atom, Fact
+from aspexplain.task.sources import load
 from conftest import DATA, EXAMPLES, corpus_triples
 
 DENSE_MAX_STEPS = 60  # demanders.lp asks about every fact before every step

@@ -8,7 +8,7 @@ import json
 import pytest
 
 import aspexplain
-from aspexplain.summary import NAMED
+from aspexplain.words.summary import NAMED
 from conftest import CORPUS, DATA, EXAMPLES, corpus_triples, needs_corpus, run_cli
 
 FOCUS = DATA / "focus"

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.cli import EXIT_INTERNAL, main
+from aspexplain.cli.run import EXIT_INTERNAL, main
 from conftest import CORPUS, EXAMPLES, REPO, corpus_triples
 from test_bad_input import documented_exit_codes
 

@@ -19,7 +19,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import aspexplain
-from aspexplain import cli, jsontext
+from aspexplain.cli import run as cli
 from aspexplain.explanation import (
     GOAL,
     INIT,
@@ -30,10 +30,11 @@ from aspexplain.explanation import (
     StepExplanation,
     _consumer_key,
 )
-from aspexplain.lexicon import Lexicon
-from aspexplain.render import to_json, write_json, write_plan_explainer
-from aspexplain.sources import load
-from aspexplain.summary import summarize
+from aspexplain.show import jsontext
+from aspexplain.show.render import to_json, write_json, write_plan_explainer
+from aspexplain.task.sources import load
+from aspexplain.words.lexicon import Lexicon
+from aspexplain.words.summary import summarize
 from conftest import EXAMPLES, REPO
 
 sys.path.insert(0, str(REPO / "benchmarks"))

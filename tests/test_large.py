@@ -7,8 +7,8 @@ from __future__ import annotations
 import pytest
 
 from aspexplain.api import explain_task
-from aspexplain.sources import load
-from aspexplain.validate import validate
+from aspexplain.task.sources import load
+from aspexplain.task.validate import validate
 from conftest import CORPUS_LARGE, Triple, corpus_triples
 
 TRIPLES = corpus_triples(CORPUS_LARGE)

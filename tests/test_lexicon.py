@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 import aspexplain
-from aspexplain.lexicon import LexiconError, fill
+from aspexplain.words.lexicon import LexiconError, fill
 from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"

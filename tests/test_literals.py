@@ -6,8 +6,8 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.runs.strips import StripsRuns
-from aspexplain.task import Atom, Fact, Step, Task
+from aspexplain.task.model import Atom, Fact, Step, Task
+from aspexplain.task.runs.strips import StripsRuns
 
 ATOMS = tuple(Atom("p", (str(i),)) for i in range(6))
 

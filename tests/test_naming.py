@@ -1,4 +1,4 @@
-"""The default wording without a lexicon (aspexplain.naming), and `aspexplain lexicon`.
+"""The default wording without a lexicon (aspexplain.words.naming), and `aspexplain lexicon`.
 
 Goldens: one paragraph of each corpus domain and every example with its lexicon removed, in
 tests/data/default-wording/; starter lexicons in tests/data/lexicon/. A starter lexicon loaded
@@ -16,8 +16,8 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.lexicon import _check_phrase
-from aspexplain.naming import action_template, gerund, predicate_template, words
+from aspexplain.words.lexicon import _check_phrase
+from aspexplain.words.naming import action_template, gerund, predicate_template, words
 from conftest import CORPUS, DATA, EXAMPLES, REPO, run_cli
 from test_examples import RUNS
 
@@ -209,7 +209,7 @@ def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
 
 
 def test_a_verb_in_the_third_person_negates_by_its_base_form() -> None:
-    from aspexplain.naming import predicate_template
+    from aspexplain.words.naming import predicate_template
 
     assert predicate_template("owns", 2, False) == "{0} does not own {1}"
     assert predicate_template("has", 2, False) == "{0} does not have {1}"

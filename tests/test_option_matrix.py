@@ -18,8 +18,8 @@ from pathlib import Path
 
 import pytest
 
-from aspexplain.cli import main
-from aspexplain.cli_parser import build_parser
+from aspexplain.cli.parser import build_parser
+from aspexplain.cli.run import main
 from conftest import DATA
 
 MATRIX = DATA / "option-matrix"

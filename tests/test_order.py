@@ -9,7 +9,7 @@ from bisect import bisect_left
 import clingo
 import pytest
 
-from aspexplain.encodings import encoding
+from aspexplain.solve.encodings import encoding
 
 
 def _last_before(sets: dict[str, list[int]], queries: list[tuple[str, int]],

@@ -20,6 +20,6 @@ def test_wheel_ships_the_encodings(tmp_path: Path) -> None:
     assert {f"aspexplain/{name}" for name in encodings} <= names
     assert "aspexplain/py.typed" in names
     assert "aspexplain/asp/decide.lp" in names
-    templates = {f"aspexplain/templates/{name}"
+    templates = {f"aspexplain/show/templates/{name}"
                  for name in ("report.html", "step.html", "report.css", "report.js")}
     assert templates <= names  # the report's page, style and script

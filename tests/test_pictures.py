@@ -18,10 +18,10 @@ import pytest
 
 import aspexplain
 from aspexplain.api import explain_task
-from aspexplain.lexicon import Lexicon
-from aspexplain.pictures import fact_phrases, link_arcs
-from aspexplain.report import ReportExtras, to_html
-from aspexplain.sources import load
+from aspexplain.show.pictures import fact_phrases, link_arcs
+from aspexplain.show.report import ReportExtras, to_html
+from aspexplain.task.sources import load
+from aspexplain.words.lexicon import Lexicon
 from conftest import CORPUS, DATA, EXAMPLES, REPO, needs_corpus, run_cli
 from test_examples import RUNS, golden_args
 
@@ -300,7 +300,7 @@ def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -
 
 def test_plans_of_up_to_7_steps_are_labelled_longer_ones_compact() -> None:
     """As the README says: a plan of more than 7 steps is drawn compact."""
-    from aspexplain.timeline import layout_of
+    from aspexplain.show.timeline import layout_of
 
     assert layout_of(7).labelled and not layout_of(8).labelled
 

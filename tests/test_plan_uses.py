@@ -7,11 +7,11 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from aspexplain import solver
-from aspexplain.instance import instance_facts
-from aspexplain.plan_uses import plan_uses_facts
-from aspexplain.sources import load
-from aspexplain.task import Task
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.solve.plan_uses import plan_uses_facts
+from aspexplain.task.model import Task
+from aspexplain.task.sources import load
 from conftest import CORPUS_ADL, EXAMPLES, Triple, corpus_triples
 from test_differential_adl import RandomPlan, random_plans
 

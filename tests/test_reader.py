@@ -17,9 +17,9 @@ from aspexplain.errors import (
     PlanError,
     UnsupportedError,
 )
-from aspexplain.plan import parse_compact, parse_plan_file
-from aspexplain.sexpr import Source
-from aspexplain.sources import load
+from aspexplain.pddl.plan import parse_compact, parse_plan_file
+from aspexplain.pddl.sexpr import Source
+from aspexplain.task.sources import load
 from conftest import DATA, EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"

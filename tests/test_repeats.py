@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 import aspexplain
-from aspexplain.verbalize import steps_phrase
+from aspexplain.words.verbalize import steps_phrase
 from conftest import REPO, run_cli
 
 sys.path.insert(0, str(REPO / "benchmarks"))
@@ -77,9 +77,9 @@ def test_steps_phrase() -> None:
 def test_links_lp_for_the_command_line_spells_out_the_same_links() -> None:
     import clingo
 
-    from aspexplain.encodings import encoding
-    from aspexplain.instance import fact_term, instance_facts
-    from aspexplain.sources import load
+    from aspexplain.solve.encodings import encoding
+    from aspexplain.solve.instance import fact_term, instance_facts
+    from aspexplain.task.sources import load
 
     loaded = load(DOMAIN, PROBLEM, toggles(5))
     explanation = aspexplain.explain(DOMAIN, PROBLEM, toggles(5))

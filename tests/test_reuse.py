@@ -7,13 +7,14 @@ from collections.abc import Callable
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain import decisions, solver
-from aspexplain.decisions import decide_all
-from aspexplain.instance import instance_facts
-from aspexplain.reuse import WitnessPool
-from aspexplain.runs import runs_for
-from aspexplain.sources import load
-from aspexplain.task import Atom, Fact
+from aspexplain.decide import demanders as decisions
+from aspexplain.decide.demanders import decide_all
+from aspexplain.decide.reuse import WitnessPool
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.task.model import Atom, Fact
+from aspexplain.task.runs import runs_for
+from aspexplain.task.sources import load
 from conftest import corpus_triples, needs_corpus
 from reference import Reference
 from test_differential import RandomPlan, random_plans

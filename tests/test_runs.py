@@ -16,9 +16,9 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.runs.strips import StripsRuns, StripsStep
-from aspexplain.runs.traces import GreedyTrace
-from aspexplain.sources import load
+from aspexplain.task.runs.strips import StripsRuns, StripsStep
+from aspexplain.task.runs.traces import GreedyTrace
+from aspexplain.task.sources import load
 from test_differential import ATOMS, RandomPlan, _pddl_literal, random_plans
 
 

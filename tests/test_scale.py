@@ -10,10 +10,10 @@ import sys
 import pytest
 
 import aspexplain
-from aspexplain import progress as progress_module
 from aspexplain.api import explain_task
-from aspexplain.progress import ProgressBar
-from aspexplain.sources import load
+from aspexplain.show import progress as progress_module
+from aspexplain.show.progress import ProgressBar
+from aspexplain.task.sources import load
 from conftest import REPO, Triple, corpus_triples, needs_corpus, run_cli
 from reference import Reference
 

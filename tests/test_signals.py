@@ -4,7 +4,7 @@ SIGINT is sent at several delays after `main` has begun: its first act is `impor
 which an audit hook (installed by a `sitecustomize`) reports through a pipe. Every import of
 weight (argparse, the API, clingo) comes after that point, inside `main`'s handling. Before it
 run only Python's start-up, runpy or pip's console-script wrapper, and the package's and
-`aspexplain.cli`'s own few lines, which import nothing but `aspexplain.exitcodes`; waiting for
+`aspexplain.cli.run`'s own few lines, which import nothing but `aspexplain.exitcodes`; waiting for
 the marker keeps the test deterministic when the machine is loaded. For the signal that must
 find the run still starting, the hook also holds the child there until the signal has been
 sent: on a loaded machine the test itself could otherwise be kept from running until the child
@@ -139,7 +139,8 @@ def test_sigint_while_clingo_searches_is_one_line_exit_130(hook: Path, tmp_path:
 def test_an_interrupt_python_cannot_raise_still_ends_the_run_in_one_line() -> None:
     # a Ctrl-C inside an import lock's weakref callback reaches sys.unraisablehook instead of
     # main; it must end the run the same way, not print "Exception ignored" and go on
-    check = ("import sys\nfrom types import SimpleNamespace\nfrom aspexplain import cli\n"
+    check = ("import sys\nfrom types import SimpleNamespace\n"
+             "from aspexplain.cli import run as cli\n"
              "cli._unraisable(SimpleNamespace(exc_value=KeyboardInterrupt()))\n"
              "print('went on')\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
@@ -150,7 +151,8 @@ def test_an_interrupt_inside_a_call_clingo_makes_into_python_stops_the_solve() -
     # clingo calls Python during a solve (each model, and the statistics at its end); a
     # KeyboardInterrupt raised there made clingo end the process ("going to terminate",
     # exit 1). The Ctrl-C lands in such a call here, at the statistics, every time.
-    check = ("import os, signal, clingo\nfrom aspexplain import cli, solver\n"
+    check = ("import os, signal, clingo\nfrom aspexplain.cli import run as cli\n"
+             "from aspexplain.solve import solver\n"
              "signal.signal(signal.SIGINT, cli._interrupt)\n"
              "control = clingo.Control(['0'])\n"
              "control.add('base', [], '{a; b}.')\n"

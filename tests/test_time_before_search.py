@@ -17,11 +17,11 @@ from aspexplain import deadline as deadline_module
 from aspexplain.api import explain_task
 from aspexplain.deadline import POLL_EVERY, Deadline
 from aspexplain.errors import EXIT_TIMEOUT, TimeLimitError, UnsupportedError
-from aspexplain.grounding_adl import MAX_GROUND_LITERALS
-from aspexplain.instance import instance_facts
-from aspexplain.runs import adl as adl_runs
-from aspexplain.runs.adl import AdlRuns
-from aspexplain.sources import load
+from aspexplain.solve.instance import instance_facts
+from aspexplain.task.grounding_adl import MAX_GROUND_LITERALS
+from aspexplain.task.runs import adl as adl_runs
+from aspexplain.task.runs.adl import AdlRuns
+from aspexplain.task.sources import load
 from conftest import EXAMPLES, run_cli
 
 NESTED = """(define (domain nest) (:requirements :adl :typing)

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 import aspexplain
-from aspexplain.lexicon import words_of
+from aspexplain.words.lexicon import words_of
 from conftest import CORPUS, DATA, EXAMPLES, corpus_triples, run_cli
 
 BLOCKS_GOLDEN = DATA / "blocks-p01.expected.txt"
@@ -160,9 +160,9 @@ def test_a_step_whose_questions_are_undecided_says_so(monkeypatch: pytest.Monkey
 def test_undecided_facts_are_named_in_their_step_and_counted_past_three() -> None:
     from aspexplain.api import explain_task
     from aspexplain.explanation import Demander
-    from aspexplain.lexicon import Lexicon
-    from aspexplain.sources import load
-    from aspexplain.verbalize import Words, explanations
+    from aspexplain.task.sources import load
+    from aspexplain.words.lexicon import Lexicon
+    from aspexplain.words.verbalize import Words, explanations
 
     task = load(DOOR / "domain.pddl", DOOR / "problem.pddl", DOOR / "plan").task
     complete = explain_task(task)

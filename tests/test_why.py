@@ -10,9 +10,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from aspexplain.api import explain_task
-from aspexplain.chains import goal_facts_served
-from aspexplain.minimize import minimize_task
-from aspexplain.sources import load
+from aspexplain.decide.minimize import minimize_task
+from aspexplain.task.sources import load
+from aspexplain.words.chains import goal_facts_served
 from conftest import DATA, EXAMPLES, REPO, Triple, corpus_triples, needs_corpus, run_cli
 from reference import Reference
 from test_differential import RandomPlan, random_plans
@@ -204,7 +204,7 @@ def test_readme_why_session_is_what_why_prints() -> None:
 
 
 def test_a_gerund_phrase_reads_as_a_counterfactual() -> None:
-    from aspexplain.counterfactual import condition
+    from aspexplain.words.counterfactual import condition
 
     assert condition("the robot holding the cup", True) == "the robot already been holding the cup"
     assert condition("the robot not holding the cup", False) == "the robot not been holding the cup"

@@ -13,15 +13,15 @@ import json
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from aspexplain import solver
 from aspexplain.api import explain_task
+from aspexplain.decide.witness import witnesses
 from aspexplain.errors import InvalidPlanError
-from aspexplain.instance import instance_facts
-from aspexplain.sources import load
-from aspexplain.task import Atom, Fact, Task
-from aspexplain.validate import validate
-from aspexplain.why import demander_witnesses, fact_index
-from aspexplain.witness import witnesses
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.task.model import Atom, Fact, Task
+from aspexplain.task.sources import load
+from aspexplain.task.validate import validate
+from aspexplain.words.why import demander_witnesses, fact_index
 from conftest import CORPUS_ADL, EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
 from reference import Reference
 from test_differential import RandomPlan, random_plans

@@ -1,7 +1,7 @@
 """aspexplain: explain a task plan step by step with E-links and D-links computed in ASP.
 
 The public names are loaded on first use (PEP 562), not when the package is imported: the
-command line (`aspexplain.cli`) is reached through this package, and it must be able to turn a
+command line (`aspexplain.cli.run`) is reached through this package, and it must be able to turn a
 Ctrl-C during start-up into one line and exit 130. That is only possible once its `main` runs,
 so everything before it, this file included, imports nothing heavy (clingo takes most of the
 start-up time).

@@ -2,7 +2,7 @@
 
 import sys
 
-from aspexplain.cli import main
+from aspexplain.cli.run import main
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -6,10 +6,9 @@ from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from pathlib import Path
 
-from aspexplain import solver
 from aspexplain.deadline import SECONDS_PER_DEMANDER, Deadline, grounding_estimate
-from aspexplain.decided import Decisions
-from aspexplain.decisions import decide_all
+from aspexplain.decide.decided import Decisions
+from aspexplain.decide.demanders import decide_all
 from aspexplain.errors import positive_limit
 from aspexplain.explanation import (
     GOAL,
@@ -22,13 +21,14 @@ from aspexplain.explanation import (
     Producer,
     StepSpan,
 )
-from aspexplain.instance import instance_facts
-from aspexplain.lexicon import LEXICON_NAME, Lexicon, load_lexicon
-from aspexplain.sources import Loaded, Source, load
-from aspexplain.task import Fact, Task
-from aspexplain.validate import validate
-from aspexplain.verbalize import causal_explanations, explanations
-from aspexplain.windows import INIT_PRODUCER, Windows
+from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
+from aspexplain.solve.windows import INIT_PRODUCER, Windows
+from aspexplain.task.model import Fact, Task
+from aspexplain.task.sources import Loaded, Source, load
+from aspexplain.task.validate import validate
+from aspexplain.words.lexicon import LEXICON_NAME, Lexicon, load_lexicon
+from aspexplain.words.verbalize import causal_explanations, explanations
 
 
 def _producer(raw: int) -> Producer:

@@ -1,0 +1,418 @@
+"""The command line: `aspexplain explain|validate|facts|report|minimize (DOMAIN PROBLEM PLAN |
+FOLDER)`, `aspexplain why (DOMAIN PROBLEM PLAN | FOLDER) STEP` (the options of why, minimize
+and explain --why: `cli_why.py`), and `aspexplain lexicon DOMAIN [PROBLEM]` (its options and
+those of the wording: `cli_words.py`). The parser, its help and exit codes: `cli_parser.py`.
+
+Start-up is guarded: at the top this module imports only what costs nothing, and `main`
+installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
+at any moment ends with one line and exit 130, not a traceback. The options are checked as
+argparse parses them, before any input is read. Output is flushed inside `main`, so a full
+disk or a closed pipe is seen there too.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from aspexplain.cli.parser import STDIN, build_parser
+from aspexplain.exitcodes import (
+    EXIT_BAD_INPUT,
+    EXIT_BROKEN_PIPE,
+    EXIT_INTERNAL,
+    EXIT_INTERRUPTED,
+    EXIT_IO,
+    EXIT_OK,
+    EXIT_TIMEOUT,
+)
+
+TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
+if TYPE_CHECKING:
+    import argparse
+    from collections.abc import Sequence
+
+    from aspexplain.deadline import Deadline
+    from aspexplain.task.sources import Loaded
+
+__all__ = ["EXIT_INTERNAL", "build_parser", "main"]
+
+
+
+def _check_usage(arguments: argparse.Namespace) -> None:
+    """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain.cli import why as cli_why
+    from aspexplain.cli import words as cli_words
+
+    if cli_words.check_usage(arguments):
+        _refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
+        return
+    command = arguments.command_parser
+    inputs = arguments.inputs
+    cli_why.take_step(arguments)
+    if len(inputs) not in (1, 3):
+        command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+    _refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))
+    if inputs.count(STDIN) > 1:
+        command.error("at most one of DOMAIN, PROBLEM and PLAN can be '-' (standard input)")
+    if inputs == [STDIN]:
+        command.error("'-' (standard input) can be DOMAIN, PROBLEM or PLAN, not a FOLDER")
+    if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
+        command.error("--format plan-explainer holds D- and E-links, which --links causal does "
+                      "not compute: use --format json or text with --links causal")
+    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
+        command.error("--format dot draws the whole plan: it does not go with --step")
+    from aspexplain.cli import usage as cli_usage
+
+    cli_usage.check(arguments)
+
+
+# what to give instead of an empty argument, by the argument
+_BLANK_HINTS = {"PLAN": " (the empty plan is an empty file)",
+                "--lexicon": " (--no-lexicon words without one)",
+                "-o": " (standard output is '-', the default)"}
+
+
+def _refuse_blank(arguments: argparse.Namespace, roles: tuple[str, ...]) -> None:
+    """An empty or blank file argument is a slip (`"$PLAN"` with PLAN unset), not the empty
+    plan nor the current folder: refuse it, naming the argument (a blank name that exists is a
+    file, as any name that exists is). An output name too long for any file is refused here
+    too, before a report is computed for it (an input's is, as it is read)."""
+    import errno
+    import os
+
+    from aspexplain.errors import cut
+
+    named = list(zip(roles, arguments.inputs, strict=False))
+    named += [(option, getattr(arguments, attribute, None))
+              for option, attribute in (("--lexicon", "lexicon"), ("-o", "output"))]
+    for role, name in named:
+        if name is None or name == STDIN:
+            continue
+        try:
+            os.lstat(name)
+            exists = True
+        except OSError as error:
+            exists = False
+            if role == "-o" and error.errno == errno.ENAMETOOLONG:
+                arguments.command_parser.error(f"-o {cut(name, 60)}: the name is too long for "
+                                               f"a file ({len(name):,} characters)")
+        if not name.strip() and not exists:
+            arguments.command_parser.error(
+                f"{role} {name!r} is {'blank' if name else 'empty'}, so it names no file"
+                + _BLANK_HINTS.get(role, ""))
+
+
+def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
+    from pathlib import Path
+
+    from aspexplain.errors import InputError, Location
+    from aspexplain.task.sources import STDIN_NAME, Text, folder_triple, load, read_stream
+
+    if len(inputs) == 1:
+        return load(*folder_triple(Path(inputs[0])), max_mb, deadline)
+    if STDIN in inputs and sys.stdin is None:  # started with standard input closed (<&-)
+        raise InputError("is closed, so '-' has nothing to read", Location(STDIN_NAME))
+    sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
+                                 for name in inputs]
+    return load(*sources, max_mb, deadline)
+
+
+def _write(text: str) -> None:
+    """Write to stdout and flush now, so a write error is seen here, not at exit."""
+    if sys.stdout is None:  # started with standard output closed (>&-)
+        raise _OutputError("standard output is closed", ValueError("closed"))
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except OSError as error:
+        raise _OutputError(error.strerror or str(error), error) from None
+    except UnicodeEncodeError as error:
+        raise _OutputError(f"standard output's encoding ({error.encoding}) cannot encode "
+                           f"{error.object[error.start:error.end]!r}; set PYTHONIOENCODING=utf-8",
+                           error) from None
+
+
+class _OutputError(Exception):
+    """Standard output cannot be written (a full disk, a closed pipe): the user's environment."""
+
+    def __init__(self, message: str, error: Exception) -> None:
+        super().__init__(message)
+        self.error = error
+
+
+def _run(arguments: argparse.Namespace) -> int:
+    from aspexplain.cli import words as cli_words
+    from aspexplain.deadline import Deadline
+    from aspexplain.task.validate import validate
+
+    # --timeout counts from here, before any input is read: grounding polls it too
+    deadline = Deadline(getattr(arguments, "timeout", None))
+    command = arguments.command_parser
+    if arguments.command == "lexicon":
+        lexicon, warnings = cli_words.starter(arguments, sys.stdin)
+        for warning in warnings:
+            _say(f"warning: {warning}")
+        _write(lexicon)
+        return EXIT_OK
+    loaded = _load(arguments.inputs, arguments.max_input_mb, deadline)
+    for warning in loaded.warnings:
+        _say(f"warning: {warning}")
+    steps = len(loaded.task.steps)
+    if getattr(arguments, "step", None) is not None and arguments.step >= steps:
+        command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
+                      if steps else f"--step {arguments.step}: the plan has no steps")
+    cli_words.check_focus(arguments, loaded)
+    validate(loaded.task, loaded.plan_name)
+    if arguments.command == "validate":
+        _write("valid\n")
+        return EXIT_OK
+    if arguments.command == "facts":
+        from aspexplain.solve.instance import instance_facts
+
+        _write(instance_facts(loaded.task))
+        return EXIT_OK
+    if arguments.command == "why":
+        from aspexplain.cli import why as cli_why
+
+        cli_why.why(arguments, loaded, _write, _say)
+        return EXIT_OK
+    if arguments.command == "minimize":
+        from aspexplain.cli import why as cli_why
+
+        return EXIT_OK if cli_why.minimize(arguments, loaded, _write, _say) else EXIT_TIMEOUT
+    if arguments.command == "report":
+        return _report(arguments, loaded, deadline)
+    return _explain(arguments, loaded, deadline)
+
+
+def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
+    from aspexplain.api import explain_task
+    from aspexplain.cli import usage as cli_usage
+    from aspexplain.cli.words import chosen_words
+    from aspexplain.show.progress import ProgressBar
+    from aspexplain.show.render import (
+        superfluous_warnings,
+        to_text,
+        undecided_text,
+        write_json,
+        write_plan_explainer,
+    )
+
+    lexicon = cli_usage.lexicon(arguments, loaded)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress, causal_only=arguments.links == "causal",
+                                   causal_words=arguments.links == "causal", deadline=deadline)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    from aspexplain.cli import why as cli_why
+    from aspexplain.cli import words as cli_words
+
+    explanation = cli_words.ordered(arguments, explanation, loaded, lexicon)
+    explanation, found = cli_why.with_why(arguments, loaded, explanation, lexicon)
+    entries = (explanation.causal_explanations if arguments.links == "causal"
+               else explanation.explanations)
+    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
+    output = ""  # JSON is written as it is made: its links can be quadratic in the plan
+    if arguments.format == "json" and found is not None:
+        cli_why.write_witness_json(explanation, entries, summary, loaded, found, _write)
+    elif arguments.format == "json":
+        write_json(explanation, entries, summary, _write)
+    elif arguments.format == "plan-explainer":
+        write_plan_explainer(explanation, entries, _write)
+    elif arguments.format == "dot":
+        from aspexplain.show.dot import to_dot
+        from aspexplain.show.pictures import fact_phrases
+
+        output = to_dot(explanation, fact_phrases(loaded.task, lexicon),
+                        causal=arguments.links == "causal")
+    elif summary is not None:
+        output = to_text([summary]) + undecided_text(explanation)
+    else:
+        output = to_text(entries) + undecided_text(explanation)
+    _write(output)
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
+    """The HTML report, to standard output or to the file of -o."""
+    from pathlib import Path
+
+    from aspexplain.api import explain_task
+    from aspexplain.cli import usage as cli_usage
+    from aspexplain.show.pictures import fact_phrases
+    from aspexplain.show.progress import ProgressBar
+    from aspexplain.show.render import superfluous_warnings
+    from aspexplain.show.report import ReportExtras, to_html
+    from aspexplain.words.summary import summarize
+
+    lexicon = cli_usage.lexicon(arguments, loaded)
+    with ProgressBar() as progress:
+        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                                   progress=progress, deadline=deadline)
+    for warning in superfluous_warnings(explanation):
+        _say(warning)
+    title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
+    notes: dict[int, list[str]] = {}
+    if arguments.why:
+        from aspexplain.words.why import counterfactuals, demander_witnesses
+
+        found = demander_witnesses(loaded.task, explanation)
+        notes = {step: [sentence.text for sentence in sentences] for step, sentences in
+                 counterfactuals(explanation, loaded.task, lexicon, found).items()}
+    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text,
+                          step_notes=notes)
+    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
+    if arguments.output == STDIN:
+        _write(page)
+    else:
+        try:
+            Path(arguments.output).write_text(page, encoding="utf-8")
+        except OSError as error:
+            raise _OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided in the report")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _silence_stdout() -> None:
+    """After a write error, send what is still buffered to /dev/null, so the interpreter's own
+    flush at exit does not fail again and print 'Exception ignored' (Python's signal docs)."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # not a real file (in-process callers)
+        pass
+
+
+def _say(message: str) -> None:
+    """One line on stderr, whatever its encoding; if stderr is gone, the exit code is all
+    that is left."""
+    import contextlib
+
+    from aspexplain.errors import brief
+
+    line = f"aspexplain: {brief(message)}\n"
+    if sys.stderr is None:  # started with stderr closed (2>&-)
+        return
+    with contextlib.suppress(OSError):
+        try:
+            sys.stderr.write(line)
+        except UnicodeEncodeError:
+            sys.stderr.write(line.encode("ascii", "backslashreplace").decode("ascii"))
+        sys.stderr.flush()
+
+
+def _commands(argv: Sequence[str] | None) -> int:
+    """Parse, check and run; every error the user or the environment can cause is one line."""
+    from aspexplain.errors import AspexplainError
+
+    try:
+        try:
+            if sys.stdout is None:  # every command writes to stdout: say so before any work
+                _write("")
+            arguments = build_parser().parse_args(argv)
+            _check_usage(arguments)
+        except SystemExit as stop:  # --help, --version, or a usage error already printed
+            _write("")  # --help's text is still buffered: flush it here
+            return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
+        return _run(arguments)
+    except SystemExit as stop:  # a usage error found once the input was read (--step)
+        return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
+    except AspexplainError as error:
+        _say(str(error))
+        return error.exit_code
+    except _OutputError as error:
+        _silence_stdout()
+        if isinstance(error.error, BrokenPipeError):
+            return EXIT_BROKEN_PIPE  # quietly, as a tool killed by SIGPIPE
+        _say(f"cannot write the output: {error}")
+        return EXIT_IO
+    except OSError as error:  # an input's environment, not our bug: one line, no errno
+        where = f"{error.filename}: " if error.filename else ""
+        _say(f"{where}{error.strerror or error}")
+        return EXIT_IO
+    except Exception as error:
+        _say(f"internal error ({type(error).__name__}: {error}); please report it")
+        return EXIT_INTERNAL
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """The first Ctrl-C stops the run; any more while it stops are ignored, so the
+    one-line message and exit 130 cannot be cut short by a second traceback."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # solver.interrupt is there once clingo is (and solver.py is not half imported)
+    interrupt = getattr(sys.modules.get("aspexplain.solve.solver"), "interrupt", None)
+    if interrupt is not None and interrupt():
+        return  # clingo cannot take an exception now: the solve stops and raises it
+    raise KeyboardInterrupt
+
+
+def _unraisable(unraisable: object) -> None:
+    """sys.unraisablehook for the program: a Ctrl-C that lands in code Python cannot raise
+    from (an import lock's weakref callback, a __del__) would be printed as "Exception
+    ignored" with a traceback, and the run would go on. End it as _interrupt meant to."""
+    import os
+
+    if isinstance(getattr(unraisable, "exc_value", None), KeyboardInterrupt):
+        _say("interrupted")
+        os._exit(EXIT_INTERRUPTED)
+    sys.__unraisablehook__(unraisable)  # type: ignore[arg-type]
+
+
+def _end(code: int) -> int:
+    """End the program now, with `code`. Python's own exit frees every object one at a time
+    and unloads clingo: 9 ms of `explain examples/coke`'s 65, 50 ms after visitall p06, more
+    after a large plan. The output is flushed and the atexit functions run first, so nothing
+    is lost. Under a tracer or a profiler (coverage, cProfile), which report as Python exits,
+    the program exits as usual: `code` is returned."""
+    if sys.gettrace() is not None or sys.getprofile() is not None:
+        return code
+    import atexit
+    import contextlib
+    import os
+
+    for stream in (sys.stdout, sys.stderr):
+        if stream is not None:  # started with it closed
+            with contextlib.suppress(OSError, ValueError):  # its reader went away: said before
+                stream.flush()
+    atexit._run_exitfuncs()
+    os._exit(code)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return its exit code.
+
+    With `argv` None this is the program itself (the console script, `python -m aspexplain`):
+    Ctrl-C stays handled until the process ends. With `argv` given (a caller in the same
+    process), the caller's SIGINT handler is put back on return.
+    """
+    signal = previous = None
+    try:
+        import signal
+
+        if argv is None:  # the program itself: an in-process caller keeps its own hook
+            sys.unraisablehook = _unraisable
+        previous = signal.signal(signal.SIGINT, _interrupt)
+        code = _commands(argv)
+        if argv is None:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)  # the run is over: exit with its code
+            return _end(code)
+        return code
+    except KeyboardInterrupt:
+        if signal is not None:
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        _say("interrupted")
+        return EXIT_INTERRUPTED
+    finally:
+        if argv is not None and signal is not None and previous is not None:
+            signal.signal(signal.SIGINT, previous)

@@ -1,0 +1,199 @@
+"""The plan as an arc diagram in SVG, drawn here, so the report needs no layout engine.
+
+Init, the steps and Goal are boxes on one horizontal line, evenly spaced in plan order. Every
+link is an elliptical arc between its producer and its consumer: E-links and causal links
+above the line, D-links below. An arc is as high as half its span, up to a cap, so long links
+stay flat; the arcs of one kind between the same two boxes are drawn one above the other (up
+to `MAX_STACK`, then at the same height).
+
+A long plan is drawn compact: boxes show only their numbers, and a link from Init or to the
+goal is a short stub at its step, ending in a dot, rather than an arc across the whole plan
+(in visitall p06, 9,644 of 13,371 links come from Init, and 1,131 go to the goal: as arcs they
+would cover every other link, and cost the browser seconds to paint).
+
+The DOM is the report script's interface and the browser test's: a box is
+`<g class="node" data-node="N">` (N a step number, "init" or "goal"), a link is
+`<g class="link K" data-kind="K" data-from="P" data-to="C" data-fact="(p a)">` with K one of
+E, D, C (causal). Coordinates are integers, so the same plan gives the same bytes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from html import escape
+from typing import NamedTuple
+
+from aspexplain.explanation import GOAL, INIT, Consumer, Producer
+from aspexplain.show.pictures import KIND_NAMES, Arc, by_ends, node_name
+
+MARGIN = 16
+WIDEST_GAP, NARROWEST_GAP = 200, 34  # pixels from one box to the next
+WIDTH_TO_FILL = 1100  # a short plan spreads over about this width; a long one scrolls
+LABELLED_GAP = 120  # from this gap on, boxes name their action and arcs their fact
+MAX_STACK = 8  # arcs between the same two boxes stacked one above the other, at most
+
+
+class Layout(NamedTuple):
+    """Where things go for a plan of some length (`layout_of`): box centres `gap` apart,
+    arcs starting at the boxes' edges; `labelled` boxes name their action."""
+
+    gap: int
+    labelled: bool
+
+    @property
+    def box_width(self) -> int:
+        return self.gap - 10
+
+    @property
+    def box_height(self) -> int:
+        return 44 if self.labelled else 20
+
+    @property
+    def max_rise(self) -> int:
+        return 150 if self.labelled else 120
+
+    @property
+    def stacking(self) -> int:
+        return 18 if self.labelled else 5
+
+    @property
+    def stub_width(self) -> int:
+        return self.gap * 3 // 4
+
+    def x(self, position: int) -> int:
+        return MARGIN + self.gap // 2 + position * self.gap
+
+    def stubbed(self, arc: Arc) -> bool:
+        """Whether `arc` is drawn as a stub at its step rather than as an arc."""
+        return not self.labelled and (arc.producer == INIT or arc.consumer == GOAL)
+
+
+def layout_of(steps: int) -> Layout:
+    gap = max(NARROWEST_GAP, min(WIDEST_GAP, WIDTH_TO_FILL // (steps + 2)))
+    gap -= gap % 2  # even, so every arc's half span is a whole number
+    return Layout(gap, gap >= LABELLED_GAP)
+
+
+def _position(end: Producer | Consumer, steps: int) -> int:
+    return 0 if end == INIT else steps + 1 if end == GOAL else int(end) + 1
+
+
+def _end_name(end: Producer | Consumer) -> str:
+    return "Init" if end == INIT else "the goal" if end == GOAL else f"step {end}"
+
+
+def _shortened(text: str, width: int) -> str:
+    """At most as many characters as fit `width` pixels at the labels' size."""
+    fits = max(width // 7, 3)
+    return text if len(text) <= fits else text[:fits - 1] + "\N{HORIZONTAL ELLIPSIS}"
+
+
+class _Rise(NamedTuple):
+    arc: Arc
+    rise: int  # the arc's height above (or depth below) the line, in pixels
+
+
+def _rises(arcs: Sequence[Arc], layout: Layout, steps: int) -> list[_Rise]:
+    placed = []
+    for bundle in by_ends(arcs).values():
+        for rank, arc in enumerate(bundle):
+            if layout.stubbed(arc):
+                base = layout.stub_width // 2
+            else:
+                span = (_position(arc.consumer, steps) - _position(arc.producer, steps)) * \
+                    layout.gap
+                base = min(span // 2, layout.max_rise)
+            placed.append(_Rise(arc, base + min(rank, MAX_STACK) * layout.stacking))
+    return placed
+
+
+def _node(end: Producer | Consumer, label: str, layout: Layout, steps: int, axis: int,
+          superfluous: bool) -> str:
+    x = layout.x(_position(end, steps))
+    width, height = layout.box_width, layout.box_height
+    classes = "node" + (" end" if end in (INIT, GOAL) else "") + (
+        " superfluous" if superfluous else "")
+    number = "Init" if end == INIT else "Goal" if end == GOAL else str(end)
+    tip = label + (" (superfluous)" if superfluous else "")
+    parts = [f'<g class="{classes}" data-node="{node_name(end)}" tabindex="0" role="button">',
+             f"<title>{escape(tip)}</title>",
+             f'<rect x="{x - width // 2}" y="{axis - height // 2}" width="{width}" '
+             f'height="{height}" rx="6"/>']
+    if layout.labelled and end not in (INIT, GOAL):
+        parts.append(f'<text x="{x}" y="{axis - 4}" class="num">{number}</text>')
+        parts.append(f'<text x="{x}" y="{axis + 13}" class="act">'
+                     f"{escape(_shortened(label.split(' ', 1)[1], width))}</text>")
+    else:
+        parts.append(f'<text x="{x}" y="{axis + 4}" class="num">{number}</text>')
+    parts.append("</g>")
+    return "".join(parts)
+
+
+def _link(placed: _Rise, layout: Layout, steps: int, axis: int,
+          notes: Mapping[tuple[str, Producer, str, Consumer], str]) -> str:
+    arc = placed.arc
+    x1 = layout.x(_position(arc.producer, steps))
+    x2 = layout.x(_position(arc.consumer, steps))
+    above = arc.kind != "D"
+    y = axis - layout.box_height // 2 if above else axis + layout.box_height // 2
+    rise = placed.rise
+    more = f" (one arc for {arc.producers} producers)" if arc.producers > 1 else ""
+    note = notes.get((arc.kind, arc.producer, arc.fact, arc.consumer))
+    tip = (f"{KIND_NAMES[arc.kind]} from {_end_name(arc.producer)} to "
+           f"{_end_name(arc.consumer)}: {arc.phrase}{more}" + (f". {note}" if note else ""))
+    parts = [f'<g class="link {arc.kind}" data-kind="{arc.kind}" '
+             f'data-from="{node_name(arc.producer)}" data-to="{node_name(arc.consumer)}" '
+             f'data-fact="{escape(arc.fact)}"><title>{escape(tip)}</title>']
+    top = y - rise if above else y + rise
+    if not layout.stubbed(arc):
+        parts.append(f'<path d="M{x1} {y}A{(x2 - x1) // 2} {rise} 0 0 {1 if above else 0} '
+                     f'{x2} {y}"/>')
+    elif arc.producer == INIT:  # from a dot up and left of the consumer, down into it
+        start = x2 - layout.stub_width
+        parts.append(f'<path d="M{start} {top}Q{x2} {top} {x2} {y}"/>'
+                     f'<circle cx="{start}" cy="{top}" r="2"/>')
+    else:  # up out of the producer, to a dot on its right: the goal
+        end = x1 + layout.stub_width
+        parts.append(f'<path d="M{x1} {y}Q{x1} {top} {end} {top}"/>'
+                     f'<circle cx="{end}" cy="{top}" r="2"/>')
+    if layout.labelled:
+        label_y = y - rise - 4 if above else y + rise + 12
+        parts.append(f'<text x="{(x1 + x2) // 2}" y="{label_y}">{escape(arc.phrase)}</text>')
+    parts.append("</g>")
+    return "".join(parts)
+
+
+def timeline_svg(plan: Sequence[str], superfluous: Sequence[int], arcs: Sequence[Arc],
+                 notes: Mapping[tuple[str, Producer, str, Consumer], str] | None = None) -> str:
+    """The arc diagram of `arcs` over the steps of `plan` (each step as in the plan file).
+
+    `notes` adds a sentence to a link's tooltip, by (kind, producer, fact, consumer): the slot
+    for what other parts say about one link (a D-link's counterfactual witness).
+    """
+    steps = len(plan)
+    layout = layout_of(steps)
+    placed = _rises(arcs, layout, steps)
+    label_room = 16 if layout.labelled else 0
+    above = max((p.rise for p in placed if p.arc.kind != "D"), default=0) + label_room
+    below = max((p.rise for p in placed if p.arc.kind == "D"), default=0) + label_room
+    axis = MARGIN + above + layout.box_height // 2
+    width = layout.x(steps + 1) + layout.gap // 2 + MARGIN
+    height = axis + layout.box_height // 2 + below + MARGIN
+    # links first, so that boxes are drawn over the arcs' ends; E and causal, then D
+    ordered = sorted(placed, key=lambda p: p.arc.kind == "D")
+    layer = [_link(p, layout, steps, axis, notes or {}) for p in ordered]
+    dropped = set(superfluous)
+    boxes = [_node(INIT, "Init: the initial state", layout, steps, axis, False)]
+    boxes += [_node(step, f"{step} {action}", layout, steps, axis, step in dropped)
+              for step, action in enumerate(plan)]
+    boxes.append(_node(GOAL, "Goal", layout, steps, axis, False))
+    size = "labelled" if layout.labelled else "compact"
+    return "\n".join([
+        f'<svg class="arcs {size}" width="{width}" height="{height}" '
+        f'viewBox="0 0 {width} {height}" role="img" aria-label="The plan\'s links on a timeline">',
+        f'<line class="axis" x1="{layout.x(0)}" y1="{axis}" x2="{layout.x(steps + 1)}" '
+        f'y2="{axis}"/>',
+        '<g class="links">', *layer, "</g>",
+        '<g class="nodes">', *boxes, "</g>",
+        "</svg>",
+    ])

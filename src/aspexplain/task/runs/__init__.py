@@ -1,0 +1,27 @@
+"""The runs: a ground task's atoms numbered, and the relaxed and greedy runs over its steps.
+
+Takes a `Task` (task.py); gives its `Runs` (protocol.py), the one interface the deciders
+(decisions.py, superfluous.py, reuse.py) ask, with one implementation per semantics:
+strips.StripsRuns (bit-set runs, the necessity fixpoint) and adl.AdlRuns (formulas compiled
+to tests of the bits, conditional effects). `runs_for` picks the implementation; it is the
+only place that tells the semantics apart.
+
+Public names: runs_for, Runs, StepTests, GreedyRuns, bits_of, ones.
+"""
+
+from __future__ import annotations
+
+from aspexplain.deadline import Deadline
+from aspexplain.task.model import Task
+from aspexplain.task.runs.adl import AdlRuns
+from aspexplain.task.runs.numbering import bits_of, ones
+from aspexplain.task.runs.protocol import GreedyRuns, Runs, StepTests
+from aspexplain.task.runs.strips import StripsRuns
+
+__all__ = ["GreedyRuns", "Runs", "StepTests", "bits_of", "ones", "runs_for"]
+
+
+def runs_for(task: Task, deadline: Deadline | None = None) -> Runs:
+    """The runs of the task's semantics: ADL when it goes beyond STRIPS (task.adl), whose
+    compilation of the formulas polls `deadline`."""
+    return AdlRuns(task, deadline) if task.adl else StripsRuns(task)

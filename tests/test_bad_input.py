@@ -25,7 +25,8 @@ CASES = sorted(p.name for p in BAD.iterdir() if (p / "case.toml").is_file())
 
 
 def documented_exit_codes() -> set[int]:
-    table = (REPO / "README.md").read_text().split("### Exit codes", 1)[1].split("\n\n", 2)[1]
+    page = (REPO / "docs" / "cli.md").read_text()
+    table = page.split("\n## Exit codes", 1)[1].split("\n\n", 2)[1]
     return {int(code) for code in re.findall(r"^\| (\d+) \|", table, flags=re.MULTILINE)}
 
 

@@ -1,4 +1,5 @@
-"""The READMEs' commands and snippets work as written."""
+"""The documentation's commands and snippets work as written: the README's, every page's in
+docs/, and asp/README.md's."""
 
 from __future__ import annotations
 
@@ -17,7 +18,10 @@ import pytest
 import aspexplain
 from conftest import EXAMPLES, REPO, run_cli
 
-README = (REPO / "README.md").read_text()
+# the README and every page of docs/, by their paths from the repository's top folder
+PAGES = {path.relative_to(REPO).as_posix(): path.read_text()
+         for path in [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]}
+README = PAGES["README.md"]
 ASP_README = (REPO / "asp" / "README.md").read_text()
 
 
@@ -30,6 +34,40 @@ def _blocks(text: str, language: str) -> list[str]:
     return re.findall(rf"```{language}\n(.*?)```", text, flags=re.DOTALL)
 
 
+def _page_blocks(language: str) -> list[tuple[str, str]]:
+    """Each code block of `language` on every page, with the page's name."""
+    return [(name, block) for name, text in PAGES.items() for block in _blocks(text, language)]
+
+
+def test_readme_is_a_front_page_that_links_every_page() -> None:
+    assert len(README.splitlines()) <= 150
+    assert "(docs/README.md)" in README
+    index = PAGES["docs/README.md"]
+    for name in PAGES:
+        if name.startswith("docs/") and name != "docs/README.md":
+            assert f"]({name.removeprefix('docs/')})" in index, name
+            assert f"]({name})" in README, name
+
+
+def _slug(heading: str) -> str:
+    """The anchor GitHub gives a heading."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+@pytest.mark.parametrize("name", list(PAGES))
+def test_every_link_of_a_page_leads_to_a_file_and_heading(name: str) -> None:
+    folder = (REPO / name).parent
+    for target in re.findall(r"\]\(([^)\s]+)\)", PAGES[name]):
+        if re.match(r"\w+:", target):
+            continue
+        path, _, anchor = target.partition("#")
+        file = (folder / path).resolve() if path else REPO / name
+        assert file.exists(), (name, target)
+        if anchor:
+            headings = re.findall(r"^#+ (.*)$", file.read_text(), flags=re.MULTILINE)
+            assert anchor in {_slug(h) for h in headings}, (name, target)
+
+
 def test_readme_starts_with_install_and_test_commands() -> None:
     first, second = _blocks(README, "sh")[:2]
     assert "pip install . && aspexplain explain examples/coke" in first
@@ -39,14 +77,22 @@ def test_readme_starts_with_install_and_test_commands() -> None:
     assert "pip install -e '.[test]' && python -m pytest" in ci
 
 
-def test_readme_python_snippet_prints_what_it_says(monkeypatch: pytest.MonkeyPatch) -> None:
-    code = _blocks(README, "python")[0]
-    shown = re.search(r"prints\n\n```\n(.*?)```", README.split(code, 1)[1], re.DOTALL)[1]
+def test_the_pages_have_python_snippets() -> None:
+    assert "docs/api.md" in {name for name, _ in _page_blocks("python")}
+
+
+@pytest.mark.parametrize(("name", "code"), _page_blocks("python"), ids=lambda c: c[:40])
+def test_python_snippet_prints_what_it_says(name: str, code: str,
+                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each Python snippet runs; where "prints" and a block follow it, it prints that block."""
+    after = PAGES[name].split(f"```python\n{code}```", 1)[1]
+    shown = re.match(r"\s*prints\n\n```\n(.*?)```", after, re.DOTALL)
     monkeypatch.chdir(REPO)
     output = io.StringIO()
     with contextlib.redirect_stdout(output):
-        exec(compile(code, "README.md", "exec"), {})
-    assert output.getvalue() == shown
+        exec(compile(code, name, "exec"), {})
+    if shown:
+        assert output.getvalue() == shown[1]
 
 
 def test_readme_main_job_runs() -> None:
@@ -119,14 +165,14 @@ def test_asp_readme_shows_what_the_links_command_prints() -> None:
 
 
 def test_readme_door_paragraph_is_what_explain_prints() -> None:
-    shown = re.search(r"Step 2 of the door example \(`--step 2`\):\n\n```\n(.*?)```", README,
-                      re.DOTALL)[1]
+    shown = re.search(r"Step 2 of the door example \(`aspexplain explain examples/door --step 2`\):"
+                      r"\n\n```\n(.*?)```", README, re.DOTALL)[1]
     result = run_cli("explain", "examples/door", "--step", "2")
     assert result.stdout == shown
 
 
-def test_readme_says_the_order_the_paragraphs_use() -> None:
-    said = " ".join(README.split())
+def test_wording_page_says_the_order_the_paragraphs_use() -> None:
+    said = " ".join(PAGES["docs/wording.md"].split())
     assert ("first the D-links the step consumes (why it is required: from Init, then from "
             "earlier steps), then the E-links it produces (what it makes possible), then the "
             "E-links from Init it consumes") in said
@@ -138,41 +184,80 @@ def test_readme_says_the_order_the_paragraphs_use() -> None:
     assert d_from_init < e_produced < e_from_init
 
 
-# the README's placeholders, as the bundled coke example fills them
+# the pages' placeholders, as the bundled coke example fills them
 PLACEHOLDERS = {"DOMAIN": "examples/coke/domain.pddl", "PROBLEM": "examples/coke/problem.pddl",
                 "PLAN": "examples/coke/plan", "FOLDER": "examples/coke"}
 
 
-def _usage_commands() -> list[tuple[str, int]]:
-    """Each command line of the README's Usage block, filled in, and the exit code its comment
-    gives as `(exit N)` (0 when it gives none)."""
-    block = _blocks(README.split("## Usage", 1)[1], "sh")[0]
+def _install_blocks() -> list[str]:
+    """The README's first two blocks: they install aspexplain (.ci/run runs the second)."""
+    return _blocks(README, "sh")[:2]
+
+
+def _commands() -> list[tuple[str, str, int]]:
+    """Each command line of the `sh` blocks of every page but the install commands, filled in,
+    with its page and the exit code its comment gives as `(exit N)` (0 when it gives none)."""
     commands = []
-    for line in block.strip().splitlines():
-        command, _, comment = line.partition(" #")
-        code = re.search(r"\(exit (\d+)\)", comment)
-        filled = re.sub(r"\b(DOMAIN|PROBLEM|PLAN|FOLDER)\b",
-                        lambda m: PLACEHOLDERS[m[1]], command.strip())
-        commands.append((filled, int(code[1]) if code else 0))
+    for name, block in _page_blocks("sh"):
+        if block in _install_blocks():
+            continue
+        for line in block.strip().splitlines():
+            command, _, comment = line.partition(" #")
+            code = re.search(r"\(exit (\d+)\)", comment)
+            filled = re.sub(r"\b(DOMAIN|PROBLEM|PLAN|FOLDER)\b",
+                            lambda m: PLACEHOLDERS[m[1]], command.strip())
+            commands.append((name, filled, int(code[1]) if code else 0))
     return commands
 
 
-def test_readme_usage_block_is_only_aspexplain_commands() -> None:
-    commands = _usage_commands()
-    assert len(commands) >= 8
-    assert all(command.startswith("aspexplain ") for command, _ in commands)
-    assert {code for _, code in commands} >= {0, 1}
+def test_the_pages_command_blocks_are_only_aspexplain_commands() -> None:
+    commands = _commands()
+    assert len([name for name, _, _ in commands if name == "docs/cli.md"]) >= 8
+    assert all(command.startswith("aspexplain ") for _, command, _ in commands)
+    assert {code for _, _, code in commands} >= {0, 1}
+    assert {name for name, _, _ in commands} >= {"README.md", "docs/cli.md", "docs/pictures.md"}
 
 
-@pytest.mark.parametrize(("command", "code"), _usage_commands(), ids=lambda c: str(c))
-def test_readme_usage_commands_run_with_the_documented_exit_code(command: str, code: int) -> None:
+@pytest.fixture(scope="module")
+def examples_copy(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder holding a copy of examples/, to run the pages' commands in (some write files)."""
+    folder = tmp_path_factory.mktemp("pages")
+    shutil.copytree(EXAMPLES, folder / "examples")
+    return folder
+
+
+@pytest.mark.parametrize(("name", "command", "code"), _commands(), ids=lambda c: str(c))
+def test_page_commands_run_with_the_documented_exit_code(name: str, command: str, code: int,
+                                                         examples_copy: Path) -> None:
+    if "| dot " in command and shutil.which("dot") is None:
+        command = command.split(" | ")[0] + " > /dev/null"
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    result = subprocess.run(["bash", "-c", command], cwd=REPO, env=env, capture_output=True,
-                            text=True, check=False, timeout=300)
-    assert result.returncode == code, (command, result.stderr)
+    result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=examples_copy,
+                            env=env, capture_output=True, text=True, check=False, timeout=300)
+    assert result.returncode == code, (name, command, result.stderr)
     assert "Traceback" not in result.stderr
     if code:
         assert result.stderr.count("\n") == 1, result.stderr
+
+
+def _sessions() -> list[tuple[str, str, str]]:
+    """The pages' shell sessions: a block whose first line is `$ aspexplain ...`, then what
+    it prints."""
+    return [(name, command, shown) for name, text in PAGES.items()
+            for command, shown in re.findall(r"```\n\$ (aspexplain [^\n]+)\n(.*?)```", text,
+                                             re.DOTALL)]
+
+
+def test_the_pages_have_sessions() -> None:
+    assert ("docs/cli.md", "aspexplain why examples/door 0") in {
+        (name, command) for name, command, _ in _sessions()}
+
+
+@pytest.mark.parametrize(("name", "command", "shown"), _sessions(), ids=lambda c: c[:40])
+def test_sessions_print_what_they_show(name: str, command: str, shown: str) -> None:
+    result = run_cli(*command.split()[1:])
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == shown
 
 
 def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
@@ -191,7 +276,7 @@ def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
 
 
 def test_readme_json_sample_has_the_keys_and_first_entries_printed() -> None:
-    sample = README.split("### JSON", 1)[1].split("```json\n", 1)[1].split("```", 1)[0]
+    sample = _blocks(PAGES["docs/json.md"], "json")[0]
     printed = json.loads(run_cli("explain", "examples/coke", "--format", "json").stdout)
     keys = re.findall(r'^  "(\w+)": ', sample, flags=re.MULTILINE)
     assert keys == list(printed)
@@ -212,7 +297,7 @@ def test_environment_variables_of_the_tests_are_documented() -> None:
     conftest = (REPO / "tests" / "conftest.py").read_text()
     names = re.findall(r'os\.environ\.get\("(\w+)"', conftest)
     assert "ASPEXPLAIN_CORPUS" in names
-    development = README.split("## Development", 1)[1]
+    development = PAGES["docs/development.md"]
     for name in names:
         assert f"`{name}`" in development, name
 
@@ -287,13 +372,19 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
             "kept(1).", 'negate(neg("(labOpen)"),0).']
     else:
         assert outputs[4].split() == ["in(1).", "superfluous(0).", "superfluous(2)."]
-def _shown_runs() -> list[tuple[str, str]]:
-    """The README's outputs shown after "(`aspexplain ...`):", with their commands."""
-    return re.findall(r"\(`(aspexplain [^`]+)`\):\n\n```\n(.*?)```", README, re.DOTALL)
+def _shown_runs() -> list[tuple[str, str, str]]:
+    """The pages' outputs shown after "(`aspexplain ...`):", with their pages and commands."""
+    return [(name, command, shown) for name, text in PAGES.items()
+            for command, shown in re.findall(r"\(`(aspexplain [^`]+)`\):\n\n```\n(.*?)```", text,
+                                             re.DOTALL)]
 
 
-@pytest.mark.parametrize(("command", "shown"), _shown_runs(), ids=lambda c: c[:60])
-def test_readme_shows_what_those_commands_print(command: str, shown: str) -> None:
+def test_the_pages_show_outputs() -> None:
+    assert {name for name, _, _ in _shown_runs()} >= {"README.md", "docs/wording.md"}
+
+
+@pytest.mark.parametrize(("name", "command", "shown"), _shown_runs(), ids=lambda c: c[:60])
+def test_pages_show_what_those_commands_print(name: str, command: str, shown: str) -> None:
     from conftest import CORPUS, corpus_triples
 
     if "../shared/corpus/" in command and not corpus_triples():
@@ -304,9 +395,9 @@ def test_readme_shows_what_those_commands_print(command: str, shown: str) -> Non
     assert result.stdout == shown
 
 
-def test_readme_door_without_lexicon_is_the_golden() -> None:
-    shown = re.search(r"and step 2 of the door without its lexicon:\n\n```\n(.*?)```", README,
-                      re.DOTALL)[1]
+def test_wording_page_door_without_lexicon_is_the_golden() -> None:
+    shown = re.search(r"and step 2 of the door without its lexicon:\n\n```\n(.*?)```",
+                      PAGES["docs/wording.md"], re.DOTALL)[1]
     golden = (REPO / "tests" / "data" / "default-wording" / "door.txt").read_text()
     assert shown == golden.split("\n\n")[2]
 

@@ -31,7 +31,7 @@ from families import random_3cnf, sat_reduction
 DOT_GOLDEN = EXAMPLES / "door" / "expected.dot"
 DOOR = str(EXAMPLES / "door")
 PUBLISHED = str(DATA / "door-as-published")
-README = (REPO / "README.md").read_text()
+PICTURES_PAGE = (REPO / "docs" / "pictures.md").read_text()
 
 
 def dot_args() -> list[str]:
@@ -259,9 +259,9 @@ def test_report_of_a_1130_step_plan_is_under_10_mb(tmp_path: Path) -> None:
     assert 'class="arcs compact"' in target.read_text()
 
 
-def test_readme_pictures_commands_run(tmp_path: Path) -> None:
-    """The Pictures section's commands, in a copy of the examples (they write files)."""
-    block = README.split("### Pictures", 1)[1].split("```sh\n", 1)[1].split("```", 1)[0]
+def test_pictures_page_commands_run(tmp_path: Path) -> None:
+    """docs/pictures.md's first commands, in a copy of the examples (they write files)."""
+    block = PICTURES_PAGE.split("```sh\n", 1)[1].split("```", 1)[0]
     shutil.copytree(EXAMPLES, tmp_path / "examples")
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
     for line in block.strip().splitlines():
@@ -299,7 +299,7 @@ def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -
 
 
 def test_plans_of_up_to_7_steps_are_labelled_longer_ones_compact() -> None:
-    """As the README says: a plan of more than 7 steps is drawn compact."""
+    """As docs/pictures.md says: a plan of more than 7 steps is drawn compact."""
     from aspexplain.timeline import layout_of
 
     assert layout_of(7).labelled and not layout_of(8).labelled

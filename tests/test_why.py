@@ -195,9 +195,9 @@ def test_minimize_finds_the_shortest_valid_subsequence(example: RandomPlan) -> N
     assert set(minimized.removed) <= reference.superfluous_steps()
 
 
-def test_readme_why_session_is_what_why_prints() -> None:
-    readme = (REPO / "README.md").read_text()
-    shown = readme.split("```\n$ aspexplain why examples/door 0\n", 1)[1].split("```", 1)[0]
+def test_cli_page_why_session_is_what_why_prints() -> None:
+    page = (REPO / "docs" / "cli.md").read_text()
+    shown = page.split("```\n$ aspexplain why examples/door 0\n", 1)[1].split("```", 1)[0]
     result = run_cli("why", "examples/door", "0")
     assert result.returncode == 0
     assert result.stdout == shown

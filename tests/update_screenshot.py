@@ -1,4 +1,5 @@
-"""Regenerate docs/door-report.png, the README's picture of the report: run deliberately.
+"""Regenerate docs/door-report.png, the picture of the report in the README and docs/pictures.md:
+run deliberately.
 
     python tests/update_screenshot.py
 

@@ -275,7 +275,7 @@ def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
     assert not re.search(r"exit_code = \d", errors)
 
 
-def test_readme_json_sample_has_the_keys_and_first_entries_printed() -> None:
+def test_json_page_sample_has_the_keys_and_first_entries_printed() -> None:
     sample = _blocks(PAGES["docs/json.md"], "json")[0]
     printed = json.loads(run_cli("explain", "examples/coke", "--format", "json").stdout)
     keys = re.findall(r'^  "(\w+)": ', sample, flags=re.MULTILINE)

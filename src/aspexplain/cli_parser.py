@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 
 STDIN = "-"
 
-# what each exit code means, for the subcommands' --help (README.md's table says the same)
+# what each exit code means, for the subcommands' --help (docs/cli.md's table says the same)
 _EXIT_MEANINGS = {
     EXIT_OK: "done: explained, valid, or facts written",
     EXIT_INVALID_PLAN: "the plan is invalid: a step is not applicable, or the goal is not reached",

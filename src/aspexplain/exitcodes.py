@@ -1,4 +1,4 @@
-"""The exit codes of the command line, one constant each; README.md's table lists them all.
+"""The exit codes of the command line, one constant each; docs/cli.md's table lists them all.
 
 They live apart from `errors` because the command line needs them before it may import
 anything heavy: this module imports nothing, so that starting up stays interruptible.

@@ -6,6 +6,7 @@ argparse and textwrap come in when the parser is built, so Ctrl-C during start-u
 
 from __future__ import annotations
 
+from aspexplain.cli.output import STDIN
 from aspexplain.exitcodes import (
     EXIT_BAD_INPUT,
     EXIT_BROKEN_PIPE,
@@ -23,7 +24,6 @@ if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
     from typing import NoReturn
 
-STDIN = "-"
 
 # what each exit code means, for the subcommands' --help (docs/cli.md's table says the same)
 _EXIT_MEANINGS = {
@@ -146,9 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
 
         def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
             from aspexplain import __version__
-            from aspexplain.cli.run import _write
+            from aspexplain.cli.output import write
 
-            _write(f"aspexplain {__version__}\n")
+            write(f"aspexplain {__version__}\n")
             parser.exit()
 
     class Parser(argparse.ArgumentParser):

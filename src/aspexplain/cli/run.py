@@ -1,7 +1,8 @@
 """The command line: `aspexplain explain|validate|facts|report|minimize (DOMAIN PROBLEM PLAN |
 FOLDER)`, `aspexplain why (DOMAIN PROBLEM PLAN | FOLDER) STEP` (the options of why, minimize
-and explain --why: `cli_why.py`), and `aspexplain lexicon DOMAIN [PROBLEM]` (its options and
-those of the wording: `cli_words.py`). The parser, its help and exit codes: `cli_parser.py`.
+and explain --why: why.py), and `aspexplain lexicon DOMAIN [PROBLEM]` (its options and those
+of the wording: words.py). The parser, its help and exit codes: parser.py; the usage refused
+before anything is read: usage.py.
 
 Start-up is guarded: at the top this module imports only what costs nothing, and `main`
 installs its Ctrl-C handling before it imports argparse, clingo and the rest, so an interrupt
@@ -14,7 +15,9 @@ from __future__ import annotations
 
 import sys
 
-from aspexplain.cli.parser import STDIN, build_parser
+from aspexplain.cli import usage
+from aspexplain.cli.output import STDIN, OutputError, write
+from aspexplain.cli.parser import build_parser
 from aspexplain.exitcodes import (
     EXIT_BAD_INPUT,
     EXIT_BROKEN_PIPE,
@@ -37,70 +40,6 @@ __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
 
 
 
-def _check_usage(arguments: argparse.Namespace) -> None:
-    """Refuse what the options cannot mean together, before any input is read."""
-    from aspexplain.cli import why as cli_why
-    from aspexplain.cli import words as cli_words
-
-    if cli_words.check_usage(arguments):
-        _refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
-        return
-    command = arguments.command_parser
-    inputs = arguments.inputs
-    cli_why.take_step(arguments)
-    if len(inputs) not in (1, 3):
-        command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
-    _refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))
-    if inputs.count(STDIN) > 1:
-        command.error("at most one of DOMAIN, PROBLEM and PLAN can be '-' (standard input)")
-    if inputs == [STDIN]:
-        command.error("'-' (standard input) can be DOMAIN, PROBLEM or PLAN, not a FOLDER")
-    if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
-        command.error("--format plan-explainer holds D- and E-links, which --links causal does "
-                      "not compute: use --format json or text with --links causal")
-    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
-        command.error("--format dot draws the whole plan: it does not go with --step")
-    from aspexplain.cli import usage as cli_usage
-
-    cli_usage.check(arguments)
-
-
-# what to give instead of an empty argument, by the argument
-_BLANK_HINTS = {"PLAN": " (the empty plan is an empty file)",
-                "--lexicon": " (--no-lexicon words without one)",
-                "-o": " (standard output is '-', the default)"}
-
-
-def _refuse_blank(arguments: argparse.Namespace, roles: tuple[str, ...]) -> None:
-    """An empty or blank file argument is a slip (`"$PLAN"` with PLAN unset), not the empty
-    plan nor the current folder: refuse it, naming the argument (a blank name that exists is a
-    file, as any name that exists is). An output name too long for any file is refused here
-    too, before a report is computed for it (an input's is, as it is read)."""
-    import errno
-    import os
-
-    from aspexplain.errors import cut
-
-    named = list(zip(roles, arguments.inputs, strict=False))
-    named += [(option, getattr(arguments, attribute, None))
-              for option, attribute in (("--lexicon", "lexicon"), ("-o", "output"))]
-    for role, name in named:
-        if name is None or name == STDIN:
-            continue
-        try:
-            os.lstat(name)
-            exists = True
-        except OSError as error:
-            exists = False
-            if role == "-o" and error.errno == errno.ENAMETOOLONG:
-                arguments.command_parser.error(f"-o {cut(name, 60)}: the name is too long for "
-                                               f"a file ({len(name):,} characters)")
-        if not name.strip() and not exists:
-            arguments.command_parser.error(
-                f"{role} {name!r} is {'blank' if name else 'empty'}, so it names no file"
-                + _BLANK_HINTS.get(role, ""))
-
-
 def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
     from pathlib import Path
 
@@ -116,29 +55,6 @@ def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
     return load(*sources, max_mb, deadline)
 
 
-def _write(text: str) -> None:
-    """Write to stdout and flush now, so a write error is seen here, not at exit."""
-    if sys.stdout is None:  # started with standard output closed (>&-)
-        raise _OutputError("standard output is closed", ValueError("closed"))
-    try:
-        sys.stdout.write(text)
-        sys.stdout.flush()
-    except OSError as error:
-        raise _OutputError(error.strerror or str(error), error) from None
-    except UnicodeEncodeError as error:
-        raise _OutputError(f"standard output's encoding ({error.encoding}) cannot encode "
-                           f"{error.object[error.start:error.end]!r}; set PYTHONIOENCODING=utf-8",
-                           error) from None
-
-
-class _OutputError(Exception):
-    """Standard output cannot be written (a full disk, a closed pipe): the user's environment."""
-
-    def __init__(self, message: str, error: Exception) -> None:
-        super().__init__(message)
-        self.error = error
-
-
 def _run(arguments: argparse.Namespace) -> int:
     from aspexplain.cli import words as cli_words
     from aspexplain.deadline import Deadline
@@ -151,7 +67,7 @@ def _run(arguments: argparse.Namespace) -> int:
         lexicon, warnings = cli_words.starter(arguments, sys.stdin)
         for warning in warnings:
             _say(f"warning: {warning}")
-        _write(lexicon)
+        write(lexicon)
         return EXIT_OK
     loaded = _load(arguments.inputs, arguments.max_input_mb, deadline)
     for warning in loaded.warnings:
@@ -163,22 +79,22 @@ def _run(arguments: argparse.Namespace) -> int:
     cli_words.check_focus(arguments, loaded)
     validate(loaded.task, loaded.plan_name)
     if arguments.command == "validate":
-        _write("valid\n")
+        write("valid\n")
         return EXIT_OK
     if arguments.command == "facts":
         from aspexplain.solve.instance import instance_facts
 
-        _write(instance_facts(loaded.task))
+        write(instance_facts(loaded.task))
         return EXIT_OK
     if arguments.command == "why":
         from aspexplain.cli import why as cli_why
 
-        cli_why.why(arguments, loaded, _write, _say)
+        cli_why.why(arguments, loaded, write, _say)
         return EXIT_OK
     if arguments.command == "minimize":
         from aspexplain.cli import why as cli_why
 
-        return EXIT_OK if cli_why.minimize(arguments, loaded, _write, _say) else EXIT_TIMEOUT
+        return EXIT_OK if cli_why.minimize(arguments, loaded, write, _say) else EXIT_TIMEOUT
     if arguments.command == "report":
         return _report(arguments, loaded, deadline)
     return _explain(arguments, loaded, deadline)
@@ -214,11 +130,11 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) 
     entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
     output = ""  # JSON is written as it is made: its links can be quadratic in the plan
     if arguments.format == "json" and found is not None:
-        cli_why.write_witness_json(explanation, entries, summary, loaded, found, _write)
+        cli_why.write_witness_json(explanation, entries, summary, loaded, found, write)
     elif arguments.format == "json":
-        write_json(explanation, entries, summary, _write)
+        write_json(explanation, entries, summary, write)
     elif arguments.format == "plan-explainer":
-        write_plan_explainer(explanation, entries, _write)
+        write_plan_explainer(explanation, entries, write)
     elif arguments.format == "dot":
         from aspexplain.show.dot import to_dot
         from aspexplain.show.pictures import fact_phrases
@@ -229,7 +145,7 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) 
         output = to_text([summary]) + undecided_text(explanation)
     else:
         output = to_text(entries) + undecided_text(explanation)
-    _write(output)
+    write(output)
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided")
@@ -267,12 +183,12 @@ def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -
                           step_notes=notes)
     page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
     if arguments.output == STDIN:
-        _write(page)
+        write(page)
     else:
         try:
             Path(arguments.output).write_text(page, encoding="utf-8")
         except OSError as error:
-            raise _OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+            raise OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided in the report")
@@ -317,11 +233,11 @@ def _commands(argv: Sequence[str] | None) -> int:
     try:
         try:
             if sys.stdout is None:  # every command writes to stdout: say so before any work
-                _write("")
+                write("")
             arguments = build_parser().parse_args(argv)
-            _check_usage(arguments)
+            usage.check_usage(arguments)
         except SystemExit as stop:  # --help, --version, or a usage error already printed
-            _write("")  # --help's text is still buffered: flush it here
+            write("")  # --help's text is still buffered: flush it here
             return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT
         return _run(arguments)
     except SystemExit as stop:  # a usage error found once the input was read (--step)
@@ -329,7 +245,7 @@ def _commands(argv: Sequence[str] | None) -> int:
     except AspexplainError as error:
         _say(str(error))
         return error.exit_code
-    except _OutputError as error:
+    except OutputError as error:
         _silence_stdout()
         if isinstance(error.error, BrokenPipeError):
             return EXIT_BROKEN_PIPE  # quietly, as a tool killed by SIGPIPE

@@ -8,11 +8,15 @@
 - `--no-lexicon`, the way to turn off the `lexicon.toml` found beside the domain (and
   `--lexicon ''`, which read the current directory, now points to it).
 
-Kept apart from `cli.py`, which only calls in here, as `cli_words.py` keeps the wording's
-options. Like `cli.py`, nothing is imported at the top that costs start-up time.
+It also refuses the inputs no command can read (more than one '-', an empty or blank file
+name), with the checks of each command's own options (words.check_usage, why.take_step).
+Kept apart from run.py, which only calls in here, as words.py keeps the wording's options.
+Like run.py, nothing is imported at the top that costs start-up time.
 """
 
 from __future__ import annotations
+
+from aspexplain.cli.output import STDIN
 
 TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
 if TYPE_CHECKING:
@@ -21,7 +25,6 @@ if TYPE_CHECKING:
     from aspexplain.task.sources import Loaded
     from aspexplain.words.lexicon import Lexicon
 
-STDIN = "-"
 LEXICON_NAME = "lexicon.toml"  # as api.LEXICON_NAME, not imported: api imports clingo
 
 
@@ -51,9 +54,9 @@ _ACTS = {"--step": "chooses", "--steps": "chooses", "--object": "cuts down",
 
 def check(arguments: argparse.Namespace) -> None:
     """Refuse, with one usage line, what these options cannot mean together (see the module's
-    docstring); called by cli._check_usage after its own checks, before any input is read."""
+    docstring); called by check_usage after its own checks, before any input is read."""
     error = arguments.command_parser.error
-    lexicon = getattr(arguments, "lexicon", None)  # an empty one: cli._refuse_blank
+    lexicon = getattr(arguments, "lexicon", None)  # an empty one: refuse_blank
     if lexicon is not None and getattr(arguments, "no_lexicon", False):
         error("--lexicon FILE and --no-lexicon choose the wording both: give one of them")
     if arguments.command == "explain":
@@ -68,7 +71,7 @@ def _check_explain(arguments: argparse.Namespace) -> None:
     causal = arguments.links == "causal"
     if arguments.format == "dot":
         for name, _ in options:
-            if name != "--step":  # refused before, in cli._check_usage
+            if name != "--step":  # refused before, in check_usage
                 error(f"--format dot draws the whole plan's links, not paragraphs: it does not "
                       f"go with {name} (use --format text or json with {name})")
     if causal:
@@ -150,3 +153,65 @@ def lexicon(arguments: argparse.Namespace, loaded: Loaded) -> Lexicon:
     if arguments.no_lexicon:
         return Lexicon()
     return find_lexicon(loaded, arguments.lexicon)
+
+
+def check_usage(arguments: argparse.Namespace) -> None:
+    """Refuse what the options cannot mean together, before any input is read."""
+    from aspexplain.cli import why as cli_why
+    from aspexplain.cli import words as cli_words
+
+    if cli_words.check_usage(arguments):
+        refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
+        return
+    command = arguments.command_parser
+    inputs = arguments.inputs
+    cli_why.take_step(arguments)
+    if len(inputs) not in (1, 3):
+        command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
+    refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))
+    if inputs.count(STDIN) > 1:
+        command.error("at most one of DOMAIN, PROBLEM and PLAN can be '-' (standard input)")
+    if inputs == [STDIN]:
+        command.error("'-' (standard input) can be DOMAIN, PROBLEM or PLAN, not a FOLDER")
+    if getattr(arguments, "format", None) == "plan-explainer" and arguments.links == "causal":
+        command.error("--format plan-explainer holds D- and E-links, which --links causal does "
+                      "not compute: use --format json or text with --links causal")
+    if getattr(arguments, "format", None) == "dot" and arguments.step is not None:
+        command.error("--format dot draws the whole plan: it does not go with --step")
+    check(arguments)
+
+
+# what to give instead of an empty argument, by the argument
+_BLANK_HINTS = {"PLAN": " (the empty plan is an empty file)",
+                "--lexicon": " (--no-lexicon words without one)",
+                "-o": " (standard output is '-', the default)"}
+
+
+def refuse_blank(arguments: argparse.Namespace, roles: tuple[str, ...]) -> None:
+    """An empty or blank file argument is a slip (`"$PLAN"` with PLAN unset), not the empty
+    plan nor the current folder: refuse it, naming the argument (a blank name that exists is a
+    file, as any name that exists is). An output name too long for any file is refused here
+    too, before a report is computed for it (an input's is, as it is read)."""
+    import errno
+    import os
+
+    from aspexplain.errors import cut
+
+    named = list(zip(roles, arguments.inputs, strict=False))
+    named += [(option, getattr(arguments, attribute, None))
+              for option, attribute in (("--lexicon", "lexicon"), ("-o", "output"))]
+    for role, name in named:
+        if name is None or name == STDIN:
+            continue
+        try:
+            os.lstat(name)
+            exists = True
+        except OSError as error:
+            exists = False
+            if role == "-o" and error.errno == errno.ENAMETOOLONG:
+                arguments.command_parser.error(f"-o {cut(name, 60)}: the name is too long for "
+                                               f"a file ({len(name):,} characters)")
+        if not name.strip() and not exists:
+            arguments.command_parser.error(
+                f"{role} {name!r} is {'blank' if name else 'empty'}, so it names no file"
+                + _BLANK_HINTS.get(role, ""))

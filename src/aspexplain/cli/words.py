@@ -7,6 +7,8 @@ place. Like `cli.py`, nothing is imported at the top that costs start-up time.
 
 from __future__ import annotations
 
+from aspexplain.cli.output import STDIN
+
 TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
 if TYPE_CHECKING:
     import argparse
@@ -17,7 +19,6 @@ if TYPE_CHECKING:
     from aspexplain.task.sources import Loaded
     from aspexplain.words.lexicon import Lexicon
 
-STDIN = "-"
 
 
 def add_word_options(explain: argparse.ArgumentParser,

@@ -241,9 +241,9 @@ def test_step_filters_only_the_explanations_in_json() -> None:
 def test_the_version_is_the_installed_packages() -> None:
     from importlib.metadata import version
 
-    from aspexplain import _version
+    from aspexplain.version import installed_version
 
-    assert _version() == version("aspexplain")
+    assert installed_version() == version("aspexplain")
     assert run_cli("--version").stdout == f"aspexplain {version('aspexplain')}\n"
 
 

@@ -145,10 +145,10 @@ def build_parser() -> argparse.ArgumentParser:
                              help="show the version number and exit")
 
         def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
-            from aspexplain import __version__
             from aspexplain.cli.output import write
+            from aspexplain.version import installed_version
 
-            write(f"aspexplain {__version__}\n")
+            write(f"aspexplain {installed_version()}\n")
             parser.exit()
 
     class Parser(argparse.ArgumentParser):

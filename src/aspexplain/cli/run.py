@@ -40,6 +40,19 @@ __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
 
 
 
+def _check_usage(arguments: argparse.Namespace) -> None:
+    """Refuse what the options cannot mean together, before any input is read: the wording
+    commands' and `why`'s own checks first, then those of every command that reads a plan."""
+    from aspexplain.cli import why as cli_why
+    from aspexplain.cli import words as cli_words
+
+    if cli_words.check_usage(arguments):
+        usage.refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
+        return
+    cli_why.take_step(arguments)
+    usage.check_usage(arguments)
+
+
 def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
     from pathlib import Path
 
@@ -235,7 +248,7 @@ def _commands(argv: Sequence[str] | None) -> int:
             if sys.stdout is None:  # every command writes to stdout: say so before any work
                 write("")
             arguments = build_parser().parse_args(argv)
-            usage.check_usage(arguments)
+            _check_usage(arguments)
         except SystemExit as stop:  # --help, --version, or a usage error already printed
             write("")  # --help's text is still buffered: flush it here
             return stop.code if isinstance(stop.code, int) else EXIT_BAD_INPUT

@@ -156,16 +156,10 @@ def lexicon(arguments: argparse.Namespace, loaded: Loaded) -> Lexicon:
 
 
 def check_usage(arguments: argparse.Namespace) -> None:
-    """Refuse what the options cannot mean together, before any input is read."""
-    from aspexplain.cli import why as cli_why
-    from aspexplain.cli import words as cli_words
-
-    if cli_words.check_usage(arguments):
-        refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
-        return
+    """Refuse what the options cannot mean together, before any input is read; for the
+    commands that read a plan, after their own checks (run._check_usage)."""
     command = arguments.command_parser
     inputs = arguments.inputs
-    cli_why.take_step(arguments)
     if len(inputs) not in (1, 3):
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
     refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))

@@ -36,53 +36,23 @@ from typing import NamedTuple
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Formula, Junction, Step, Task
+from aspexplain.task.runs.formulas import SECONDS_PER_COMPILED_PART, Node, Tree, compile_tree
 from aspexplain.task.runs.numbering import Numbered, bits_of
 from aspexplain.task.runs.protocol import by_the_runs
-
-# a formula node: (is_and, mask of its literal parts, its node parts)
-_Tree = tuple[bool, int, tuple["_Tree", ...]]
-# a formula compiled to a test of a state or set of literals (as bits)
-_Node = Callable[[int], bool]
-# what compiling costs per node and part of a formula (a forall of 64,000 two-literal ors,
-# 260,000 parts: 0.85 s)
-SECONDS_PER_COMPILED_PART = 4e-6
-
-
-def _compile(tree: _Tree) -> _Node:
-    """One Python expression for the whole tree: runs test thousands of formulas per
-    question, and a walk over the tree costs several times more."""
-    masks: dict[str, int] = {}
-
-    def expression(node: _Tree) -> str:
-        is_and, mask, children = node
-        parts = []
-        if mask:
-            name = f"m{len(masks)}"
-            masks[name] = mask
-            parts.append(f"b & {name} == {name}" if is_and else f"b & {name}")
-        parts += [f"({expression(child)})" for child in children]
-        if not parts:
-            return "True" if is_and else "False"
-        return (" and " if is_and else " or ").join(parts)
-
-    # the text is ours: masks by name, nothing from the input but integers
-    test: _Node = eval(f"lambda b: bool({expression(tree)})",
-                       {"__builtins__": {"bool": bool}, **masks})
-    return test
 
 
 class _Effect(NamedTuple):
     """A conditional effect: its condition (a literal mask and nodes), what it sets."""
 
     mask: int
-    nodes: tuple[_Node, ...]
+    nodes: tuple[Node, ...]
     pos: int  # the true literals of the atoms it adds
     neg: int  # the false literals of the atoms it deletes
 
 
 class _Action(NamedTuple):
     mask: int
-    nodes: tuple[_Node, ...]
+    nodes: tuple[Node, ...]
     pos: int
     neg: int
     effects: tuple[_Effect, ...]
@@ -142,23 +112,23 @@ class AdlRuns(Numbered):
         return tuple(i for i in range(bits.bit_length()) if bits >> i & 1)
 
 
-    def _node(self, formula: Junction) -> _Node:
+    def _node(self, formula: Junction) -> Node:
         self._tree_size = 0
         tree = self._tree(formula)
         # Python compiles the whole tree in one call, which no poll can cut: it starts only
         # when it fits in the time left
         self.deadline.starting(self._tree_size, SECONDS_PER_COMPILED_PART,
                                "compiling the plan's formulas")
-        return _compile(tree)
+        return compile_tree(tree)
 
-    def _tree(self, formula: Junction) -> _Tree:
+    def _tree(self, formula: Junction) -> Tree:
         self._tree_size += 1 + len(formula.parts)
         self.deadline.poll(1 + len(formula.parts), lambda: "compiling the plan's formulas")
         facts = [p for p in formula.parts if isinstance(p, Fact)]
         nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
         return formula.kind == "and", bits_of(self.literal_of[f] for f in facts), nodes
 
-    def _condition(self, parts: tuple[Formula, ...]) -> tuple[int, tuple[_Node, ...]]:
+    def _condition(self, parts: tuple[Formula, ...]) -> tuple[int, tuple[Node, ...]]:
         mask = bits_of(self.literal_of[p] for p in parts if isinstance(p, Fact))
         return mask, tuple(self._node(p) for p in parts if isinstance(p, Junction))
 

@@ -27,8 +27,8 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 from aspexplain.task.model import Task
 from aspexplain.task.runs.necessity import necessary_steps
 from aspexplain.task.runs.numbering import Numbered, bits_of, ones
-from aspexplain.task.runs.protocol import by_the_runs
-from aspexplain.task.runs.traces import GreedyTrace, RelaxedTrace
+from aspexplain.task.runs.protocol import GreedyRuns, by_the_runs
+from aspexplain.task.runs.traces import GreedyTrace, RelaxedTrace, greedy_over
 
 _BLOCK = 64  # steps per block of made_between
 _DENSE = 4  # relaxed_without runs step by step once unfired steps come closer than this
@@ -220,56 +220,9 @@ class StripsRuns(Numbered):
         first = min(read, self.n)
         return first, (trace.before(first) & ~(1 << fact)) | 1 << negation
 
-    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, Sequence[int], int], int]:
-        """The greedy runs over `steps` (in order), many at once: run(base, flips, i) runs
-        from each start base ^ flips[q], beginning at steps[i], and bit q of what it returns
-        tells whether that run reaches the goal.
-
-        The runs are held by literal, not by run: each literal has a mask of the runs in
-        which it holds, so a step is tested and applied for all of them in a few and/or
-        operations on small ints, where one run at a time costs that for each. (The pool of
-        reuse.py tries one witness on up to 64 questions of one step, whose starts differ
-        from the step's state in one atom each.) Every 16 steps, a run gives up when a goal
-        literal is false in it and none of the steps left makes it: no later step can put
-        it back, so the run cannot end in the goal."""
-        pre = [self.pre[j] for j in steps]
-        eff = [self.eff[j] for j in steps]
-        undone = [self.undone[j] for j in steps]
-        goal, literals = self.goal, 2 * len(self.atoms)
-        made = set()
-        stuck: list[tuple[int, ...]] = [()] * (len(steps) + 1)  # at i: goal none of steps[i:] make
-        for i in range(len(steps) - 1, -1, -1):
-            made.update(eff[i])
-            if not i & 15:
-                stuck[i] = tuple(g for g in goal if g not in made)
-
-        def run(base: int, flips: Sequence[int], first: int) -> int:
-            alive = (1 << len(flips)) - 1
-            holds = [0] * literals
-            for literal in ones(base):
-                holds[literal] = alive
-            for q, flip in enumerate(flips):
-                for literal in ones(flip):
-                    holds[literal] ^= 1 << q
-            for i in range(first, len(steps)):
-                if not i & 15:
-                    for g in stuck[i]:
-                        alive &= holds[g]
-                    if not alive:
-                        return 0
-                applies = alive
-                for literal in pre[i]:
-                    applies &= holds[literal]
-                if applies:
-                    for literal in undone[i]:
-                        holds[literal] &= ~applies
-                    for literal in eff[i]:
-                        holds[literal] |= applies
-            for g in goal:
-                alive &= holds[g]
-            return alive
-
-        return run
+    def greedy_over(self, steps: Sequence[int]) -> GreedyRuns:
+        """The greedy runs over `steps`, many at once (traces.greedy_over)."""
+        return greedy_over(self, steps)
 
     def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
         """Whether the greedy run over `steps` from `start` reaches the goal, and the start

@@ -1,14 +1,25 @@
-"""The STRIPS runs from one start, made only as far as they are asked (strips.StripsRuns)."""
+"""The STRIPS runs from one start, made only as far as they are asked, and from many starts at
+once (strips.StripsRuns)."""
 
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
+from collections.abc import Sequence
 from typing import Protocol
+
+from aspexplain.task.model import Atom
+from aspexplain.task.runs.numbering import ones
+from aspexplain.task.runs.protocol import GreedyRuns
 
 
 class _Runs(Protocol):
     """What the traces read of the STRIPS runs."""
 
+    atoms: list[Atom]
+    pre: list[tuple[int, ...]]
+    eff: list[tuple[int, ...]]
+    undone: list[tuple[int, ...]]
+    goal: tuple[int, ...]
     pre_bits: list[int]
     eff_bits: list[int]
     keep_bits: list[int]
@@ -83,3 +94,55 @@ class GreedyTrace:
         steps = self.steps
         i = bisect_left(steps, j)
         return i < len(steps) and steps[i] == j
+
+
+def greedy_over(lits: _Runs, steps: Sequence[int]) -> GreedyRuns:
+    """The greedy runs over `steps` (in order), many at once: run(base, flips, i) runs
+    from each start base ^ flips[q], beginning at steps[i], and bit q of what it returns
+    tells whether that run reaches the goal.
+
+    The runs are held by literal, not by run: each literal has a mask of the runs in
+    which it holds, so a step is tested and applied for all of them in a few and/or
+    operations on small ints, where one run at a time costs that for each. (The pool of
+    reuse.py tries one witness on up to 64 questions of one step, whose starts differ
+    from the step's state in one atom each.) Every 16 steps, a run gives up when a goal
+    literal is false in it and none of the steps left makes it: no later step can put
+    it back, so the run cannot end in the goal."""
+    pre = [lits.pre[j] for j in steps]
+    eff = [lits.eff[j] for j in steps]
+    undone = [lits.undone[j] for j in steps]
+    goal, literals = lits.goal, 2 * len(lits.atoms)
+    made = set()
+    stuck: list[tuple[int, ...]] = [()] * (len(steps) + 1)  # at i: goal none of steps[i:] make
+    for i in range(len(steps) - 1, -1, -1):
+        made.update(eff[i])
+        if not i & 15:
+            stuck[i] = tuple(g for g in goal if g not in made)
+
+    def run(base: int, flips: Sequence[int], first: int) -> int:
+        alive = (1 << len(flips)) - 1
+        holds = [0] * literals
+        for literal in ones(base):
+            holds[literal] = alive
+        for q, flip in enumerate(flips):
+            for literal in ones(flip):
+                holds[literal] ^= 1 << q
+        for i in range(first, len(steps)):
+            if not i & 15:
+                for g in stuck[i]:
+                    alive &= holds[g]
+                if not alive:
+                    return 0
+            applies = alive
+            for literal in pre[i]:
+                applies &= holds[literal]
+            if applies:
+                for literal in undone[i]:
+                    holds[literal] &= ~applies
+                for literal in eff[i]:
+                    holds[literal] |= applies
+        for g in goal:
+            alive &= holds[g]
+        return alive
+
+    return run

@@ -5,6 +5,7 @@ from __future__ import annotations
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from pathlib import Path
+from typing import Literal
 
 from aspexplain.deadline import SECONDS_PER_DEMANDER, Deadline, grounding_estimate
 from aspexplain.decide.decided import Decisions
@@ -48,7 +49,9 @@ def _link_groups(task: Task, windows: Windows, decided: Decisions) -> list[LinkG
             achievers.setdefault(fact, []).append(step.index)
     shared = {fact: tuple(steps) for fact, steps in achievers.items()}
     groups = []
-    for kind, table in (("E", windows.e), ("D", windows.d)):
+    tables: tuple[tuple[Literal["E", "D"], dict[tuple[Fact, int], int | None]], ...] = (
+        ("E", windows.e), ("D", windows.d))
+    for kind, table in tables:
         for (fact, consumer), last_false in table.items():
             if kind == "E" and ((fact, consumer) in decided.undecided
                                 or consumer in decided.unexamined_steps):

@@ -32,6 +32,7 @@ TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs millis
 if TYPE_CHECKING:
     import argparse
     from collections.abc import Sequence
+    from typing import Any
 
     from aspexplain.deadline import Deadline
     from aspexplain.task.sources import Loaded
@@ -57,15 +58,15 @@ def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
     from pathlib import Path
 
     from aspexplain.errors import InputError, Location
-    from aspexplain.task.sources import STDIN_NAME, Text, folder_triple, load, read_stream
+    from aspexplain.task.sources import STDIN_NAME, folder_triple, load, read_stream
 
     if len(inputs) == 1:
         return load(*folder_triple(Path(inputs[0])), max_mb, deadline)
     if STDIN in inputs and sys.stdin is None:  # started with standard input closed (<&-)
         raise InputError("is closed, so '-' has nothing to read", Location(STDIN_NAME))
-    sources: list[str | Text] = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
-                                 for name in inputs]
-    return load(*sources, max_mb, deadline)
+    domain, problem, plan = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
+                             for name in inputs]
+    return load(domain, problem, plan, max_mb, deadline)
 
 
 def _run(arguments: argparse.Namespace) -> int:
@@ -325,10 +326,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     Ctrl-C stays handled until the process ends. With `argv` given (a caller in the same
     process), the caller's SIGINT handler is put back on return.
     """
-    signal = previous = None
+    signals: Any = None  # the signal module, once imported
+    previous: Any = None
     try:
         import signal
 
+        signals = signal
         if argv is None:  # the program itself: an in-process caller keeps its own hook
             sys.unraisablehook = _unraisable
         previous = signal.signal(signal.SIGINT, _interrupt)
@@ -338,10 +341,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _end(code)
         return code
     except KeyboardInterrupt:
-        if signal is not None:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        if signals is not None:
+            signals.signal(signals.SIGINT, signals.SIG_IGN)
         _say("interrupted")
         return EXIT_INTERRUPTED
     finally:
-        if argv is not None and signal is not None and previous is not None:
-            signal.signal(signal.SIGINT, previous)
+        if argv is not None and signals is not None and previous is not None:
+            signals.signal(signals.SIGINT, previous)

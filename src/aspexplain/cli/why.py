@@ -2,7 +2,7 @@
 `aspexplain why ... STEP` and `aspexplain minimize` (issue 10).
 
 Kept apart from `cli.py`, which only calls in here, as `cli_words.py` keeps the wording's
-options. Like `cli.py`, nothing is imported at the top that costs start-up time.
+options. Like run.py, nothing is imported at the top that costs start-up time.
 """
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from __future__ import annotations
 TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
 if TYPE_CHECKING:
     import argparse
-    from collections.abc import Callable, Sequence
+    from collections.abc import Callable, Mapping, Sequence
 
     from aspexplain.decide.witness import Witnesses
     from aspexplain.explanation import Explanation, StepExplanation
@@ -18,7 +18,7 @@ if TYPE_CHECKING:
     from aspexplain.words.lexicon import Lexicon
 
 
-def add_options(subparsers: dict[str, argparse.ArgumentParser],
+def add_options(subparsers: Mapping[str, argparse.ArgumentParser],
                 limit: Callable[[str, str], Callable[[str], float]], timeout_exit: int) -> None:
     """--why and --shortest-witness for explain; the options of why and minimize."""
     explain = subparsers["explain"]

@@ -2,7 +2,7 @@
 and the `aspexplain lexicon DOMAIN [PROBLEM]` command.
 
 Kept apart from `cli.py`, which only calls in here, so the options of the wording stay in one
-place. Like `cli.py`, nothing is imported at the top that costs start-up time.
+place. Like run.py, nothing is imported at the top that costs start-up time.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs millis
 if TYPE_CHECKING:
     import argparse
     from collections.abc import Callable, Sequence
-    from typing import TextIO
+    from typing import Any, TextIO
 
     from aspexplain.explanation import Explanation, StepExplanation
     from aspexplain.task.sources import Loaded
@@ -53,7 +53,7 @@ def add_word_options(explain: argparse.ArgumentParser,
                          "the other way round")
 
 
-def add_lexicon_command(commands: argparse._SubParsersAction[argparse.ArgumentParser],
+def add_lexicon_command(commands: argparse._SubParsersAction[Any],
                         epilog: str, max_input: Callable[[str], float],
                         formatter: type[argparse.HelpFormatter]) -> None:
     """`aspexplain lexicon DOMAIN [PROBLEM]`; `epilog` lists its examples and exit codes;

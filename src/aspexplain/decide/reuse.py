@@ -118,7 +118,8 @@ class WitnessPool:
                            self.lits.greedy_over(kept))
         self.recent.append(witness)
         del self.recent[:-RECENT]
-        yes, tried = set(), []
+        yes: set[Question] = set()
+        tried: list[Question] = []
         for other in others:
             if not (self.start(other) ^ start) & witness.read:
                 yes.add(other)

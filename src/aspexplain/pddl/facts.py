@@ -30,12 +30,11 @@ class _Keys(dict[str, str | None]):
         self.fact: tuple[list[str], int] = ([], 0)  # the fact being read, for a first use
 
     def __missing__(self, written: str) -> str | None:
-        key: str | None = written.lower()
-        if key == written:
-            key = written  # the same string: half the memory for a lower-case file
-        if written.startswith("?"):
-            key = None
-        elif key not in self.uses.first and not self.uses.declared(key):
+        lower = written.lower()
+        if lower == written:
+            lower = written  # the same string: half the memory for a lower-case file
+        key = None if written.startswith("?") else lower
+        if key is not None and key not in self.uses.first and not self.uses.declared(key):
             names, offset = self.fact
             assert self.source is not None
             where = self.source.name_location(offset, names.index(written, 1))
@@ -95,10 +94,10 @@ def read_init(section: SList, domain: Domain, uses: GroundUses, init: list[Groun
                         continue
             assert source is not None
             item = source.node_at(offset)
-        literal = _general_fact(item, domain, uses)  # type: ignore[arg-type]
-        if literal is not None:
-            add(literal)
-            unchecked.append(literal)
+        general = _general_fact(item, domain, uses)  # type: ignore[arg-type]
+        if general is not None:
+            add(general)
+            unchecked.append(general)
 
 
 def _general_fact(item: SList | Token, domain: Domain, uses: GroundUses) -> GroundLiteral | None:

@@ -96,8 +96,8 @@ def parse_problem(text: str, file: str, domain: Domain,
                         "reading the initial state as empty")
     if domain.requirements_given:
         warnings.extend(uses.warnings(frozenset(requirements), domain.warned_features)[0])
-    for literal in (*unchecked, *goal):
-        _check_ground(literal, domain)
+    for ground in (*unchecked, *goal):
+        _check_ground(ground, domain)
     check_goal_formulas(goal_formulas, domain, _check_ground)
     for atom in formula_atoms(goal_formulas):
         ground_uses.note(atom)

@@ -119,7 +119,10 @@ def refuse_section(section: SList) -> NoReturn:
     if head in UNSUPPORTED_SECTIONS:
         raise UnsupportedError(f"{UNSUPPORTED_SECTIONS[head]} ('{head}') are not supported",
                                section.location)
-    raise PDDLSyntaxError(f"unknown section keyword '{section.items[0].text}'", section.location)
+    first = section.items[0] if section.items else None
+    if not isinstance(first, Token):
+        raise PDDLSyntaxError("expected a section keyword such as ':action'", section.location)
+    raise PDDLSyntaxError(f"unknown section keyword '{first.text}'", section.location)
 
 
 class FeatureUses:

@@ -212,6 +212,7 @@ def _read(source: Source, start: int, end: int) -> list[SExpr]:
     position = start
     while position < end:
         match = next_node(text, position, end)
+        assert match is not None  # _NEXT matches anywhere: whitespace and comments at least
         position = match.end()
         if match.lastindex is None:
             continue  # whitespace and comments up to the end

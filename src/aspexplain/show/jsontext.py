@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Iterator
-from json.encoder import encode_basestring  # type: ignore[attr-defined]  # the C encoder
+from json.encoder import encode_basestring  # the C encoder
 from typing import Any
 
 _SPILL = 8192  # pieces of text held before `write` hands them on: some 100 kB

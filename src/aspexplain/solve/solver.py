@@ -347,7 +347,7 @@ def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, 
     last: list[list[clingo.Symbol]] = []
 
     def keep(model: clingo.Model) -> None:
-        last[:] = [model.symbols(shown=True)]
+        last[:] = [list(model.symbols(shown=True))]
 
     finished = _solve_by(control, deadline, assumptions=assumptions, on_model=keep) is not None
     return (last[0] if last else None), finished

@@ -161,8 +161,9 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep],
                                problem.goal_formulas[0].location)
     facts, goal_formulas = split(parts)
     goal += facts
-    steps = []
+    steps: list[Step] = []
     for i, written in enumerate(plan):
-        deadline.poll(1, lambda done=i: f"grounding the plan's steps ({done} of {len(plan)} done)")
+        # worded at once, if at all: steps holds the steps done so far
+        deadline.poll(1, lambda: f"grounding the plan's steps ({len(steps)} of {len(plan)} done)")
         steps.append(_ground_step(i, written, domain, names))
     return Task.build(init, goal, steps, goal_formulas)

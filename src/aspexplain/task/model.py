@@ -34,7 +34,7 @@ class Fact(NamedTuple):
     def negated(self) -> Fact:
         return Fact(self.atom, not self.positive)
 
-    def holds_in(self, state: frozenset[Atom]) -> bool:
+    def holds_in(self, state: frozenset[Atom] | set[Atom]) -> bool:
         return (self.atom in state) == self.positive
 
 
@@ -127,7 +127,7 @@ class Step(NamedTuple):
     `line` is the plan file line the step came from (0 when unknown), for error messages.
     """
 
-    index: int
+    index: int  # type: ignore[assignment]  # the step number; it shadows tuple.index
     action: str
     args: tuple[str, ...]
     precondition: tuple[Fact, ...]

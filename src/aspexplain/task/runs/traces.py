@@ -112,7 +112,7 @@ def greedy_over(lits: _Runs, steps: Sequence[int]) -> GreedyRuns:
     eff = [lits.eff[j] for j in steps]
     undone = [lits.undone[j] for j in steps]
     goal, literals = lits.goal, 2 * len(lits.atoms)
-    made = set()
+    made: set[int] = set()
     stuck: list[tuple[int, ...]] = [()] * (len(steps) + 1)  # at i: goal none of steps[i:] make
     for i in range(len(steps) - 1, -1, -1):
         made.update(eff[i])

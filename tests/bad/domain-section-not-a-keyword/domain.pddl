@@ -1,0 +1,4 @@
+(define (domain coke)
+  (:requirements :strips)
+  (:predicates (p))
+  ((x)))

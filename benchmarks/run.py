@@ -589,20 +589,11 @@ def _measure_phases(paths: list[str]) -> tuple[int, float, int, int, int, float]
     demanders = [q for q in left if q[0] is not None]
     sample = demanders[::max(1, len(demanders) // SAMPLE)][:SAMPLE]
     solves: list[float] = []
-    last_model = solver._last_model
-
-    def timed(*args: Any, **kwargs: Any) -> Any:
-        started = time.process_time()
-        try:
-            return last_model(*args, **kwargs)
-        finally:
-            solves.append(time.process_time() - started)
-
-    solver._last_model = timed  # type: ignore[assignment]
+    solver.solve_seconds = solves  # each solve's CPU seconds
     try:
         found = solver.witness_steps(instance, sample, False, Deadline(None))
     finally:
-        solver._last_model = last_model  # type: ignore[assignment]
+        solver.solve_seconds = None
     median_ms = 1000 * statistics.median(solves) if solves else 0.0
     return len(task.steps), tests, len(left), len(sample), len(found), median_ms
 

@@ -16,7 +16,7 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from aspexplain.words.lexicon import _check_phrase
+from aspexplain.words.lexicon import check_phrase
 from aspexplain.words.naming import action_template, gerund, predicate_template, words
 from conftest import CORPUS, DATA, EXAMPLES, REPO, run_cli
 from test_examples import RUNS
@@ -204,7 +204,7 @@ def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
     for template in (predicate_template(name, arity, positive), action_template(name, arity)):
         slots = re.findall(r"\{(\d+)\}", template)
         assert sorted(slots) == [str(i) for i in range(arity)], template
-        assert _check_phrase(template, arity, "phrase") == template
+        assert check_phrase(template, arity, "phrase") == template
         assert template.strip() == template and "  " not in template
 
 

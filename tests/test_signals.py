@@ -141,7 +141,7 @@ def test_an_interrupt_python_cannot_raise_still_ends_the_run_in_one_line() -> No
     # main; it must end the run the same way, not print "Exception ignored" and go on
     check = ("import sys\nfrom types import SimpleNamespace\n"
              "from aspexplain.cli import run as cli\n"
-             "cli._unraisable(SimpleNamespace(exc_value=KeyboardInterrupt()))\n"
+             "cli.on_unraisable(SimpleNamespace(exc_value=KeyboardInterrupt()))\n"
              "print('went on')\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
     assert (result.returncode, result.stdout, result.stderr) == (130, "", INTERRUPTED)
@@ -153,14 +153,14 @@ def test_an_interrupt_inside_a_call_clingo_makes_into_python_stops_the_solve() -
     # exit 1). The Ctrl-C lands in such a call here, at the statistics, every time.
     check = ("import os, signal, clingo\nfrom aspexplain.cli import run as cli\n"
              "from aspexplain.solve import solver\n"
-             "signal.signal(signal.SIGINT, cli._interrupt)\n"
+             "signal.signal(signal.SIGINT, cli.on_interrupt)\n"
              "control = clingo.Control(['0'])\n"
              "control.add('base', [], '{a; b}.')\n"
              "control.ground([('base', [])])\n"
              "def ctrl_c(step, accumulated):\n"
              "    os.kill(os.getpid(), signal.SIGINT)\n"
              "try:\n"
-             "    solver._solve_here(control, on_statistics=ctrl_c)\n"
+             "    solver.solve_here(control, on_statistics=ctrl_c)\n"
              "except KeyboardInterrupt:\n"
              "    print('interrupted')\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)

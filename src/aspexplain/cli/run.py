@@ -274,7 +274,7 @@ def _commands(argv: Sequence[str] | None) -> int:
         return EXIT_INTERNAL
 
 
-def _interrupt(signum: int, frame: object) -> None:
+def on_interrupt(signum: int, frame: object) -> None:
     """The first Ctrl-C stops the run; any more while it stops are ignored, so the
     one-line message and exit 130 cannot be cut short by a second traceback."""
     import signal
@@ -287,10 +287,10 @@ def _interrupt(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
-def _unraisable(unraisable: object) -> None:
+def on_unraisable(unraisable: object) -> None:
     """sys.unraisablehook for the program: a Ctrl-C that lands in code Python cannot raise
     from (an import lock's weakref callback, a __del__) would be printed as "Exception
-    ignored" with a traceback, and the run would go on. End it as _interrupt meant to."""
+    ignored" with a traceback, and the run would go on. End it as on_interrupt meant to."""
     import os
 
     if isinstance(getattr(unraisable, "exc_value", None), KeyboardInterrupt):
@@ -333,8 +333,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         signals = signal
         if argv is None:  # the program itself: an in-process caller keeps its own hook
-            sys.unraisablehook = _unraisable
-        previous = signal.signal(signal.SIGINT, _interrupt)
+            sys.unraisablehook = on_unraisable
+        previous = signal.signal(signal.SIGINT, on_interrupt)
         code = _commands(argv)
         if argv is None:
             signal.signal(signal.SIGINT, signal.SIG_IGN)  # the run is over: exit with its code

@@ -77,25 +77,17 @@ def _value(value: Any, pad: str, parts: _Parts) -> None:
             _value(item, inner, parts)
             opening = "," + inner
         parts.append(pad + "}")
-    elif isinstance(value, list | tuple):
-        if not value:
-            parts.append("[]")
-            return
+    elif isinstance(value, list | tuple | Iterator):
+        # an iterator is written as a list, each item handed on (spilled) once written
+        spill = isinstance(value, Iterator)
         inner = pad + "  "
         opening = "[" + inner
         for item in value:
             parts.append(opening)
             _value(item, inner, parts)
             opening = "," + inner
-        parts.append(pad + "]")
-    elif isinstance(value, Iterator):  # as a list, but each item is dropped once written
-        inner = pad + "  "
-        opening = "[" + inner
-        for item in value:
-            parts.append(opening)
-            _value(item, inner, parts)
-            opening = "," + inner
-            parts.spill()
+            if spill:
+                parts.spill()
         parts.append("[]" if opening[0] == "[" else pad + "]")
     else:
         parts.append(json.dumps(value, ensure_ascii=False))

@@ -6,6 +6,7 @@ leaves it.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
@@ -61,7 +62,7 @@ def interrupt() -> bool:
     say whether there was one. A KeyboardInterrupt raised inside a solve, in one of the calls
     clingo makes into Python (each model, and the statistics at its end), makes clingo end the
     process ("error in SolveEventHandler::on_statistics going to terminate", exit 1). So the
-    solve is stopped instead, and KeyboardInterrupt is raised as it returns (_solve_here).
+    solve is stopped instead, and KeyboardInterrupt is raised as it returns (solve_here).
     Every solve runs in this thread (_solve_by), so each can be stopped so."""
     if not _solving:
         return False
@@ -70,7 +71,7 @@ def interrupt() -> bool:
     return True
 
 
-def _solve_here(control: clingo.Control, **arguments: Any) -> clingo.SolveResult:
+def solve_here(control: clingo.Control, **arguments: Any) -> clingo.SolveResult:
     """control.solve(**arguments) in this thread, raising KeyboardInterrupt if `interrupt`
     stopped it."""
     _solving.append(control)
@@ -91,7 +92,7 @@ def _question_term(question: Question) -> str:
 
 def _solve_by(control: clingo.Control, deadline: Deadline,
               **arguments: Any) -> clingo.SolveResult | None:
-    """control.solve(**arguments) in this thread (_solve_here), stopped when the deadline
+    """control.solve(**arguments) in this thread (solve_here), stopped when the deadline
     passes; None then, or when it had passed before.
 
     A timer thread interrupts the solve: Control.interrupt may be called from any thread,
@@ -102,7 +103,7 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
     has passed (what is left only shrinks), and then no next solve is started."""
     left = deadline.left()
     if left is None:
-        return _solve_here(control, **arguments)
+        return solve_here(control, **arguments)
     if left <= 0:
         return None
     import threading  # only a run with a time limit needs it: it is not imported otherwise
@@ -111,7 +112,7 @@ def _solve_by(control: clingo.Control, deadline: Deadline,
     timer.daemon = True
     timer.start()
     try:
-        result = _solve_here(control, **arguments)
+        result = solve_here(control, **arguments)
     finally:
         timer.cancel()
     return None if result.interrupted else result
@@ -283,7 +284,7 @@ def _single_model(control: clingo.Control) -> list[clingo.Symbol]:
     def keep(model: clingo.Model) -> None:
         symbols[:] = model.symbols(shown=True)
 
-    result = _solve_here(control, on_model=keep)
+    result = solve_here(control, on_model=keep)
     if not result.satisfiable:
         raise RuntimeError("the encoding has no answer set: a bug in aspexplain's encodings")
     return symbols
@@ -340,6 +341,11 @@ def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[i
     return {step: answers[step] for step in steps if step in answers}
 
 
+# the CPU seconds of each solve _last_model makes (witness_steps, the shortest subsequences),
+# appended while a caller sets this to a list: benchmarks/run.py's phases part
+solve_seconds: list[float] | None = None
+
+
 def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, bool]],
                 deadline: Deadline) -> tuple[list[clingo.Symbol] | None, bool]:
     """The shown atoms of the last model found (with an optimisation, the best so far), and
@@ -349,7 +355,11 @@ def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, 
     def keep(model: clingo.Model) -> None:
         last[:] = [list(model.symbols(shown=True))]
 
+    timed = solve_seconds
+    started = time.process_time() if timed is not None else 0.0
     finished = _solve_by(control, deadline, assumptions=assumptions, on_model=keep) is not None
+    if timed is not None:
+        timed.append(time.process_time() - started)
     return (last[0] if last else None), finished
 
 

@@ -196,7 +196,7 @@ def _not_text(value: str) -> tuple[int, str] | None:
     return None
 
 
-def _check_phrase(value: object, arity: int, what: str, *where: str) -> str:
+def check_phrase(value: object, arity: int, what: str, *where: str) -> str:
     """A phrase with text and plain `{0}` .. `{arity-1}` slots only, else an `_EntryError`."""
     if not isinstance(value, str):
         raise _EntryError(f"{what} must be a string", *where)
@@ -306,14 +306,14 @@ def _add_entry(tables: dict[str, dict[str, str]], section: str, key: str, value:
         # Objects have no slots; filling unescapes `{{` and `}}` once, here. The phrase is
         # checked even for an object this problem lacks: the lexicon beside a domain serves all
         # of its problems, so such an object is ignored, not an error, but a bad phrase still is.
-        phrase = fill(_check_phrase(value, 0, f"object '{shown}'"), [])
+        phrase = fill(check_phrase(value, 0, f"object '{shown}'"), [])
         if name in objects:
             tables["objects"][name] = phrase
     elif section == "actions":
         if name not in domain.actions:
             raise _EntryError(f"unknown action '{shown}'")
         arity = len(domain.actions[name].parameters)
-        tables["actions"][name] = _check_phrase(value, arity, f"action '{shown}'")
+        tables["actions"][name] = check_phrase(value, arity, f"action '{shown}'")
     else:
         if name not in domain.predicates:
             raise _EntryError(f"unknown predicate '{shown}'")
@@ -324,5 +324,5 @@ def _add_entry(tables: dict[str, dict[str, str]], section: str, key: str, value:
             if polarity not in ("true", "false"):
                 raise _EntryError(f"predicate '{shown}' has unknown key '{_shown(polarity)}' "
                                   "(expected true, false)", polarity)
-            tables[polarity][name] = _check_phrase(
+            tables[polarity][name] = check_phrase(
                 template, arity, f"predicate '{shown}' ({polarity})", polarity)

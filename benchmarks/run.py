@@ -79,6 +79,7 @@ from aspexplain.decide.reuse import WitnessPool
 from aspexplain.show.render import to_text
 from aspexplain.solve import solver
 from aspexplain.solve.instance import instance_facts
+from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Fact
 from aspexplain.task.sources import load
 
@@ -571,7 +572,7 @@ def _measure_phases(paths: list[str]) -> tuple[int, float, int, int, int, float]
     open, the sample searched, how many of it are yes, and the median milliseconds a solve."""
     task = load(*paths).task
     instance = instance_facts(task)
-    left: list[solver.Question] = []
+    left: list[Question] = []
 
     def leave(instance: str, questions: Any, *args: Any, **kwargs: Any) -> dict[Any, bool]:
         left.extend(questions)  # to the search: only counted here

@@ -267,7 +267,7 @@ def test_exit_code_table_lists_every_exit_code_and_no_other() -> None:
 
     constants = {value for name, value in vars(exitcodes).items() if name.startswith("EXIT_")}
     assert documented_exit_codes() == constants
-    assert set(cli_parser._EXIT_MEANINGS) == constants  # what each command's --help lists
+    assert set(cli_parser.EXIT_MEANINGS) == constants  # what each command's --help lists
     source = "\n".join((REPO / "src" / "aspexplain" / name).read_text()
                        for name in ("cli/run.py", "cli/parser.py", "__main__.py"))
     assert not re.search(r"(return|exit\(|exit_code =)\s*\d", source), \

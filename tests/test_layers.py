@@ -112,12 +112,13 @@ def violations(root: Path) -> list[str]:
     for edge in found:
         if edge.source != edge.target:
             graph.setdefault(edge.source, set()).add(edge.target)
-    wrong += [f"an import cycle: {' -> '.join(cycle)}" for cycle in _cycles(graph)]
+    wrong += [f"an import cycle among {', '.join(part)}" for part in _cycles(graph)]
     return wrong
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """One cycle through each strongly connected part of more than one module (Tarjan's)."""
+    """The modules of each strongly connected part of more than one module (Tarjan's): each
+    imports each, through the others."""
     index: dict[str, int] = {}
     low: dict[str, int] = {}
     stack: list[str] = []
@@ -148,7 +149,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     for node in sorted(graph):
         if node not in index:
             visit(node)
-    return [[*part, part[0]] for part in parts]
+    return parts
 
 
 def test_the_package_keeps_its_layers() -> None:
@@ -180,7 +181,7 @@ def test_an_import_that_runs_upward_fails(copy: Path) -> None:
 
 def test_an_import_cycle_fails(copy: Path) -> None:
     _append(copy / "decide" / "decided.py", "from aspexplain.decide.demanders import decide_all")
-    assert any(v.startswith("an import cycle:") and "aspexplain.decide.decided" in v
+    assert any(v.startswith("an import cycle among") and "aspexplain.decide.decided" in v
                for v in violations(copy))
 
 

@@ -12,6 +12,7 @@ from aspexplain.decide.demanders import decide_all
 from aspexplain.decide.reuse import WitnessPool
 from aspexplain.solve import solver
 from aspexplain.solve.instance import instance_facts
+from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Fact
 from aspexplain.task.runs import runs_for
 from aspexplain.task.sources import load
@@ -35,7 +36,7 @@ def _check_the_pool(example: RandomPlan | AdlPlan, data: st.DataObject) -> None:
     def start(fact: Fact | None, t: int) -> frozenset[Atom]:
         return reference.states[t] if fact is None else reference.states[t] ^ {fact.atom}
 
-    def questions(t: int) -> list[solver.Question]:
+    def questions(t: int) -> list[Question]:
         return [(fact, t) for fact in [None, *reference.holding_facts(t)]]
 
     every = [q for t in range(len(task.steps)) for q in questions(t)]
@@ -77,8 +78,8 @@ def test_reused_witnesses_settle_termes_questions_as_the_search_alone_does(monke
     original = WitnessPool.settle
     search_alone = solver.decide
 
-    def counting(self: WitnessPool, questions: list[solver.Question],
-                 late: Callable[[], bool]) -> set[solver.Question]:
+    def counting(self: WitnessPool, questions: list[Question],
+                 late: Callable[[], bool]) -> set[Question]:
         answer = original(self, questions, late)
         settled.append(len(answer))
         return answer

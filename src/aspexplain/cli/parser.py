@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 
 
 # what each exit code means, for the subcommands' --help (docs/cli.md's table says the same)
-_EXIT_MEANINGS = {
+EXIT_MEANINGS = {
     EXIT_OK: "done: explained, valid, or facts written",
     EXIT_INVALID_PLAN: "the plan is invalid: a step is not applicable, or the goal is not reached",
     EXIT_BAD_INPUT: "unreadable or unsupported input, or bad usage",
@@ -123,7 +123,7 @@ def _epilog(examples: Sequence[str], done: str, codes: Sequence[int],
             meanings: dict[int, str] | None = None) -> str:
     """The examples and exit codes of a command's --help; `meanings` overrides what a code
     means for this command (one line each, as the others)."""
-    meanings = {**_EXIT_MEANINGS, **(meanings or {})}
+    meanings = {**EXIT_MEANINGS, **(meanings or {})}
     lines = ["examples:", *(f"  {example}" for example in examples), "", "exit codes:",
              f"  {EXIT_OK:<4} {done}"]
     lines += [f"  {code:<4} {meanings[code]}" for code in (*codes, *_ALWAYS)]

@@ -52,7 +52,7 @@ from aspexplain.decide.decided import Decisions
 from aspexplain.decide.reuse import WitnessPool
 from aspexplain.decide.superfluous import decide_superfluous
 from aspexplain.solve import solver
-from aspexplain.solve.solver import Question
+from aspexplain.solve.questions import Question
 from aspexplain.task.model import Task
 from aspexplain.task.runs import Runs, StepTests, runs_for
 

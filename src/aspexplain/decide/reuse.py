@@ -37,7 +37,7 @@ from bisect import bisect_right
 from collections.abc import Callable, Iterable, Sequence
 from typing import NamedTuple
 
-from aspexplain.solve.solver import Question
+from aspexplain.solve.questions import Question
 from aspexplain.task.runs import GreedyRuns, Runs
 
 RECENT = 4

@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import clingo
 
@@ -17,24 +17,9 @@ from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.solve.encodings import encoding
 from aspexplain.solve.instance import fact_term
 from aspexplain.solve.plan_uses import plan_uses_facts
+from aspexplain.solve.questions import Question, Reuse
 from aspexplain.solve.windows import Windows, read_windows
 from aspexplain.task.model import Fact, Task
-
-# A demander question: does `fact` (None: nothing, i.e. is the step droppable) demand `step`?
-Question = tuple[Fact | None, int]
-
-
-class Reuse(Protocol):
-    """Witnesses tried on other questions (reuse.WitnessPool): `settle` gives the questions
-    (all of one step) a witness found earlier answers yes; `found` keeps the kept steps of a
-    witness the search found for a question and gives which of `others` (of the same step)
-    they witness too."""
-
-    def settle(self, questions: Sequence[Question],
-               late: Callable[[], bool] = lambda: False) -> set[Question]: ...
-
-    def found(self, question: Question, kept: tuple[int, ...],
-              others: Iterable[Question]) -> set[Question]: ...
 
 
 def _on_message(code: clingo.MessageCode, message: str) -> None:

@@ -6,12 +6,14 @@ import logging
 import os
 import subprocess
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
+from typing import ClassVar, TypeVar
 
 import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis.strategies import SearchStrategy
 
 from aspexplain.decide.decided import PATHS, Decisions
 
@@ -70,6 +72,9 @@ def no_clingo_messages(caplog: pytest.LogCaptureFixture) -> Iterator[None]:
     assert not messages, f"clingo reported: {messages}"
 
 
+T = TypeVar("T")
+
+
 class PathsTaken:
     """Which ways of settling questions (decisions.PATHS) a property test's random cases
     took: a property test is only as good as the code paths its cases reach."""
@@ -87,6 +92,21 @@ class PathsTaken:
         for path in PATHS:
             if decisions.paths[path]:
                 self.by_path[path] = self.by_path.get(path, 0) + 1
+
+    def check(self, plans: SearchStrategy[T], body: Callable[[T, Decisions], None],
+              max_examples: int, *examples: T) -> None:
+        """Run `body(plan, decisions)` as a property test over `plans` (and `examples`
+        first), and count the paths of each case from the Decisions it filled."""
+
+        def case(plan: T) -> None:
+            decisions = Decisions()
+            body(plan, decisions)
+            self.add(decisions)
+
+        for plan in reversed(examples):
+            case = example(plan)(case)
+        settings(max_examples=max_examples, deadline=None,
+                 suppress_health_check=[HealthCheck.too_slow])(given(plans)(case))()
 
     def require(self, *paths: str) -> None:
         """Report the counts; fail unless every one of `paths` was taken by some case."""

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.api import explain_task
@@ -102,51 +101,36 @@ STRIPS_REUSE = _data_case("strips-witness-reuse")
 
 
 def test_asp_equals_brute_force(paths_taken: PathsTaken) -> None:
-    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(random_plans())
-    @example(STRIPS_REUSE)
-    def check(example: RandomPlan) -> None:
+    def body(example: RandomPlan, decisions: Decisions) -> None:
         loaded = load(example.domain, example.problem, example.plan)
         validate(loaded.task, loaded.plan_name)
-        decisions = Decisions()
         assert_agrees(explain_task(loaded.task, decisions=decisions), loaded.task)
-        paths_taken.add(decisions)
 
-    check()
+    paths_taken.check(random_plans(), body, 300, STRIPS_REUSE)
     paths_taken.require(*PATHS)
 
 
 def test_plain_search_equals_shortcuts(paths_taken: PathsTaken) -> None:
-    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(random_plans())
-    @example(STRIPS_REUSE)
-    def check(example: RandomPlan) -> None:
+    def body(example: RandomPlan, decisions: Decisions) -> None:
         task = load(example.domain, example.problem, example.plan).task
-        decisions = Decisions()
         assert explain_task(task, shortcuts=False) == explain_task(task, decisions=decisions)
-        paths_taken.add(decisions)
 
-    check()
+    paths_taken.check(random_plans(), body, 100, STRIPS_REUSE)
     paths_taken.require(*PATHS)
 
 
 def test_the_search_grounded_a_step_at_a_time_equals_brute_force(paths_taken: PathsTaken) -> None:
     # solver.decide grounds the steps in chunks of CHUNK candidates: with one candidate, each
     # step's questions are a program of their own, for the plain search and the fast path
-    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(random_plans())
-    @example(STRIPS_REUSE)
-    def check(example: RandomPlan) -> None:
+    def body(example: RandomPlan, decisions: Decisions) -> None:
         task = load(example.domain, example.problem, example.plan).task
-        decisions = Decisions()
         assert_agrees(explain_task(task, shortcuts=False), task)
         assert_agrees(explain_task(task, decisions=decisions), task)
-        paths_taken.add(decisions)
 
     chunk = solver.CHUNK
     solver.CHUNK = 1
     try:
-        check()
+        paths_taken.check(random_plans(), body, 100, STRIPS_REUSE)
     finally:
         solver.CHUNK = chunk
     paths_taken.require(*PATHS)

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from aspexplain.api import explain_task
@@ -174,16 +173,16 @@ def random_plans(draw: st.DrawFn) -> RandomPlan:
     init = sorted(state)
     defined: list[Action] = []
     plan = []
-    for _ in range(draw(st.integers(min_value=0, max_value=8))):
+    for _ in range(draw(st.integers(min_value=0, max_value=10))):
         again = [i for i, a in enumerate(defined) if _holds(a.precondition, state)]
-        if again and draw(st.booleans()):
+        if again and draw(st.integers(0, 2)):  # an earlier action again, 2 times in 3
             index = draw(st.sampled_from(again))
         else:
             defined.append(draw(actions(state)))
             index = len(defined) - 1
         state = defined[index].apply(state)
         plan.append(f"(act{index})")
-    goal = draw(true_formula(state)) if draw(st.booleans()) else ALWAYS
+    goal = draw(true_formula(state)) if draw(st.integers(0, 3)) else ALWAYS
     domain = (
         "(define (domain random) (:requirements :adl) (:types thing ghost)"
         f" (:constants {' '.join(THINGS)} - thing)"
@@ -211,16 +210,12 @@ def _issue_26_case() -> RandomPlan:
 
 
 def test_asp_equals_brute_force_on_adl(paths_taken: PathsTaken) -> None:
-    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(random_plans())
-    def check(example: RandomPlan) -> None:
-        decisions = Decisions()
+    def body(example: RandomPlan, decisions: Decisions) -> None:
         explanation, task = _explained(example, decisions)
         assert_agrees(explanation, task)
-        paths_taken.add(decisions)
 
-    check()
-    # necessity is off for ADL (decisions_adl.py)
+    paths_taken.check(random_plans(), body, 300, _issue_26_case())
+    # necessity is off for ADL (task/runs/adl.py)
     paths_taken.require(*(p for p in PATHS if p != "necessity"))
 
 
@@ -253,15 +248,9 @@ READ_BEFORE = RandomPlan(
 
 
 def test_plain_search_equals_shortcuts_on_adl(paths_taken: PathsTaken) -> None:
-    @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-    @given(random_plans())
-    @example(READ_BEFORE)
-    @example(_issue_26_case())
-    def check(example: RandomPlan) -> None:
+    def body(example: RandomPlan, decisions: Decisions) -> None:
         task = load(example.domain, example.problem, example.plan).task
-        decisions = Decisions()
         assert explain_task(task, shortcuts=False) == explain_task(task, decisions=decisions)
-        paths_taken.add(decisions)
 
-    check()
+    paths_taken.check(random_plans(), body, 100, READ_BEFORE, _issue_26_case())
     paths_taken.require("reuse", "search")

@@ -104,6 +104,9 @@ def _check_output(arguments: argparse.Namespace) -> None:
     output = getattr(arguments, "output", None)
     if output is None or output == STDIN or not os.path.exists(output):
         return
+    if os.path.isdir(output):  # found before the report is made, not when it is written
+        arguments.command_parser.error(f"-o {output} is a folder: give the report's file name "
+                                       f"(such as {os.path.join(output, 'report.html')})")
     for role, path in _input_files(arguments):
         try:
             same = os.path.samefile(output, path)

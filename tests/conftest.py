@@ -103,6 +103,9 @@ class PathsTaken:
             body(plan, decisions)
             self.add(decisions)
 
+        # the same source in every test: without this, a derandomized run (hypothesis's ci
+        # profile, CI=true) would draw the same cases for each of them, as it seeds by digest
+        case._hypothesis_internal_add_digest = self.name.encode()  # type: ignore[attr-defined]
         for plan in reversed(examples):
             case = example(plan)(case)
         settings(max_examples=max_examples, deadline=None,

@@ -123,7 +123,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
     answers = solver.decide(instance, open_questions, deadline, solved, pool)
-    answered = [q for q in open_questions if q in answers]
+    answered = len(answers)  # the answers are those of the questions asked
     later: list[Question] = []
     for question in open_questions:
         fact, t = question
@@ -142,7 +142,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         elif answer:
             decisions.demanders.add((fact, t))
     answers = solver.decide(instance, later, deadline, reuse=pool)
-    _count_search(paths, pool, len(answered) + sum(q in answers for q in later))
+    _count_search(paths, pool, answered + len(answers))
     for question in later:
         fact, t = question
         assert fact is not None

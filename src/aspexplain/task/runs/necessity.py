@@ -9,11 +9,26 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right, insort
 from collections.abc import Callable
+from typing import Protocol
 
-from aspexplain.task.runs.numbering import Numbered
+from aspexplain.task.model import Atom
 
 
-def necessary_steps(lits: Numbered, passed: Callable[[], bool]) -> set[int]:
+class _Strips(Protocol):
+    """What the fixpoint reads of the STRIPS runs (strips.StripsRuns)."""
+
+    atoms: list[Atom]
+    n: int
+    init: set[int]
+    pre: list[tuple[int, ...]]
+    eff: list[tuple[int, ...]]
+    goal: tuple[int, ...]
+    goal_set: frozenset[int]
+    achievers: list[list[int]]
+    consumers: list[list[int]]
+
+
+def necessary_steps(lits: _Strips, passed: Callable[[], bool]) -> set[int]:
     """Steps in every valid subsequence of the plan (see Necessity above), as a fixpoint.
 
     The queue holds (consumer, literal) pairs. For each literal, its achievers and its

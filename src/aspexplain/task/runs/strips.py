@@ -39,6 +39,30 @@ class StripsRuns(Numbered):
 
     def __init__(self, task: Task) -> None:
         super().__init__(task)
+        self.pre = [tuple(self.literal_of[f] for f in s.precondition) for s in task.steps]
+        self.eff = [tuple(self.literal_of[f] for f in s.effects()) for s in task.steps]
+        self.undone = [tuple(literal ^ 1 for literal in eff) for eff in self.eff]
+        self.goal = tuple(self.literal_of[f] for f in task.goal)
+        self.goal_set = frozenset(self.goal)
+        self.last_producer = [-1] * (2 * len(self.atoms))
+        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        self.achievers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        for j in range(self.n):
+            for literal in self.eff[j]:
+                self.last_producer[literal] = j
+                self.achievers[literal].append(j)
+            for literal in self.pre[j]:
+                self.consumers[literal].append(j)
+        self.pre_bits = [bits_of(pre) for pre in self.pre]
+        self.eff_bits = [bits_of(eff) for eff in self.eff]
+        everything = (1 << 2 * len(self.atoms)) - 1
+        self.keep_bits = [everything ^ bits_of(undone) for undone in self.undone]
+        # both literals of every atom a step writes: what a run can no longer read from start
+        self.touched_bits = [bits_of(e for literal in eff for e in (literal, literal ^ 1))
+                             for eff in self.eff]
+        self.goal_bits = bits_of(self.goal)
+        # the goal literals by their last producer: which are missing first (StripsStep)
+        self.goal_by_last = sorted({(self.last_producer[g], g) for g in self.goal})
         # per position j: what steps j.. can make true, and what they need of s_j (early exits)
         self.made_after = [0] * (self.n + 1)
         self.needed = [0] * (self.n + 1)
@@ -52,6 +76,20 @@ class StripsRuns(Numbered):
             self.plan_bits.append((self.plan_bits[j] & self.keep_bits[j]) | self.eff_bits[j])
         self._blocks: tuple[list[int], list[int], list[int]] | None = None  # made_between
 
+
+    def first_consumer_after(self, literal: int, t: int) -> int:
+        """The first step after t with `literal` as a precondition; n for the goal, else n+1."""
+        consumers = self.consumers[literal]  # sorted, as built in plan order
+        i = bisect_right(consumers, t)
+        if i < len(consumers):
+            return consumers[i]
+        return self.n if literal in self.goal_set else self.n + 1
+
+    def first_reader_after(self, literal: int, t: int) -> int:
+        """The first step after t that reads the atom of `literal` either way (n: the goal,
+        n+1: nothing reads it)."""
+        return min(self.first_consumer_after(literal, t),
+                   self.first_consumer_after(literal ^ 1, t))
 
     def step(self, bits: int, t: int) -> StripsStep:
         return StripsStep(self, bits, t)

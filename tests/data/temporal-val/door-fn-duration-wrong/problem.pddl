@@ -1,0 +1,5 @@
+(define (problem door-temporal-fn-1)
+  (:domain door-temporal-fn)
+  (:objects office lab)
+  (:init (at office) (protected) (connected office lab) (= (dist office lab) 2.5))
+  (:goal (and (at lab) (protected))))

@@ -1,0 +1,5 @@
+(define (problem door-temporal-mixed-1)
+  (:domain door-temporal-mixed)
+  (:objects office lab)
+  (:init (at office) (protected) (connected office lab))
+  (:goal (and (at lab) (protected) (knocked))))

@@ -1,0 +1,5 @@
+(define (problem mc-one)
+ (:domain matchcellar)
+ (:objects match0 - match fuse0 - fuse)
+ (:init (handfree) (unused match0))
+ (:goal (and (mended fuse0))))

@@ -4,8 +4,9 @@ The parts: the IPC corpus; the doors-k family against the paper tool's algorithm
 appendix's 3SAT reduction; a plan that repeats one step; and how far --timeout overshoots.
 
     python benchmarks/run.py [--corpus DIR]
-                             [--only corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,
-                                     report,reading,why,minimize,exactness,phases]
+                             [--only corpus,large,corpus-adl,temporal,doors,sat,repeats,timeout,
+                                      startup,report,reading,why,minimize,exactness,phases,plan,
+                                      jobs,batch,dask]
                              [--baseline-limit 300]
 
 Every corpus triple is explained by the CLI in a fresh process (`--format json`), once in full
@@ -16,6 +17,8 @@ the search found (both measured in-process), then the fitted growth exponent of 
 against steps per domain. `large` does the same for
 ../shared/corpus-large (1,500-10,000 steps), each with --timeout 60 (--large-timeout).
 `corpus-adl` does the same as `corpus` for ../shared/corpus-adl (IPC ADL domains).
+`temporal` explains every plan of ../shared/corpus-temporal by the CLI, in full and with
+`--links causal`: the child's CPU seconds and peak memory, and the CPU ratio of the two.
 `repeats` explains 1,000 and 2,000 (toggle) steps then (finish) by the CLI
 (wall and CPU time, peak memory, text size). `timeout` measures how far --timeout overshoots:
 the seconds from the end of reading to the finished text, minus the limit, on the 3SAT
@@ -25,9 +28,14 @@ nested forall over 40 and 60 objects (--timeout 1, 2) and 100,000 objects (--tim
 `startup` times `aspexplain --version` and `aspexplain explain examples/coke` beside
 `python -c pass` (medians of 21).
 `why` times `explain --format json` with and without `--why` (witnesses) on the corpus, and
-`minimize` counts the steps `aspexplain minimize` removes per corpus domain.
+`minimize` counts the steps `aspexplain minimize` removes per corpus domain, and `plan` runs
+`aspexplain plan --timeout 60` on each corpus problem, per domain by size until one is not
+solved: the largest solved optimally per domain and its CPU seconds (Fast Downward's
+seq-opt-lmcut beside it when up-fast-downward is installed).
 `report` times `aspexplain report` of visitall p06 (1,130 steps) against the text explanation
-of the same plan, and gives the HTML file's size.
+of the same plan, and gives the HTML file's size; then, in headless Chromium (tests/browser.py;
+skipped without one), the milliseconds to the page's first frame after loading, and from a
+click on a step, an arrow key and a search to the frame that shows it (medians of 5 steps).
 `reading` reads generated visitall problems of 5 and 50 MB (families.grid) and the largest
 problem of each corpus: in a fresh process, the CPU time of tokenizing and building domain and
 problem, and of all of `load` (the plan, grounding and the task too), each also as MB/s of
@@ -42,6 +50,16 @@ finds droppable, asked only once it has), then the search on an evenly spaced sa
 of those questions, one solve each without the witness pool (the median milliseconds of a
 solve, and how many of the sample are yes). Open questions times that median is what the
 search would cost without reused witnesses: it says which part a triple's time is in.
+`jobs` explains termes p04 and blocks p08 with `--jobs 1` and `--jobs 2` (wall seconds, the
+speedup, and whether the two JSON outputs are the same bytes), and hanoi p01 of corpus-large
+under --large-timeout: the questions the search settled in the time (those the sound tests
+leave open, as in `phases`, less those still undecided) and the ratio of questions settled
+per second; then hanoi p01-p03 under the same limit with the default jobs, and the share of
+their open questions settled. It first says how many cores the machine gives two busy
+processes at the time, the bound on any speedup. `batch` runs `aspexplain batch` on the whole
+corpus with --jobs 1 and --jobs 2 (wall seconds, and whether the JSON files are the same),
+and `dask` explains termes p04 on a LocalCluster of two worker processes against --jobs 1
+(skipped without the dask extra).
 Figures are from one run: the machine is noisy, so read ratios and medians.
 """
 
@@ -500,8 +518,80 @@ def minimize_part(folder: Path, limit: float = 60.0) -> None:
         print(f"{domain}: {len(rows)} plans, {steps} steps, minimize removes {removed} "
               f"({removed / steps:.0%}); per plan {', '.join(str(r[1]) for r in rows)}; "
               f"proven shortest {proven}/{len(rows)}")
+def _fast_downward() -> str | None:
+    """The Fast Downward driver that up-fast-downward installs, if it is installed."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("up_fast_downward")
+    if spec is None or spec.origin is None:
+        return None
+    driver = Path(spec.origin).parent / "downward" / "fast-downward.py"
+    return str(driver) if driver.is_file() else None
+
+
+def plan_part(folder: Path, limit: float = 60.0) -> None:
+    """`aspexplain plan --timeout 60` on each corpus problem, per domain in INDEX.tsv's order
+    (by size) until one is not solved in time: the largest solved optimally per domain, with
+    its CPU seconds, its length against the corpus plan's, and Fast Downward's optimal search
+    (seq-opt-lmcut) beside it when up-fast-downward is installed."""
+    if not (folder / "INDEX.tsv").is_file():
+        print(f"no corpus at {folder}: skipped")
+        return
+    driver = _fast_downward()
+    print(f"{'triple':16} {'corpus':>6} {'ASP':>5} {'ASP cpu s':>9} {'FD':>5} {'FD cpu s':>8}")
+    largest: dict[str, tuple[str, int, int, float, str]] = {}
+    stopped: set[str] = set()
+    for domain, name, paths in _corpus_rows(folder):
+        if domain in stopped:
+            continue
+        given = sum(1 for line in Path(paths[2]).read_text().splitlines()
+                    if line.strip().startswith("("))
+        _, _, code, stdout = run_cli("plan", *paths[:2], "--format", "json",
+                                     "--timeout", f"{limit:g}")
+        cpu = _LAST_CPU[0]
+        if code != 0:
+            print(f"{name:16} {given:6d} {'-':>5} {cpu:9.2f}  (exit {code}: not solved in "
+                  f"{limit:g} s)", flush=True)
+            stopped.add(domain)
+            continue
+        steps = json.loads(stdout)["steps"]
+        fd = "n/a"
+        fd_cpu = float("nan")
+        if driver is not None:
+            fd, fd_cpu = _fd_length(driver, paths[:2], limit)
+        print(f"{name:16} {given:6d} {steps:5d} {cpu:9.2f} {fd:>5} {fd_cpu:8.2f}", flush=True)
+        largest[domain] = (name, given, steps, cpu, fd)
+    print("largest solved optimally in "
+          f"{limit:g} s per domain (ASP; Fast Downward "
+          + ("seq-opt-lmcut beside it)" if driver else "not installed: pip install "
+             "up-fast-downward)"))
+    for domain, (name, given, steps, cpu, fd) in largest.items():
+        print(f"{domain}: {name}, {steps} steps (corpus plan {given}), ASP {cpu:.2f} CPU s"
+              + (f", Fast Downward {fd} steps" if driver else ""))
+    for domain in sorted(stopped - set(largest)):
+        print(f"{domain}: none solved in {limit:g} s")
+
+
+def _fd_length(driver: str, paths: list[str], limit: float) -> tuple[str, float]:
+    """Fast Downward's optimal plan length (seq-opt-lmcut) and CPU seconds, in a temporary
+    folder; '-' when it found none in time."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        before = _children_cpu()
+        subprocess.run([sys.executable, driver, "--overall-time-limit", f"{limit:g}s",
+                        "--alias", "seq-opt-lmcut", *paths], cwd=folder,
+                       capture_output=True, text=True, check=False)
+        plan = Path(folder) / "sas_plan"
+        if not plan.is_file():
+            return "-", _children_cpu() - before
+        steps = sum(1 for line in plan.read_text().splitlines() if line.startswith("("))
+        return str(steps), _children_cpu() - before
+
+
 def report(folder: Path) -> None:
-    """The HTML report of the corpus's longest plan against its text explanation (CLI)."""
+    """The HTML report of the corpus's longest plan against its text explanation (CLI), then
+    the page in headless Chromium (tests/browser.py), when there is one."""
     paths = [str(folder / "visitall" / name) for name in ("domain.pddl", "p06.pddl", "p06.plan")]
     if not all(Path(path).is_file() for path in paths):
         print(f"no visitall p06 in {folder}: skipped")
@@ -511,9 +601,85 @@ def report(folder: Path) -> None:
         page = Path(scratch) / "report.html"
         report_s, report_mb, report_code, _ = run_cli("report", *paths, "-o", str(page))
         size = page.stat().st_size if page.is_file() else 0
-    print(f"visitall p06 (1130 steps): text {text_s:.2f} s ({text_mb} MB, exit {text_code}); "
-          f"report {report_s:.2f} s ({report_mb} MB, exit {report_code}); ratio "
-          f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
+        print(f"visitall p06 (1130 steps): text {text_s:.2f} s ({text_mb} MB, exit {text_code}); "
+              f"report {report_s:.2f} s ({report_mb} MB, exit {report_code}); ratio "
+              f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
+        if report_code == 0:
+            report_in_browser(page)
+
+
+# the milliseconds from an event dispatched in the page to the frame after the one it paints
+# (Chromium starts a frame's script only once the previous frame is drawn)
+
+_REPAINT = """async ([selector, kind, detail]) => {
+  const target = selector === "document" ? document : document.querySelector(selector);
+  if (!target) return null;
+  const started = performance.now();
+  if (kind === "click") target.dispatchEvent(new MouseEvent("click", {bubbles: true}));
+  else if (kind === "key") target.dispatchEvent(new KeyboardEvent("keydown",
+    {key: detail, bubbles: true}));
+  else { target.value = detail; target.dispatchEvent(new Event("input", {bubbles: true}));
+         target.dispatchEvent(new KeyboardEvent("keydown", {key: "Enter", bubbles: true})); }
+  await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  return performance.now() - started;
+}"""
+_FRAMES = """() => new Promise((done) =>
+  requestAnimationFrame(() => requestAnimationFrame(done)))"""
+_READY = """async () => {
+  await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  return performance.now();
+}"""
+REPORT_CLICKS = (100, 400, 700, 900, 1100)
+REPORT_LOADS = 3  # fresh browsers that load the page; ready is their median
+
+
+def report_in_browser(page_file: Path) -> None:
+    """Visitall p06's report in headless Chromium: the milliseconds from navigation to the
+    first frame after the load event (ready, the median of REPORT_LOADS fresh browsers), and
+    from a click on a step's box (an event in the page; and by playwright's mouse, which
+    scrolls the box into view and moves there first, 50 steps earlier), an arrow key and a
+    search (a step number, an action's text) to the frame that shows it; each the median (and
+    maximum) of the steps of REPORT_CLICKS."""
+    sys.path.insert(0, str(REPO / "tests"))
+    from browser import browser_page, why_no_browser
+
+    reason = why_no_browser()
+    if reason:
+        print(f"report in the browser: skipped ({reason})")
+        return
+    readies = []
+    for _ in range(REPORT_LOADS - 1):
+        with browser_page() as page:
+            page.goto(page_file.as_uri(), wait_until="load", timeout=600_000)
+            readies.append(page.evaluate(_READY))
+    with browser_page() as page:
+        page.set_default_timeout(600_000)
+        page.goto(page_file.as_uri(), wait_until="load")
+        readies.append(page.evaluate(_READY))
+        ready = statistics.median(readies)
+        timed: dict[str, list[float]] = {"click": [], "mouse click": [], "arrow key": [],
+                                         "search (number)": [], "search (text)": []}
+        actions = page.eval_on_selector_all(
+            "#timeline .node", "nodes => nodes.map(n => n.querySelector('title').textContent)")
+        for step in REPORT_CLICKS:
+            box = f'#timeline .node[data-node="{step}"] rect'
+            timed["click"].append(page.evaluate(_REPAINT, [box, "click", ""]))
+            started = time.perf_counter()  # as a user clicks: the mouse moves there first
+            page.click(f'#timeline .node[data-node="{step - 50}"]')
+            page.evaluate(_FRAMES)
+            timed["mouse click"].append(1000 * (time.perf_counter() - started))
+            timed["arrow key"].append(page.evaluate(_REPAINT, ["document", "key", "ArrowRight"]))
+            action = actions[step + 1].split(" ", 1)[1].removesuffix(" (superfluous)")
+            for name, query in (("search (number)", str(step)), ("search (text)", action)):
+                timed[name].append(page.evaluate(_REPAINT, ["#search input", "search", query]))
+    said = [f"ready median {ready:.0f} ms (max {max(readies):.0f})"]
+    for name, values in timed.items():
+        if None in values:
+            said.append(f"{name}: none (no search box)")
+        else:
+            said.append(f"{name} median {statistics.median(values):.0f} ms "
+                        f"(max {max(values):.0f})")
+    print("visitall p06 report in headless Chromium: " + "; ".join(said), flush=True)
 
 
 def exactness(folder: Path, limit: float) -> None:
@@ -599,7 +765,180 @@ def _measure_phases(paths: list[str]) -> tuple[int, float, int, int, int, float]
     return len(task.steps), tests, len(left), len(sample), len(found), median_ms
 
 
+def _busy() -> None:
+    """A second of pure Python on one core (jobs_part's yardstick of the machine)."""
+    x = 0
+    for i in range(10_000_000):
+        x += i
+
+
+def _capacity() -> float:
+    """How many cores the machine gives two processes now: twice the wall of one busy loop
+    alone over the wall of two at once (2.0 on an idle machine of two cores or more)."""
+    command = [sys.executable, __file__, "--busy"]
+    started = time.perf_counter()
+    subprocess.run(command, check=True)
+    alone = time.perf_counter() - started
+    started = time.perf_counter()
+    both = [subprocess.Popen(command) for _ in range(2)]
+    for process in both:
+        process.wait()
+    return 2 * alone / (time.perf_counter() - started)
+
+
+def jobs_part(corpus_folder: Path, large: Path, limit: float = 60.0) -> None:
+    """--jobs 2 against --jobs 1 by the CLI (see the module's docstring)."""
+    print(f"the machine gives two busy processes {_capacity():.2f} cores now (2.00 when idle)")
+    rows = []
+    for name in ("termes/p04", "blocks/p08"):
+        domain = name.split("/")[0]
+        rows.append((name, [str(corpus_folder / domain / "domain.pddl"),
+                            str(corpus_folder / f"{name}.pddl"),
+                            str(corpus_folder / f"{name}.plan")], None))
+    for name in ("hanoi/p01",):
+        rows.append((f"large {name}", [str(large / "hanoi" / "domain.pddl"),
+                                       str(large / f"{name}.pddl"), str(large / f"{name}.plan")],
+                     limit))
+    print(f"{'triple':16} {'timeout':>7} {'jobs 1 s':>8} {'jobs 2 s':>8} {'speedup':>7} "
+          f"{'same bytes':>10} {'decided 1':>9} {'decided 2':>9} {'per s ratio':>11}")
+    for name, paths, timeout in rows:
+        if not Path(paths[1]).is_file():
+            print(f"{name}: no such triple, skipped")
+            continue
+        extra = ["--timeout", f"{timeout:g}"] if timeout else []
+        walls, outputs, decided = [], [], []
+        open_questions = None
+        if timeout:
+            child = subprocess.run([sys.executable, __file__, "--phases", *paths],
+                                   capture_output=True, text=True, check=True)
+            open_questions = int(child.stdout.split()[2])
+        for jobs in ("1", "2"):
+            seconds, _, code, stdout = run_cli("explain", *paths, "--format", "json",
+                                               "--jobs", jobs, *extra)
+            walls.append(seconds)
+            outputs.append(stdout)
+            if open_questions is not None and code in (0, 3):
+                undecided = json.loads(stdout).get("undecided", {})
+                # the questions the search settled: those the sound tests left, less what is
+                # still undecided (the facts, and every fact of a step never examined)
+                decided.append(open_questions - len(undecided.get("facts", []))
+                               - (len(undecided.get("steps", [])) and open_questions))
+        if decided:
+            rate = (decided[1] / walls[1]) / (decided[0] / walls[0]) if decided[0] else math.nan
+            tail = f"{decided[0]:9d} {decided[1]:9d} {rate:11.2f}"
+            print(f"{name:16} {timeout:7g} {walls[0]:8.2f} {walls[1]:8.2f} "
+                  f"{walls[0] / walls[1]:7.2f} {'-':>10} {tail}  (of {open_questions} open)",
+                  flush=True)
+        else:
+            print(f"{name:16} {'-':>7} {walls[0]:8.2f} {walls[1]:8.2f} "
+                  f"{walls[0] / walls[1]:7.2f} {outputs[0] == outputs[1]!s:>10}", flush=True)
+
+
+def hanoi_shares(large: Path, limit: float) -> None:
+    """hanoi p01-p03 under --timeout with the default --jobs: the share of the questions the
+    search settled (as jobs_part counts them)."""
+    for name in ("p01", "p02", "p03"):
+        paths = [str(large / "hanoi" / "domain.pddl"), str(large / "hanoi" / f"{name}.pddl"),
+                 str(large / "hanoi" / f"{name}.plan")]
+        if not Path(paths[1]).is_file():
+            print(f"hanoi {name}: no such triple, skipped")
+            continue
+        child = subprocess.run([sys.executable, __file__, "--phases", *paths],
+                               capture_output=True, text=True, check=True)
+        open_questions = int(child.stdout.split()[2])
+        seconds, _, code, stdout = run_cli("explain", *paths, "--format", "json", "--timeout",
+                                           f"{limit:g}")
+        undecided = json.loads(stdout).get("undecided", {}) if code in (0, 3) else {}
+        left = len(undecided.get("facts", []))
+        steps = len(undecided.get("steps", []))
+        print(f"hanoi {name} --timeout {limit:g}, default jobs: {seconds:.1f} s, exit {code}; "
+              f"of {open_questions} questions open after the sound tests, {left} undecided "
+              f"({1 - left / max(open_questions, 1):.0%} settled), {steps} steps unexamined",
+              flush=True)
+
+
+def batch_part(corpus_folder: Path) -> None:
+    """`aspexplain batch` of the whole corpus, --jobs 1 against --jobs 2 (wall seconds), and
+    whether the two give the same JSON files."""
+    if not (corpus_folder / "INDEX.tsv").is_file():
+        print(f"no corpus at {corpus_folder}: skipped")
+        return
+    walls, outs, lines = [], [], []
+    with tempfile.TemporaryDirectory() as scratch:
+        for jobs in ("1", "2"):
+            out = Path(scratch) / jobs
+            started = time.perf_counter()
+            done = subprocess.run([sys.executable, "-m", "aspexplain", "batch",
+                                   str(corpus_folder), "--out", str(out), "--jobs", jobs],
+                                  capture_output=True, text=True, check=False)
+            walls.append(time.perf_counter() - started)
+            lines.append(done.stdout.strip())
+            outs.append({p.relative_to(out): p.read_bytes() for p in out.rglob("*.json")})
+        rows = [json.loads(line) for line in
+                (Path(scratch) / "2" / "summary.jsonl").read_text().splitlines()]
+    slowest = max(rows, key=lambda row: row["cpu_seconds"] or 0)
+    print(f"batch of {len(outs[0])} corpus triples: --jobs 1 {walls[0]:.1f} s, --jobs 2 "
+          f"{walls[1]:.1f} s, speedup {walls[0] / walls[1]:.2f}; the same JSON files: "
+          f"{outs[0] == outs[1]}; the most CPU: {slowest['triple']} "
+          f"{slowest['cpu_seconds']} s\n  {lines[1]}")
+
+
+def dask_part(corpus_folder: Path) -> None:
+    """termes p04 by --scheduler on a LocalCluster of two worker processes against --jobs 1
+    (wall seconds, the same bytes?); skipped without the dask extra."""
+    try:
+        import distributed
+    except ImportError:
+        print("no dask extra (pip install 'aspexplain[dask]'): dask skipped")
+        return
+    paths = [str(corpus_folder / "termes" / name) for name in
+             ("domain.pddl", "p04.pddl", "p04.plan")]
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        shared, _, code, on_cluster = run_cli("explain", *paths, "--format", "json",
+                                              "--scheduler", cluster.scheduler_address)
+    alone, _, _, here = run_cli("explain", *paths, "--format", "json", "--jobs", "1")
+    print(f"termes p04 on a LocalCluster of 2: {shared:.2f} s (exit {code}), --jobs 1 "
+          f"{alone:.2f} s, speedup {alone / shared:.2f}; the same bytes: {on_cluster == here}")
+
+
+def temporal_part(folder: Path) -> None:
+    """Every triple of ../shared/corpus-temporal (its INDEX.tsv has named columns): the CLI
+    end to end, `--format json` in full and with `--links causal`; the child's CPU seconds and
+    peak memory of each, and the CPU ratio of full to causal."""
+    index = folder / "INDEX.tsv"
+    if not index.is_file():
+        print(f"no temporal corpus at {folder}: skipped")
+        return
+    rows = [line.split("\t") for line in index.read_text().splitlines()]
+    names = rows[0]
+    print(f"{'triple':30} {'steps':>5} {'links':>5} {'demanders':>9} {'CPU s':>6} {'MB':>5} "
+          f"{'causal CPU s':>12} {'ratio':>6} {'complete':>8}")
+    ratios, cpus, memories = [], [], []
+    for row in rows[1:]:
+        entry = dict(zip(names, row, strict=True))
+        paths = [str(folder / entry[key]) for key in ("domain_file", "problem", "plan_file")]
+        _, memory, code, stdout = run_cli("explain", *paths, "--format", "json")
+        cpu = _LAST_CPU[0]
+        data = json.loads(stdout) if code == 0 else {}
+        run_cli("explain", *paths, "--format", "json", "--links", "causal")
+        causal = _LAST_CPU[0]
+        ratios.append(cpu / causal)
+        cpus.append(cpu)
+        memories.append(memory)
+        print(f"{entry['plan_file']:30} {entry['n_actions']:>5} {len(data.get('links', [])):5d} "
+              f"{len(data.get('demanders', [])):9d} {cpu:6.2f} {memory:5d} {causal:12.2f} "
+              f"{cpu / causal:6.2f} {'yes' if code == 0 and 'undecided' not in data else 'NO':>8}",
+              flush=True)
+    print(f"{folder.name}: {len(cpus)} triples; CPU s: median {statistics.median(cpus):.2f}, "
+          f"max {max(cpus):.2f}; peak MB max {max(memories)}; full/causal CPU ratio: median "
+          f"{statistics.median(ratios):.2f}, max {max(ratios):.2f}")
+
+
 def main() -> int:
+    if sys.argv[1:2] == ["--busy"]:  # the child of _capacity
+        _busy()
+        return 0
     if sys.argv[1:2] == ["--share"]:  # the child of clingo_share
         paths, limit = sys.argv[2:5], sys.argv[5:6]
         print(*_measure_share(paths, float(limit[0]) if limit else None))
@@ -618,11 +957,14 @@ def main() -> int:
     parser.add_argument("--corpus-large", type=Path,
                         default=REPO.parent / "shared" / "corpus-large")
     parser.add_argument("--corpus-adl", type=Path, default=REPO.parent / "shared" / "corpus-adl")
+    parser.add_argument("--corpus-temporal", type=Path,
+                        default=REPO.parent / "shared" / "corpus-temporal")
     parser.add_argument("--large-timeout", type=float, default=60.0,
                         help="--timeout for each corpus-large triple (default: 60)")
     parser.add_argument("--only",
-                        default="corpus,large,corpus-adl,doors,sat,repeats,timeout,startup,"
-                        "report,reading,why,minimize,exactness,phases",
+                        default="corpus,large,corpus-adl,temporal,doors,sat,repeats,timeout,"
+                        "startup,report,reading,why,minimize,exactness,phases,plan,jobs,batch,"
+                        "dask",
                         help="comma-separated parts to run (default: all)")
     parser.add_argument("--plain-limit", type=float, default=60.0,
                         help="seconds the plain ASP search may take per triple (exactness)")
@@ -636,6 +978,8 @@ def main() -> int:
         corpus(arguments.corpus_large, timeout=arguments.large_timeout, causal=False)
     if "corpus-adl" in parts:
         corpus(arguments.corpus_adl)
+    if "temporal" in parts:
+        temporal_part(arguments.corpus_temporal)
     if "doors" in parts:
         doors_family(arguments.baseline_limit)
     if "sat" in parts:
@@ -659,6 +1003,15 @@ def main() -> int:
         exactness(arguments.corpus, arguments.plain_limit)
     if "phases" in parts:
         phases(arguments.corpus, arguments.corpus_large)
+    if "plan" in parts:
+        plan_part(arguments.corpus)
+    if "jobs" in parts:
+        jobs_part(arguments.corpus, arguments.corpus_large, arguments.large_timeout)
+        hanoi_shares(arguments.corpus_large, arguments.large_timeout)
+    if "batch" in parts:
+        batch_part(arguments.corpus)
+    if "dask" in parts:
+        dask_part(arguments.corpus)
     return 0
 
 

@@ -27,6 +27,8 @@ CORPUS = Path(os.environ.get("ASPEXPLAIN_CORPUS", REPO.parent / "shared" / "corp
 CORPUS_LARGE = Path(os.environ.get("ASPEXPLAIN_CORPUS_LARGE",
                                    REPO.parent / "shared" / "corpus-large"))
 CORPUS_ADL = Path(os.environ.get("ASPEXPLAIN_CORPUS_ADL", REPO.parent / "shared" / "corpus-adl"))
+CORPUS_TEMPORAL = Path(os.environ.get("ASPEXPLAIN_CORPUS_TEMPORAL",
+                                      REPO.parent / "shared" / "corpus-temporal"))
 
 
 @dataclass(frozen=True)
@@ -50,6 +52,22 @@ def corpus_triples(corpus: Path = CORPUS) -> list[Triple]:
         domain, problem, plan, length, *_ = line.split("\t")
         triples.append(Triple(problem.removesuffix(".pddl"), corpus / domain / "domain.pddl",
                               corpus / problem, corpus / plan, int(length)))
+    return triples
+
+
+def temporal_triples(corpus: Path = CORPUS_TEMPORAL) -> list[Triple]:
+    """Every triple of the temporal corpus (its INDEX.tsv has named columns)."""
+    index = corpus / "INDEX.tsv"
+    if not index.is_file():
+        return []
+    rows = [line.split("\t") for line in index.read_text().splitlines()]
+    names = rows[0]
+    triples = []
+    for row in rows[1:]:
+        entry = dict(zip(names, row, strict=True))
+        triples.append(Triple(entry["plan_file"].removesuffix(".plan"),
+                              corpus / entry["domain_file"], corpus / entry["problem"],
+                              corpus / entry["plan_file"], int(entry["n_actions"])))
     return triples
 
 

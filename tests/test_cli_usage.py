@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from aspexplain.cli.run import main
+from aspexplain.errors import brief
 from conftest import EXAMPLES, run_cli
 
 COKE = EXAMPLES / "coke"
@@ -53,9 +54,11 @@ def test_report_refuses_an_output_that_is_an_input(coke: Path, inputs: list[str]
     before = {path: path.read_bytes() for path in coke.iterdir()}
     code, stdout, stderr = _main("report", *inputs, "-o", output)
     assert (code, stdout) == (2, "")
-    assert stderr == (f"aspexplain: error: -o {output} is the {role}, an input: writing the "
-                      "report there would replace it; give another file (see aspexplain "
-                      "report --help)\n")
+    # a long name is cut as every message cuts it (errors.brief): the tmp_path of a
+    # pytest-xdist worker is long enough for that
+    assert stderr == brief(f"aspexplain: error: -o {output} is the {role}, an input: writing "
+                           "the report there would replace it; give another file (see "
+                           "aspexplain report --help)") + "\n"
     assert {path: path.read_bytes() for path in coke.iterdir()} == before
 
 

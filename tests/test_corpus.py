@@ -10,7 +10,7 @@ from aspexplain.task.validate import validate
 from conftest import Triple, corpus_triples, needs_corpus
 from reference import assert_agrees
 
-BRUTE_FORCE_MAX_STEPS = 25
+BRUTE_FORCE_MAX_STEPS = 21  # steps: rovers p03 (22) alone took 30 s
 TRIPLES = corpus_triples()
 SHORT = [t for t in TRIPLES if t.length <= BRUTE_FORCE_MAX_STEPS]
 

@@ -14,7 +14,7 @@ from conftest import CORPUS_ADL, Triple, corpus_triples
 from reference import assert_agrees
 
 TRIPLES = corpus_triples(CORPUS_ADL)
-BRUTE_FORCE_MAX_STEPS = 10  # the reference searches subsequences; longer ones take minutes
+BRUTE_FORCE_MAX_STEPS = 9  # the reference searches subsequences; 10 steps took 35 s, longer minutes
 EXPLAINED_MAX_STEPS = 30  # the longer ones are the benchmark's, to keep the suite short
 needs_corpus_adl = pytest.mark.skipif(not TRIPLES, reason=f"no ADL corpus at {CORPUS_ADL}")
 

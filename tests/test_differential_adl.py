@@ -214,9 +214,11 @@ def test_asp_equals_brute_force_on_adl(paths_taken: PathsTaken) -> None:
         explanation, task = _explained(example, decisions)
         assert_agrees(explanation, task)
 
-    paths_taken.check(random_plans(), body, 300, _issue_26_case())
-    # necessity is off for ADL (task/runs/adl.py)
-    paths_taken.require(*(p for p in PATHS if p != "necessity"))
+    # READ_BEFORE takes necessity for sure: (finish) alone makes the goal (g), and (set) alone
+    # may make its precondition (q), by a conditional effect
+    paths_taken.check(random_plans(), body, 300, _issue_26_case(), READ_BEFORE)
+    # necessity too: the fixpoint of runs/necessity.py on what ADL steps surely need and make
+    paths_taken.require(*PATHS)
 
 
 def test_a_plan_whose_witnesses_are_reused_agrees_with_brute_force() -> None:

@@ -71,10 +71,11 @@ def test_every_link_of_a_page_leads_to_a_file_and_heading(name: str) -> None:
 def test_readme_starts_with_install_and_test_commands() -> None:
     first, second = _blocks(README, "sh")[:2]
     assert "pip install . && aspexplain explain examples/coke" in first
-    assert "pip install -e '.[test]' && python -m pytest" in second
+    assert "pip install -e '.[test]' && python -m pytest -n auto" in second
     ci = (REPO / ".ci" / "run").read_text()
-    assert second.strip().split("&& ")[-2:] == ["pip install -e '.[test]' ", "python -m pytest"]
-    assert "pip install -e '.[test]' && python -m pytest" in ci
+    assert second.strip().split("&& ")[-2:] == ["pip install -e '.[test]' ",
+                                                "python -m pytest -n auto"]
+    assert second.strip() in ci.splitlines()  # CI runs the README's command as written
 
 
 def test_the_pages_have_python_snippets() -> None:

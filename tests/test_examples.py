@@ -23,6 +23,7 @@ RUNS = {
     "drinks": ("drinks", "problem.pddl", "expected"),
     "lamp": ("lamp", "problem.pddl", "expected"),
     "tidy": ("tidy", "problem.pddl", "expected"),
+    "door-temporal": ("door-temporal", "problem.pddl", "expected"),
 }
 
 # design.md section 4, written out with this project's argument names

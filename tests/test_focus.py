@@ -8,7 +8,7 @@ import json
 import pytest
 
 import aspexplain
-from aspexplain.words.summary import NAMED
+from aspexplain.words.summary import MOST_WORDS, NAMED
 from conftest import CORPUS, DATA, EXAMPLES, corpus_triples, needs_corpus, run_cli
 
 FOCUS = DATA / "focus"
@@ -150,13 +150,17 @@ def test_object_focuses_the_summary_too() -> None:
 def test_a_long_chain_makes_no_long_summary() -> None:
     # visitall: every move serves every later cell through the chain of moves; the summary
     # names the move that visits a cell and counts the earlier ones
+    # (--detail full); by default the summary is bounded, the goal facts grouped by predicate
     folder = CORPUS / "visitall"
-    result = run_cli("explain", str(folder / "domain.pddl"), str(folder / "p01.pddl"),
-                     str(folder / "p01.plan"), "--summary")
+    inputs = [str(folder / name) for name in ("domain.pddl", "p01.pddl", "p01.plan")]
+    result = run_cli("explain", *inputs, "--summary", "--detail", "full")
     assert result.returncode == 0, result.stderr
     sentences = [s for s in result.stdout.splitlines()[-1].split(". ") if s]
     assert all(s.count("oving") <= NAMED for s in sentences)
     assert any("earlier steps (steps 0" in s for s in sentences)
+    bounded = run_cli("explain", *inputs, "--summary").stdout.splitlines()[-1]
+    assert len(bounded.split()) <= MOST_WORDS
+    assert "144 goal facts such as" in bounded  # every goal fact, counted
 
 
 def test_why_keeps_its_sentences_in_e_first_order() -> None:

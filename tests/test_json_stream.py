@@ -62,7 +62,8 @@ def _old_entry_json(entry: StepExplanation) -> dict[str, Any]:
     sentences = []
     for sentence in entry.sentences:
         links = [{"type": link.kind, "fact": link.fact, "consumer": link.consumer,
-                  "producers": list(link.producers)} if isinstance(link, LinkGroup)
+                  "producers": list(link.producers),
+                  **({"static": True} if link.static else {})} if isinstance(link, LinkGroup)
                  else {"fact": link.fact, "consumer": link.consumer,
                        "producers": [link.producer]}
                  for link in sentence.links]

@@ -2,7 +2,7 @@
 
 Each module belongs to a stage, and a stage imports only from the stages below it:
 
-    cli -> api -> show -> words -> decide -> solve -> task -> pddl -> foundation
+    cli -> interop -> api -> show -> words -> planning -> decide -> solve -> task -> pddl -> foundation
 
 (the foundation: errors, exitcodes, deadline, explanation and version, which every stage may
 use; the package's own __init__ and __main__ stand above all). Every import counts, those
@@ -23,7 +23,11 @@ import pytest
 from conftest import REPO
 
 PACKAGE = REPO / "src" / "aspexplain"
-STAGES = ("foundation", "pddl", "task", "solve", "decide", "words", "show", "api", "cli", "root")
+# planning (the planner and the contrast questions) grounds tasks and solves them, as decide
+# does, and is worded by words: it sits between the two
+# interop (unified-planning) calls the API and is called by no stage: it sits above it
+STAGES = ("foundation", "pddl", "task", "solve", "decide", "planning", "words", "show", "api",
+          "interop", "cli", "root")
 FOUNDATION = {"errors", "exitcodes", "deadline", "explanation", "version"}
 
 

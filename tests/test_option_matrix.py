@@ -14,12 +14,14 @@ import contextlib
 import functools
 import io
 from dataclasses import dataclass
+from importlib.util import find_spec
 from pathlib import Path
 
 import pytest
 
 from aspexplain.cli.parser import build_parser
 from aspexplain.cli.run import main
+from aspexplain.planning import fast_downward
 from conftest import DATA
 
 MATRIX = DATA / "option-matrix"
@@ -44,6 +46,11 @@ def run(*argv: str) -> Run:
 
 # each option with a value that must show: (its arguments, how it shows)
 CHANGES, TIMED_OUT, OVER, WRITES = "changes the output", "exit 3", "input over limit", "writes"
+SAME = "the same output"  # --jobs: how the work is shared, never what is printed
+# --epsilon separates a temporal plan's snaps; the matrix's task is sequential, so it is
+# refused there in one line (tests/test_temporal_validation.py shows it on temporal plans)
+SEQUENTIAL = "refused: the plan is sequential"
+EPSILON = {"--epsilon": (["--epsilon", "0.01"], SEQUENTIAL)}
 EXPLAIN = {
     "--links": (["--links", "causal"], CHANGES),
     "--step": (["--step", "1"], CHANGES),
@@ -57,6 +64,11 @@ EXPLAIN = {
     "--summary": (["--summary"], CHANGES),
     "--object": (["--object", "ball1"], CHANGES),
     "--order": (["--order", "e-first"], CHANGES),
+    "--jobs": (["--jobs", "2"], SAME),
+    "--scheduler": (["--scheduler", "tcp://127.0.0.1:9"], SAME),
+    "--detail": (["--detail", "brief"], CHANGES),
+    "--static": (["--static"], CHANGES),
+    **EPSILON,
 }
 # the modes an option meets besides the formats: the option that sets each, and its arguments
 MODES = {"links e and d": ("", []), "links causal": ("--links causal", ["--links", "causal"]),
@@ -68,27 +80,71 @@ REPORT = {
     "--lexicon": (["--lexicon", PLAIN], CHANGES),
     "--no-lexicon": (["--no-lexicon"], CHANGES),
     "--why": (["--why"], CHANGES),
+    "--jobs": (["--jobs", "2"], SAME),
+    "--scheduler": (["--scheduler", "tcp://127.0.0.1:9"], SAME),
+    **EPSILON,
 }
 WHY = {
     "--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER),
     "--lexicon": (["--lexicon", PLAIN], CHANGES),
     "--no-lexicon": (["--no-lexicon"], CHANGES),
     "--shortest-witness": (["--shortest-witness"], CHANGES),
+    "--jobs": (["--jobs", "2"], SAME),
+    "--scheduler": (["--scheduler", "tcp://127.0.0.1:9"], SAME),
+    **EPSILON,
 }
 MINIMIZE = {
     "--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER),
     "--timeout": (["--timeout", "1e-9"], TIMED_OUT),
+    **EPSILON,
 }
 ONLY_LIMIT = {"--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER)}
+# batch writes into --out (each run below gets a folder of its own) and says what it did in its
+# summary: an option shows there, in the files beside it, or in its refusal
+REQUIRED, RESUMES = "refused without it", "goes on with a batch already there"
+BATCH = {
+    "--out": ([], REQUIRED),
+    "--jobs": (["--jobs", "2"], SAME),
+    "--scheduler": (["--scheduler", "tcp://127.0.0.1:9"], SAME),
+    "--resume": (["--resume"], RESUMES),
+    "--timeout": (["--timeout", "1e-9"], TIMED_OUT),
+    "--report": (["--report"], WRITES),
+    "--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER),
+    **EPSILON,
+}
+LIMIT_AND_EPSILON = {**ONLY_LIMIT, **EPSILON}
+NO_PLAN = "exit 1, no plan"
+PLAN = {
+    "--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER),
+    "--timeout": (["--timeout", "1e-9"], TIMED_OUT),
+    "--max-steps": (["--max-steps", "2"], NO_PLAN),
+    "--planner": (["--planner", "fast-downward"], CHANGES),
+    **EPSILON,
+}
+WHYNOT = {
+    "--max-input-mb": (["--max-input-mb", OVER_LIMIT], OVER),
+    "--timeout": (["--timeout", "1e-9"], TIMED_OUT),
+    "--max-steps": (["--max-steps", "3"], CHANGES),
+    "--lexicon": (["--lexicon", PLAIN], CHANGES),
+    "--no-lexicon": (["--no-lexicon"], CHANGES),
+    **EPSILON,
+}
+# whynot's questions: one is always given (the matrix's is --instead), so each is checked
+# against the others apart (test_each_whynot_question_answers_its_own)
+QUESTIONS = {"whynot": {"--instead", "--without", "--skip"}}
 # per command: its formats (None: it has no --format), its options, its inputs
 COMMANDS = {
     "explain": (("text", "json", "plan-explainer", "dot"), EXPLAIN, [str(MATRIX)]),
     "report": (None, REPORT, [str(MATRIX)]),
     "why": (("text", "json"), WHY, [str(MATRIX), "1"]),
     "minimize": (("text", "json"), MINIMIZE, [str(MATRIX)]),
-    "validate": (None, ONLY_LIMIT, [str(MATRIX)]),
-    "facts": (None, ONLY_LIMIT, [str(MATRIX)]),
+    "validate": (None, LIMIT_AND_EPSILON, [str(MATRIX)]),
+    "facts": (None, LIMIT_AND_EPSILON, [str(MATRIX)]),
     "lexicon": (None, ONLY_LIMIT, [str(MATRIX / "domain.pddl"), str(MATRIX / "problem.pddl")]),
+    "plan": (("text", "json", "facts"), PLAN,
+             [str(MATRIX / "domain.pddl"), str(MATRIX / "problem.pddl")]),
+    "whynot": (("text", "json"), WHYNOT, [str(MATRIX), "1", "--instead", "(drop ball1 a)"]),
+    "batch": (None, BATCH, [str(MATRIX)]),
 }
 
 
@@ -100,12 +156,15 @@ def test_the_matrix_holds_every_option_of_every_command() -> None:
         formats, options, _ = COMMANDS[name]
         given = {action.option_strings[-1] for action in parser._actions
                  if action.option_strings} - {"--help"}
+        given -= QUESTIONS.get(name, set())
         assert given == set(options) | ({"--format"} if formats else set()), name
 
 
 def _cells() -> list[tuple[str, str | None, str, str]]:
     cells = []
     for command, (formats, options, _) in COMMANDS.items():
+        if command == "batch":
+            continue
         modes = MODES if command == "explain" else {"": ("", [])}
         for mode, (mode_option, _) in modes.items():
             for form in formats or (None,):
@@ -137,18 +196,44 @@ def test_an_option_shows_or_is_refused(command: str, form: str | None, mode: str
     others = [f"--format {form}" if form else "", mode_option]
     if _refused(result, option) and any(other and other in result.stderr for other in others):
         return  # refused, naming both
-    if shows == CHANGES:
+    if option == "--planner" and fast_downward.driver() is None:  # the extra is not installed
+        assert _refused(result, option, "aspexplain[planners]"), result
+        return
+    if option == "--planner":  # the same plan, maybe in another order, said to be Fast Downward's
+        assert result.code == 0, result
+        assert "Fast Downward" in result.stdout or '"fast-downward"' in result.stdout, result
+        return
+    if shows == SEQUENTIAL:
+        assert _refused(result, option), result
+    elif shows == CHANGES:
         assert (result.code, result.stderr) == (0, before.stderr), result
         assert result.stdout != before.stdout, f"{option} is silently ignored"
         if option == "--shortest-witness" and command == "explain":  # shorter than --why's
             assert result.stdout != run(*base, "--why").stdout, f"{option} is --why here"
+    elif shows == SAME and option == "--scheduler" and find_spec("distributed") is None:
+        assert _refused(result, option), result  # without the dask extra
+    elif shows == SAME:
+        # the matrix's task is small: it is decided here, the cluster is not even asked
+        assert result == before, f"{option} changed the output"
     elif shows == TIMED_OUT:
         assert result.code == 3 and "time limit" in result.stderr, result
+    elif shows == NO_PLAN:
+        assert result.code == 1 and "no plan" in result.stderr, result
     elif shows == OVER:
         assert result.code == 2 and "over the input limit" in result.stderr, result
     else:
         assert (result.code, result.stdout) == (0, ""), result
         assert (tmp_path / "report.html").read_text(encoding="utf-8") == before.stdout
+
+
+@pytest.mark.parametrize("form", ["text", "json"])
+def test_each_whynot_question_answers_its_own(form: str) -> None:
+    answers = [run("whynot", str(MATRIX), *question, "--format", form) for question in
+               (["1", "--instead", "(drop ball1 a)"], ["--without", "(move b a)"], ["--skip", "1"])]
+    assert all(answer.code == 0 for answer in answers), answers
+    assert len({answer.stdout for answer in answers}) == 3
+    both = run("whynot", str(MATRIX), "--without", "(move b a)", "--skip", "1")
+    assert _refused(both, "--skip", "--without"), both
 
 
 @pytest.mark.parametrize(("arguments", "options"), [
@@ -162,6 +247,12 @@ def test_an_option_shows_or_is_refused(command: str, form: str | None, mode: str
     (["--why", "--links", "causal"], ["--why", "--links causal"]),
     (["--shortest-witness", "--links", "causal"], ["--shortest-witness", "--links causal"]),
     (["--order", "e-first", "--links", "causal"], ["--order", "--links causal"]),
+    (["--detail", "brief", "--links", "causal"], ["--detail", "--links causal"]),
+    (["--static", "--links", "causal"], ["--static", "--links causal"]),
+    (["--format", "dot", "--detail", "full"], ["--format dot", "--detail"]),
+    (["--format", "dot", "--static"], ["--format dot", "--static"]),
+    (["--summary", "--static"], ["--summary", "--static"]),
+    (["--static", "--detail", "full"], ["--static", "--detail full"]),
     (["--timeout", "5", "--links", "causal"], ["--timeout", "--links causal"]),
     (["--summary", "--step", "1"], ["--summary", "--step"]),
     (["--summary", "--steps", "0..1"], ["--summary", "--steps"]),
@@ -177,3 +268,59 @@ def test_what_cannot_be_honoured_is_refused_before_reading(arguments: list[str],
                  str(MATRIX / "plan"), *arguments)
     assert _refused(result, *options), result
     assert result.stderr.endswith("(see aspexplain explain --help)\n")
+
+
+fresh = run.__wrapped__  # a batch's outcome is in its folder: never taken from the cache
+
+
+def _batch(out: Path, *arguments: str) -> tuple[Run, list[dict[str, object]], dict[str, str]]:
+    """A batch of the matrix's task into `out`: how it ended (its folder's name left out of
+    stdout), its summary rows without the CPU and memory, and the files it wrote."""
+    import json
+
+    result = fresh("batch", str(MATRIX), "--out", str(out), *arguments)
+    rows = []
+    if (out / "summary.jsonl").is_file():
+        for line in (out / "summary.jsonl").read_text(encoding="utf-8").splitlines():
+            row = json.loads(line)
+            rows.append({k: v for k, v in row.items() if k not in ("cpu_seconds", "peak_mb")})
+    files = {path.relative_to(out).as_posix(): path.read_text(encoding="utf-8")
+             for path in sorted(out.rglob("*")) if path.is_file() and "summary" not in path.name}
+    said = Run(result.code, result.stdout.replace(str(out), "DIR"), result.stderr)
+    return said, rows, files
+
+
+@pytest.mark.parametrize("option", list(BATCH))
+def test_a_batch_option_shows_or_is_refused(option: str, tmp_path: Path) -> None:
+    arguments, shows = BATCH[option]
+    before, rows, files = _batch(tmp_path / "before")
+    assert before.code == 0 and rows[0]["complete"] is True and rows[0]["error"] is None
+    assert list(files) == ["option-matrix.json"]
+    assert files["option-matrix.json"] == run("explain", str(MATRIX), "--format", "json",
+                                              "--jobs", "1").stdout
+    if shows == REQUIRED:
+        assert _refused(fresh("batch", str(MATRIX)), option)
+        return
+    if shows == RESUMES:
+        assert _refused(fresh("batch", str(MATRIX), "--out", str(tmp_path / "before")), option)
+        again = _batch(tmp_path / "before", *arguments)
+        assert again[0].code == 0 and "0 explained now, 1 done before" in again[0].stdout
+        assert again[1:] == (rows, files)
+        return
+    result, after_rows, after_files = _batch(tmp_path / "after", *arguments)
+    if shows == SAME and option == "--scheduler" and find_spec("distributed") is None:
+        assert _refused(result, option), result  # without the dask extra
+    elif shows == SAME:
+        # the task is small: each explain decides it itself, the cluster is not even asked
+        assert (result, after_rows, after_files) == (before, rows, files)
+    elif shows == TIMED_OUT:
+        assert result.code == 3 and after_rows[0]["complete"] is False
+    elif shows == WRITES:
+        assert result == before and after_rows == rows
+        assert set(after_files) == {"option-matrix.json", "option-matrix.html"}
+        assert after_files["option-matrix.html"] == run("report", str(MATRIX)).stdout
+    else:  # a triple the option stops: its row says why in the child's one line
+        expected = "over the input limit" if shows == OVER else "the plan is sequential"
+        assert result.code == 2 and "1 failed" in result.stdout, result
+        assert option in str(after_rows[0]["error"]) or shows == OVER, after_rows
+        assert expected in str(after_rows[0]["error"]) and not after_files

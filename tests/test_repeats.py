@@ -10,7 +10,9 @@ import sys
 from pathlib import Path
 
 import aspexplain
-from aspexplain.words.verbalize import steps_phrase
+from aspexplain.task.sources import load
+from aspexplain.words.lexicon import Lexicon
+from aspexplain.words.verbalize import explanations, steps_phrase
 from conftest import REPO, run_cli
 
 sys.path.insert(0, str(REPO / "benchmarks"))
@@ -39,11 +41,17 @@ def test_every_producer_is_a_link_but_one_sentence_per_fact_and_consumer() -> No
     assert d_on == {(j, t) for t in range(1, 5) for j in range(t)}
     e_on = {link.producer for link in explanation.e_links if link.fact == "(on)"}
     assert e_on == set(range(6))
-    step5 = explanation.explanations[4].text
-    # every toggle produces on for finish (overdetermination): one sentence names them all
-    assert step5 == ("Not done holds initially and requires toggling. Toggling (steps 0–3) "
-                     "results in on, which requires toggling (step 4). Toggling (steps 0–5) "
-                     "results in on, which enables finishing.")
+    # every toggle produces on for finish (overdetermination): one sentence names them all;
+    # the default detail says first that toggle 4 is superfluous, in place of its D-links
+    assert 4 in explanation.superfluous_steps
+    assert explanation.explanations[4].text == (
+        "Toggling is not needed: the plan reaches the goal without it. Toggling (steps 0–5) "
+        "results in on, which enables finishing.")
+    task = load(DOMAIN, PROBLEM, toggles(6)).task
+    full = explanations(explanation, task, Lexicon(), detail="full")
+    assert full[4].text == ("Not done holds initially and requires toggling. Toggling (steps "
+                            "0–3) results in on, which requires toggling (step 4). Toggling "
+                            "(steps 0–5) results in on, which enables finishing.")
 
 
 def test_no_sentence_repeats_within_a_paragraph() -> None:

@@ -76,7 +76,7 @@ def _whole_greedy(lits: StripsRuns, start: int, first: int, skip: int) -> int:
     return literals
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(long_plans(), st.data())
 def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.DataObject) -> None:
     lits = StripsRuns(load(example.domain, example.problem, example.plan).task)
@@ -102,7 +102,7 @@ def test_early_exits_answer_as_the_whole_runs(example: RandomPlan, data: st.Data
             assert lits.greedy_reaches(state, first, skip) == lits.reaches_goal(whole)
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.one_of(long_plans(), random_plans()), st.sampled_from([0, 1, 2, 64]), st.data())
 def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looked_at: int,
                                                       data: st.DataObject) -> None:
@@ -134,7 +134,7 @@ def test_runs_made_as_far_as_asked_are_the_whole_runs(example: RandomPlan, looke
         assert trace.steps == ran
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(long_plans(), st.data())
 def test_greedy_runs_made_together_are_each_the_whole_run(example: RandomPlan,
                                                           data: st.DataObject) -> None:

@@ -47,15 +47,22 @@ def _check(runs: Runs, task: Task) -> None:
     reference = Reference(task)
     n = len(task.steps)
     states = reference.states
-    for t, _, bits in runs.states_backwards():
+    consumed = set(runs.goal)  # as decide.demanders keeps it: what steps t+1.. and the goal read
+    for t, state, bits in runs.states_backwards():
         assert bits == _bits(runs, states[t])
         step = runs.step(bits, t)
         reaches = reference.reaches(states[t], t + 1)
         assert step.droppable in (None, reaches)
+        # the negations left out in bulk are refuted
+        asked = set(step.worth_asking(consumed, state))
         for fact in reference.holding_facts(t):
             negation = runs.literal_of[fact] ^ 1
             answer = step.demands(negation)
-            assert answer in (None, reference.reaches(states[t] ^ {fact.atom}, t + 1))
+            demands = reference.reaches(states[t] ^ {fact.atom}, t + 1)
+            assert answer in (None, demands)
+            if negation in consumed and negation not in asked:
+                assert not demands
+        consumed.update(runs.pre[t])
         later = list(range(t + 1, n))
         greedy = reference.goal_holds(_greedy(task, states[t], later))
         assert runs.greedy_reaches(bits, t + 1) == greedy

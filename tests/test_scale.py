@@ -1,9 +1,8 @@
 """Staying exact at scale: the fast path equals the plain ASP search; generated families; the
-time limit and the progress bar."""
+time limit (the progress line: test_progress.py)."""
 
 from __future__ import annotations
 
-import io
 import json
 import sys
 
@@ -11,8 +10,6 @@ import pytest
 
 import aspexplain
 from aspexplain.api import explain_task
-from aspexplain.show import progress as progress_module
-from aspexplain.show.progress import ProgressBar
 from aspexplain.task.sources import load
 from conftest import REPO, Triple, corpus_triples, needs_corpus, run_cli
 from reference import Reference
@@ -80,24 +77,3 @@ def test_timeout_reports_undecided_with_exit_3(tmp_path) -> None:
     assert text.returncode == 3
     assert "Undecided (the time limit was reached):" in text.stdout
     assert run_cli("explain", str(tmp_path), "--timeout", "0").returncode == 2
-
-
-class _Terminal(io.StringIO):
-    def isatty(self) -> bool:
-        return True
-
-
-def test_progress_bar_only_on_a_terminal_after_a_second(monkeypatch) -> None:
-    clock = iter([0.0, 0.5, 2.0, 2.5])
-    monkeypatch.setattr(progress_module.time, "monotonic", lambda: next(clock))
-    terminal = _Terminal()
-    with ProgressBar(terminal) as bar:
-        bar(1, 10)
-        assert terminal.getvalue() == ""
-        bar(5, 10)
-        assert "50%" in terminal.getvalue()
-    assert terminal.getvalue().endswith("\r")
-    pipe = io.StringIO()
-    with ProgressBar(pipe) as bar:
-        bar(5, 10)
-    assert pipe.getvalue() == ""

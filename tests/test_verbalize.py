@@ -29,6 +29,30 @@ def test_blocks_without_lexicon_matches_golden() -> None:
     assert result.stdout == BLOCKS_GOLDEN.read_text()
 
 
+# --detail brief, one sentence per step (issue 23): the door, coke and a gripper plan
+BRIEF = DATA / "brief"
+BRIEF_RUNS = {"door": [str(DOOR)], "coke": [str(EXAMPLES / "coke")],
+              "gripper-p01": [str(CORPUS / "gripper" / name)
+                              for name in ("domain.pddl", "p01.pddl", "p01.plan")]}
+
+
+def brief_args(name: str) -> list[str]:
+    return ["explain", *BRIEF_RUNS[name], "--detail", "brief"]
+
+
+@pytest.mark.parametrize("name", sorted(BRIEF_RUNS))
+def test_brief_matches_golden(name: str) -> None:
+    if not Path(BRIEF_RUNS[name][0]).exists():
+        pytest.skip(f"no corpus at {CORPUS}")
+    result = run_cli(*brief_args(name))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (BRIEF / f"{name}.txt").read_text()
+    paragraphs = result.stdout.strip().split("\n\n")
+    for entry in paragraphs:  # one sentence per step
+        text = entry.split("\n", 1)[1]
+        assert text.count(". ") == 0 and text.endswith("."), text
+
+
 def _door() -> aspexplain.Explanation:
     return aspexplain.explain(DOOR / "domain.pddl", DOOR / "problem.pddl", DOOR / "plan")
 

@@ -96,7 +96,8 @@ def test_why_without_a_step_is_a_usage_error() -> None:
     result = run_cli("why", "examples/coke")
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1
-    assert "expected DOMAIN PROBLEM PLAN STEP or FOLDER STEP" in result.stderr
+    assert ("expected DOMAIN PROBLEM PLAN STEP, DOMAIN PROBLEM STEP or FOLDER STEP"
+            in result.stderr)
 
 
 def test_why_json_of_refill() -> None:
@@ -211,3 +212,28 @@ def test_a_gerund_phrase_reads_as_a_counterfactual() -> None:
     assert condition("the robot holding the ring", False) == \
         "the robot still been holding the ring"
     assert condition("a ring", True) == "a ring already held"  # no verb: the plain fallback
+
+
+def test_a_default_phrase_reads_as_a_counterfactual_with_a_subject_and_a_verb() -> None:
+    """Issue 23: the default wording's phrases without a subject are the robot's, and
+    "having" before a noun needs its verb."""
+    from aspexplain.words.counterfactual import condition
+
+    assert condition("carrying ball2 right", True) == "the robot already been carrying ball2 right"
+    assert condition("not lifting hoist0 crate1", False) == \
+        "the robot not been lifting hoist0 crate1"
+    assert condition("Phenomenon4 having image thermograph0", True) == \
+        "Phenomenon4 already had image thermograph0"
+    assert condition("has block", False) == "the robot still had block"
+    assert condition("having served coffee", True) == "the robot already served coffee"
+
+
+def test_a_long_witness_is_said_by_its_first_three_actions() -> None:
+    from aspexplain.task.sources import load
+    from aspexplain.words.counterfactual import witness_phrase
+    from aspexplain.words.lexicon import Lexicon
+
+    matrix = DATA / "option-matrix"
+    task = load(matrix / "domain.pddl", matrix / "problem.pddl", matrix / "plan").task
+    assert witness_phrase(task, Lexicon(), 0, [1, 2, 3, 4, 5, 6]) == (
+        "moving a b, dropping ball1 b, moving b a and three more steps")

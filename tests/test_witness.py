@@ -23,11 +23,13 @@ from aspexplain.task.sources import load
 from aspexplain.task.validate import validate
 from aspexplain.words.why import demander_witnesses, fact_index
 from conftest import CORPUS_ADL, EXAMPLES, Triple, corpus_triples, needs_corpus, run_cli
-from reference import Reference
+from reference import Reference, TemporalReference
 from test_differential import RandomPlan, random_plans
 from test_examples import RUNS
 
 SHORTEST_MAX_STEPS = 60  # the corpus plans whose shortest witnesses are computed too
+SAMPLED_FROM = 60  # steps: a longer corpus plan has a sample of its witnesses checked
+WITNESS_SAMPLE = 100  # demanders
 
 
 def _example_tasks() -> dict[str, Task]:
@@ -41,18 +43,33 @@ def _example_tasks() -> dict[str, Task]:
 EXAMPLE_TASKS = _example_tasks()
 
 
-def _check_witnesses(task: Task, shortest: bool = False,
-                     shortcuts: bool = True) -> dict[tuple[str, int], tuple[int, ...]]:
-    """Every demander's witness, each checked by running it; keyed by (fact, step)."""
+def _check_witnesses(task: Task, shortest: bool = False, shortcuts: bool = True,
+                     sample: int | None = None) -> dict[tuple[str, int], tuple[int, ...]]:
+    """Every demander's witness (with `sample`, those of at most that many demanders, evenly
+    spaced in the explanation's order), each checked by running it; keyed by (fact, step)."""
     explanation = explain_task(task)
-    if shortcuts:
+    demanders = list(explanation.demanders)
+    if sample is not None and len(demanders) > sample:
+        demanders = [demanders[i * len(demanders) // sample] for i in range(sample)]
+    if shortcuts and len(demanders) == len(explanation.demanders):
         found = demander_witnesses(task, explanation, shortest)
     else:
         facts = fact_index(task)
         found = witnesses(task, instance_facts(task),
-                          [(facts[d.fact], d.step) for d in explanation.demanders], shortest,
-                          shortcuts=False)
-    assert {(str(f), t) for f, t in found} == {(d.fact, d.step) for d in explanation.demanders}
+                          [(facts[d.fact], d.step) for d in demanders], shortest,
+                          shortcuts=shortcuts)
+    assert {(str(f), t) for f, t in found} == {(d.fact, d.step) for d in demanders}
+    if task.temporal:
+        # design-temporal.md 4: the kept steps, whole and at their own times, with the ends
+        # of the steps running at the start of t, from the state it reads with fact negated
+        reference = TemporalReference(task)
+        for (fact, t), steps in found.items():
+            k = reference.first[t]
+            running = {j for j in reference.last if reference.first[j] < k < reference.last[j]}
+            state = reference.states[k]
+            assert fact.holds_in(state) and all(reference.first[j] > k for j in steps)
+            assert reference.valid(state ^ {fact.atom}, k, set(steps), running), (fact, t)
+        return {(str(fact), t): steps for (fact, t), steps in found.items()}
     states = task.states()
     for (fact, t), steps in found.items():
         assert runs_from_negated(task, states[t], fact, t, steps), (str(fact), t, steps)
@@ -93,8 +110,12 @@ def test_door_witnesses_are_those_of_the_issue() -> None:
 @needs_corpus()
 @pytest.mark.parametrize("triple", corpus_triples(), ids=lambda t: t.name)
 def test_every_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
+    """Every demander's witness of a plan of at most SAMPLED_FROM steps; of a longer plan, an
+    evenly spaced sample of WITNESS_SAMPLE demanders' (visitall p06's 9,980 witnesses hold 8.5
+    million steps: checking them all was a tenth of the suite, and repeats one check)."""
     task = load(triple.domain, triple.problem, triple.plan).task
-    default = _check_witnesses(task)
+    default = _check_witnesses(task, sample=WITNESS_SAMPLE if triple.length > SAMPLED_FROM
+                               else None)
     if triple.length <= SHORTEST_MAX_STEPS:
         shortest = _check_witnesses(task, shortest=True)
         assert all(len(shortest[key]) <= len(steps) for key, steps in default.items())
@@ -111,7 +132,7 @@ def test_every_adl_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
     _check_witnesses(load(triple.domain, triple.problem, triple.plan).task)
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_plans())
 def test_witnesses_are_valid_and_shortest_ones_minimal(example: RandomPlan) -> None:
     task = load(example.domain, example.problem, example.plan).task

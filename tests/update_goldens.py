@@ -23,7 +23,21 @@ from test_naming import (
     without_lexicon,
 )
 from test_pictures import DOT_GOLDEN, dot_args
-from test_verbalize import BLOCKS_GOLDEN, blocks_args
+from test_plan import (
+    COSTS_RUNS,
+    GRIPPER,
+    GRIPPER_GOLDEN,
+    GRIPPER_WHYNOT,
+    WHYNOT_RUNS,
+    costs_args,
+    costs_golden,
+    gripper_args,
+    gripper_whynot_args,
+    gripper_whynot_golden,
+    whynot_args,
+    whynot_golden,
+)
+from test_verbalize import BLOCKS_GOLDEN, BRIEF, BRIEF_RUNS, blocks_args, brief_args
 from test_why import WHY_RUNS, golden, golden_outputs
 
 
@@ -46,6 +60,10 @@ def main() -> int:
             return 1
     if blocks_args() and not _write(blocks_args(), BLOCKS_GOLDEN):
         return 1
+    BRIEF.mkdir(exist_ok=True)
+    for name, inputs in BRIEF_RUNS.items():
+        if Path(inputs[0]).exists() and not _write(brief_args(name), BRIEF / f"{name}.txt"):
+            return 1
     for run in WHY_RUNS:  # explain --why, why on every step, minimize
         for kind, output in golden_outputs(run).items():
             if output is None:
@@ -55,7 +73,30 @@ def main() -> int:
             print(f"wrote {golden(run, kind).relative_to(REPO)}")
     if not _write(dot_args(), DOT_GOLDEN):
         return 1
+    if not _plans():
+        return 1
     return _default_wording()
+
+
+def _plans() -> bool:
+    """The door's whynot answers; the plan and whynot answers of the domain with costs;
+    gripper p01's plan and whynot answers, with the corpus."""
+    for name in WHYNOT_RUNS:
+        for suffix, extra in ((".txt", []), (".json", ["--format", "json"])):
+            if not _write(whynot_args(name) + extra, whynot_golden(name, suffix)):
+                return False
+    for name in COSTS_RUNS:
+        kinds = [(".txt", [])] + ([(".json", ["--format", "json"])] if name != "plan" else [])
+        for suffix, extra in kinds:
+            if not _write(costs_args(name) + extra, costs_golden(name, suffix)):
+                return False
+    if not (GRIPPER / "p01.pddl").is_file():
+        print(f"skipped the gripper goldens: no corpus at {GRIPPER}")
+        return True
+    if not _write(gripper_args(), GRIPPER_GOLDEN):
+        return False
+    return all(_write(gripper_whynot_args(name), gripper_whynot_golden(name))
+               for name in GRIPPER_WHYNOT)
 
 
 def _default_wording() -> int:

@@ -1,7 +1,7 @@
 %*! Formulas and conditional effects in a run of lib/run.lp (design-adl.md section 2): the
 conditions are read in the state the step is applied to, in this run.
 Reads:   pre_formula/2, goal_formula/1, cond/2, cond_pre/3, cond_add/3, cond_del/3,
-         length/1, in/1, followed/1, lib/run.lp's run_holds/2 and flipped/2,
+         length/1, runs/1, followed/1, lib/run.lp's run_holds/2 and flipped/2,
          lib/formulas.lp's fails/3, cond_fails/3, reads_fact/3, fact_part/2 and node_part/2.
 Defines: fires(E,T)  step T runs and the condition of its conditional effect E holds.
          For lib/run.lp: the atoms conditions and formulas read (reads/2), and the points,
@@ -16,7 +16,7 @@ reads(A,T) :- reads_fact(run,pos(A),T), followed(A).
 reads(A,T) :- reads_fact(run,neg(A),T), followed(A).
 value(run,F,T) :- reads_fact(run,F,T), run_holds(F,T).
 
-fires(E,T) :- cond(E,T), in(T), not cond_fails(run,E,T).
+fires(E,T) :- cond(E,T), runs(T), not cond_fails(run,E,T).
 point(A,2*T+1) :- cond_add(_,A,T), followed(A).
 point(A,2*T+1) :- cond_del(_,A,T), followed(A).
 writes(A,T) :- fires(E,T), cond_add(E,A,T).

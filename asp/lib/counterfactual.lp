@@ -9,6 +9,7 @@ Defines: asked(T)       some candidate is about step T.
                         negate(none,T) negates nothing: is step T droppable where it stands?
          kept(J)        step J, after the negated one, is in the shorter plan (a choice).
          in(J)          step J runs: the steps before T as planned, then the kept ones.
+         runs(J), cand(F,T), negated(F,T)  in/1, candidate/2, negate/2 for lib/run.lp.
          followed(A)    the run follows every atom.
          demander(F,T)  the kept steps, run from s_T with F negated, reach the goal.
          droppable(T)   the kept steps reach the goal from s_T itself.
@@ -31,6 +32,10 @@ after(J+1) :- after(J), step(J+1,_).
 { kept(J) } :- after(J).
 in(J) :- before(J).
 in(J) :- kept(J).
+% what lib/run.lp reads: the steps that run, and the negation at its step
+runs(J) :- in(J).
+cand(F,T) :- candidate(F,T).
+negated(F,T) :- negate(F,T).
 
 :- kept(J), pre(F,J), not run_holds(F,J).
 :- goal(F), length(N), not run_holds(F,N).

@@ -1,6 +1,8 @@
 %*! A run of some of the plan's steps, with at most one fact negated before one step, read
 sparsely: an atom's value is followed only through the points that write it.
-Reads:   in/1 (the steps that run), negate/2 and candidate/2 (the negated fact, if any),
+Reads:   runs/1 (the points of time that run: the steps, or a temporal plan's happenings),
+         negated/2 and cand/2 (the negated fact, if any, and the facts that may be: the
+         counterfactual's negate/2 and candidate/2, placed at the time they are read),
          followed/1 (the atoms this run follows), add/2, del/2, init/1, pre/2, goal/1,
          length/1, and lib/order.lp's last_before/3. lib/conditions.lp adds the points,
          writes and reads of formulas and conditional effects, and own_point/1
@@ -31,8 +33,8 @@ the points (the plain search on gripper p07: 33.7 s with them, over 100 s withou
 *%
 point(A,2*J+1) :- add(A,J), followed(A).
 point(A,2*J+1) :- del(A,J), followed(A).
-point(A,2*S) :- candidate(pos(A),S), own_point(A).
-point(A,2*S) :- candidate(neg(A),S), own_point(A).
+point(A,2*S) :- cand(pos(A),S), own_point(A).
+point(A,2*S) :- cand(neg(A),S), own_point(A).
 element(point(A),K) :- point(A,K).
 query(point(A),K) :- point(A,K).
 prev(A,K,P) :- point(A,K), last_before(point(A),K,P).
@@ -44,24 +46,26 @@ reads(A,N) :- goal(neg(A)), length(N), followed(A).
 query(point(A),2*T) :- reads(A,T).
 read(A,T,P) :- reads(A,T), last_before(point(A),2*T,P).
 
-query(point(A),2*S) :- candidate(pos(A),S), not own_point(A).
-query(point(A),2*S) :- candidate(neg(A),S), not own_point(A).
-flip_at(A,P,S) :- candidate(pos(A),S), not own_point(A), last_before(point(A),2*S,P).
-flip_at(A,P,S) :- candidate(neg(A),S), not own_point(A), last_before(point(A),2*S,P).
-flipped(A,P) :- negate(pos(A),S), flip_at(A,P,S).
-flipped(A,P) :- negate(neg(A),S), flip_at(A,P,S).
+query(point(A),2*S) :- cand(pos(A),S), not own_point(A).
+query(point(A),2*S) :- cand(neg(A),S), not own_point(A).
+flip_at(A,P,S) :- cand(pos(A),S), not own_point(A), last_before(point(A),2*S,P).
+flip_at(A,P,S) :- cand(neg(A),S), not own_point(A), last_before(point(A),2*S,P).
+flipped(A,P) :- negated(pos(A),S), flip_at(A,P,S).
+flipped(A,P) :- negated(neg(A),S), flip_at(A,P,S).
 #defined own_point/1.
 
 true(A,#inf) :- init(A), not flipped(A,#inf).
-true(A,P) :- negate(neg(A),S), flip_at(A,P,S).
-writes(A,J) :- point(A,2*J+1), in(J), add(A,J).
-writes(A,J) :- point(A,2*J+1), in(J), del(A,J).
-true(A,2*J+1) :- point(A,2*J+1), in(J), add(A,J), not flipped(A,2*J+1).
+true(A,P) :- negated(neg(A),S), flip_at(A,P,S).
+writes(A,J) :- point(A,2*J+1), runs(J), add(A,J).
+writes(A,J) :- point(A,2*J+1), runs(J), del(A,J).
+true(A,2*J+1) :- point(A,2*J+1), runs(J), add(A,J), not flipped(A,2*J+1).
 true(A,2*J+1) :- point(A,2*J+1), not writes(A,J), prev(A,2*J+1,P), true(A,P),
                  not flipped(A,2*J+1).
-true(A,2*S) :- negate(neg(A),S), own_point(A).
-true(A,2*S) :- point(A,2*S), not negate(pos(A),S), not negate(neg(A),S),
+true(A,2*S) :- negated(neg(A),S), own_point(A).
+true(A,2*S) :- point(A,2*S), not negated(pos(A),S), not negated(neg(A),S),
                prev(A,2*S,P), true(A,P).
 
 run_holds(pos(A),T) :- read(A,T,P), true(A,P).
 run_holds(neg(A),T) :- read(A,T,P), not true(A,P).
+#defined cand/2.
+#defined negated/2.

@@ -13,7 +13,7 @@ TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs millis
 if TYPE_CHECKING:
     from typing import Any
 
-    from aspexplain.api import explain, explain_task, facts, validate_plan
+    from aspexplain.api import explain, explain_task, facts, plan, validate_plan, whynot
     from aspexplain.errors import AspexplainError, InvalidPlanError, TimeLimitError
     from aspexplain.explanation import (
         GOAL,
@@ -23,10 +23,15 @@ if TYPE_CHECKING:
         Explanation,
         Link,
         LinkGroup,
+        Scheduled,
         Sentence,
         StepExplanation,
         StepSpan,
     )
+    from aspexplain.interop.up import from_up
+    from aspexplain.planning.contrast import Contrast
+    from aspexplain.planning.planner import Planned
+    from aspexplain.words.whynot import WhyNot
 
     __version__: str
 
@@ -35,6 +40,12 @@ _HOMES = {
     "explain_task": "api",
     "facts": "api",
     "validate_plan": "api",
+    "plan": "api",
+    "from_up": "interop.up",
+    "whynot": "api",
+    "Contrast": "planning.contrast",
+    "Planned": "planning.planner",
+    "WhyNot": "words.whynot",
     "AspexplainError": "errors",
     "InvalidPlanError": "errors",
     "TimeLimitError": "errors",
@@ -45,6 +56,7 @@ _HOMES = {
     "Explanation": "explanation",
     "Link": "explanation",
     "LinkGroup": "explanation",
+    "Scheduled": "explanation",
     "Sentence": "explanation",
     "StepExplanation": "explanation",
     "StepSpan": "explanation",
@@ -55,20 +67,27 @@ __all__ = [
     "INIT",
     "AspexplainError",
     "CausalLink",
+    "Contrast",
     "Demander",
     "Explanation",
     "InvalidPlanError",
     "Link",
     "LinkGroup",
+    "Planned",
+    "Scheduled",
     "Sentence",
     "StepExplanation",
     "StepSpan",
     "TimeLimitError",
+    "WhyNot",
     "__version__",
     "explain",
     "explain_task",
     "facts",
+    "from_up",
+    "plan",
     "validate_plan",
+    "whynot",
 ]
 
 

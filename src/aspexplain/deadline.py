@@ -11,14 +11,28 @@ plan's steps, quantifiers expanded; writing the instance; compiling the ADL form
 with the input, not with what is decided, and has nothing to show when it is cut: it polls
 the deadline every POLL_EVERY units of work (`Deadline.poll`), and stops the run with a
 TimeLimitError. A small task never reaches a poll, so it is always prepared in full.
+
+The phases themselves (reading, grounding, deciding, ...) are named to whoever shows the run's
+progress through a `Phase`: a callable that takes the phase's name and gives the context
+manager the phase runs in (the command line's is show/progress.py's; `no_phase` shows nothing).
 """
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable
+from contextlib import AbstractContextManager
 
 from aspexplain.errors import TimeLimitError
+
+Phase = Callable[[str], AbstractContextManager[object]]
+
+
+def no_phase(name: str) -> AbstractContextManager[object]:
+    """A phase of the run that shows nothing: the default where a caller may show progress."""
+    return contextlib.nullcontext()
+
 
 SECONDS_PER_INSTANCE_LINE = 50e-6
 # the links and words of each demander found (visitall, 4,482 steps: 144,000 demanders cost

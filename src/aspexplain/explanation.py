@@ -23,6 +23,19 @@ def _consumer_key(consumer: Consumer) -> tuple[int, int]:
     return (1, 0) if consumer == GOAL else (0, int(consumer))
 
 
+# a temporal plan's snaps (design-temporal.md 6): where a link's fact is produced and read
+SNAP_ORDER = {None: 0, "start": 1, "over all": 2, "end": 3}
+
+
+def _snaps_json(producer_snap: str | None, consumer_snap: str | None) -> dict[str, str]:
+    shown = {}
+    if producer_snap is not None:
+        shown["producer_snap"] = producer_snap
+    if consumer_snap is not None:
+        shown["consumer_snap"] = consumer_snap
+    return shown
+
+
 class Link(NamedTuple):
     """An E-link (producer enables consumer) or D-link (producer's fact demands consumer).
 
@@ -33,13 +46,23 @@ class Link(NamedTuple):
     producer: Producer
     fact: str
     consumer: Consumer
+    # a temporal plan: the snap that produces the fact ("start", "end"; None for Init and an
+    # instantaneous step) and the one that reads it ("start", "over all", "end")
+    producer_snap: str | None = None
+    consumer_snap: str | None = None
+    # no step of the plan can change the fact (a type, a connection): a link from Init that
+    # the text leaves out unless asked (`--static`); JSON marks it "static": true
+    static: bool = False
 
     def sort_key(self) -> tuple[Any, ...]:
-        return (_consumer_key(self.consumer), _producer_key(self.producer), self.fact, self.kind)
+        return (_consumer_key(self.consumer), SNAP_ORDER[self.consumer_snap],
+                _producer_key(self.producer), SNAP_ORDER[self.producer_snap], self.fact,
+                self.kind)
 
     def to_json(self) -> dict[str, Any]:
         return {"type": self.kind, "producer": self.producer, "fact": self.fact,
-                "consumer": self.consumer}
+                "consumer": self.consumer, **_snaps_json(self.producer_snap, self.consumer_snap),
+                **({"static": True} if self.static else {})}
 
 
 class StepSpan(Sequence[int]):
@@ -99,17 +122,30 @@ class LinkGroup(NamedTuple):
     consumer: Consumer
     init: bool
     steps: Sequence[int]
+    # a temporal plan: the snap of the consumer that reads the fact, and of each of `steps`
+    # that produces it (design-temporal.md 6); a step may produce it at both
+    consumer_snap: str | None = None
+    producer_snaps: tuple[str | None, ...] = ()
+    static: bool = False  # no step can change the fact: only Init produces it (Link.static)
 
     @property
     def producers(self) -> tuple[Producer, ...]:
         return ((INIT,) if self.init else ()) + tuple(self.steps)
 
     def links(self) -> Iterator[Link]:
-        for producer in self.producers:
-            yield Link(self.kind, producer, self.fact, self.consumer)
+        if self.init:
+            yield Link(self.kind, INIT, self.fact, self.consumer, None, self.consumer_snap,
+                       self.static)
+        if not self.producer_snaps:
+            for step in self.steps:
+                yield Link(self.kind, step, self.fact, self.consumer)
+            return
+        for step, snap in zip(self.steps, self.producer_snaps, strict=True):
+            yield Link(self.kind, step, self.fact, self.consumer, snap, self.consumer_snap)
 
     def sort_key(self) -> tuple[Any, ...]:
-        return (_consumer_key(self.consumer), self.fact, self.kind)
+        return (_consumer_key(self.consumer), SNAP_ORDER[self.consumer_snap], self.fact,
+                self.kind)
 
 
 class CausalLink(NamedTuple):
@@ -118,12 +154,16 @@ class CausalLink(NamedTuple):
     producer: Producer
     fact: str
     consumer: Consumer
+    producer_snap: str | None = None
+    consumer_snap: str | None = None
 
     def sort_key(self) -> tuple[Any, ...]:
-        return (_consumer_key(self.consumer), _producer_key(self.producer), self.fact)
+        return (_consumer_key(self.consumer), SNAP_ORDER[self.consumer_snap],
+                _producer_key(self.producer), SNAP_ORDER[self.producer_snap], self.fact)
 
     def to_json(self) -> dict[str, Any]:
-        return {"producer": self.producer, "fact": self.fact, "consumer": self.consumer}
+        return {"producer": self.producer, "fact": self.fact, "consumer": self.consumer,
+                **_snaps_json(self.producer_snap, self.consumer_snap)}
 
 
 class Demander(NamedTuple):
@@ -170,11 +210,20 @@ class Sentence(NamedTuple):
     def _links_json(self) -> Iterator[dict[str, Any]]:
         for entry in self.links:
             if isinstance(entry, LinkGroup):
-                yield {"type": entry.kind, "fact": entry.fact, "consumer": entry.consumer,
-                       "producers": chain((INIT,) if entry.init else (), entry.steps)}
+                shown: dict[str, Any] = {
+                    "type": entry.kind, "fact": entry.fact, "consumer": entry.consumer,
+                    "producers": chain((INIT,) if entry.init else (), entry.steps)}
+                if entry.consumer_snap is not None:
+                    shown["consumer_snap"] = entry.consumer_snap
+                if entry.producer_snaps:
+                    shown["producer_snaps"] = list(entry.producer_snaps)
+                if entry.static:
+                    shown["static"] = True
+                yield shown
             else:
                 yield {"fact": entry.fact, "consumer": entry.consumer,
-                       "producers": iter((entry.producer,))}
+                       "producers": iter((entry.producer,)),
+                       **_snaps_json(entry.producer_snap, entry.consumer_snap)}
 
 
 class StepExplanation(NamedTuple):
@@ -188,6 +237,7 @@ class StepExplanation(NamedTuple):
     action: str
     text: str
     sentences: tuple[Sentence, ...] = ()
+    when: str = ""  # a temporal plan's step: its times, from start to end (in the heading only)
 
     def to_json(self) -> dict[str, Any]:
         return {"step": self.step, "action": self.action, "text": self.text,
@@ -197,6 +247,17 @@ class StepExplanation(NamedTuple):
         """`to_json()` with iterators for its sentences and their links (jsontext.write)."""
         return {"step": self.step, "action": self.action, "text": self.text,
                 "sentences": (sentence.json_stream() for sentence in self.sentences)}
+
+
+class Scheduled(NamedTuple):
+    """When a step of a temporal plan runs: its start and end, as decimal strings."""
+
+    step: int
+    start: str
+    end: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"step": self.step, "start": self.start, "end": self.end}
 
 
 class _ExplanationFields(NamedTuple):
@@ -211,6 +272,7 @@ class _ExplanationFields(NamedTuple):
     causal_only: bool = False
     explanations: tuple[StepExplanation, ...] = ()
     causal_explanations: tuple[StepExplanation, ...] = ()
+    schedule: tuple[Scheduled, ...] = ()  # a temporal plan's times (design-temporal.md 6)
 
 
 class Explanation(_ExplanationFields):
@@ -249,11 +311,12 @@ class Explanation(_ExplanationFields):
         merge of them is that consumer's links sorted, holding one link per group; groups
         whose steps are not in plan order (made by hand) are sorted instead.
         """
-        by_consumer: dict[Consumer, list[LinkGroup]] = {}
+        by_consumer: dict[tuple[Consumer, str | None], list[LinkGroup]] = {}
         for group in self.link_groups:
-            by_consumer.setdefault(group.consumer, []).append(group)
+            by_consumer.setdefault((group.consumer, group.consumer_snap), []).append(group)
         ascending: dict[int, bool] = {}  # by id of a StepSpan's shared tuple, checked once
-        for consumer in sorted(by_consumer, key=_consumer_key):
+        for consumer in sorted(by_consumer, key=lambda c: (_consumer_key(c[0]),
+                                                           SNAP_ORDER[c[1]])):
             groups = by_consumer[consumer]
             if all(_in_plan_order(group.steps, ascending) for group in groups):
                 yield from heapq.merge(*(group.links() for group in groups), key=Link.sort_key)
@@ -291,6 +354,8 @@ class Explanation(_ExplanationFields):
 
     def _json(self, stream: bool) -> dict[str, Any]:
         data: dict[str, Any] = {"plan": list(self.plan)}
+        if self.schedule:
+            data["schedule"] = [entry.to_json() for entry in self.schedule]
         if not self.causal_only:
             links = (link.to_json() for link in self.iter_links())
             data["links"] = links if stream else list(links)

@@ -22,6 +22,7 @@ TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs millis
 if TYPE_CHECKING:
     import argparse
     from collections.abc import Callable, Sequence
+    from decimal import Decimal
     from typing import NoReturn
 
 
@@ -42,6 +43,13 @@ EXIT_MEANINGS = {
 _COMMAND_MEANINGS = {
     "minimize": {EXIT_TIMEOUT: "--timeout was reached: the plan printed is the shortest found "
                  "in time"},
+    "plan": {EXIT_INVALID_PLAN: "no plan of at most --max-steps steps exists (or none at all)",
+             EXIT_TIMEOUT: "--timeout was reached before a plan was found"},
+    "whynot": {EXIT_TIMEOUT: "--timeout was reached before the question was answered"},
+    "batch": {EXIT_OK: "done: every triple explained in full",
+              EXIT_BAD_INPUT: "bad usage or unreadable INPUT, or a triple failed (its row in "
+              "the summary says why; the batch went on)",
+              EXIT_TIMEOUT: "--timeout cut a triple short (its row says complete: no)"},
 }
 
 _INPUTS_HELP = (
@@ -49,6 +57,12 @@ _INPUTS_HELP = (
     "plan.txt, plan.ipc, sas_plan, sas_plan.N or *.plan). A name that exists is a file. "
     "Otherwise PLAN may be the plan itself, such as '(a x);(b y)', and DOMAIN or PROBLEM the "
     "PDDL text. Any one of DOMAIN, PROBLEM and PLAN (at most one) may be '-' for standard input."
+)
+
+_BATCH_INPUTS_HELP = (
+    "folder trees laid out as DOMAIN/domain.pddl beside pNN.pddl and pNN.plan (a folder with "
+    "domain.pddl and no such pairs is one FOLDER triple), INDEX.tsv files (or folders holding "
+    "one), or lists of triples (a text file: DOMAIN PROBLEM PLAN or one FOLDER a line)"
 )
 
 _COMMANDS = {
@@ -115,6 +129,44 @@ _COMMANDS = {
         "the report is written",
         (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
     ),
+    "plan": (
+        "find a shortest plan (ASP), printed as an IPC plan file",
+        "Find a plan with the fewest steps for DOMAIN PROBLEM (or a FOLDER's domain.pddl and "
+        "problem; a plan there is not read), by the ASP encoding asp/plan.lp solved over a "
+        "growing horizon, check it with the validator, and print it as an IPC plan file with "
+        "Fast Downward's closing '; cost = N' line.",
+        ["aspexplain plan examples/coke/domain.pddl examples/coke/problem.pddl",
+         "aspexplain plan domain.pddl problem.pddl --max-steps 30 --timeout 60 > sas_plan"],
+        "planned (the plan printed has the fewest steps)",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
+    "whynot": (
+        "answer 'why not B instead?' about a valid plan",
+        "Answer a contrastive question about a valid plan: with --instead '(B ARGS)' and STEP "
+        "last, keep the steps before STEP, do B there and plan the rest: B cannot be done "
+        "(its unsatisfied preconditions and what made them so), or no plan reaches the goal "
+        "within --max-steps, or the contrast plan with what B would have been for in it; "
+        "with --without '(B ARGS)', the shortest plan that never does B; with --skip STEP, "
+        "the plan without that step.",
+        ["aspexplain whynot examples/door 0 --instead '(MoveOfficeLab)'",
+         "aspexplain whynot examples/door --without '(AskHumanToOpenLabDoor)' --format json",
+         "aspexplain whynot examples/door --skip 2"],
+        "answered",
+        (EXIT_INVALID_PLAN, EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
+    "batch": (
+        "explain many triples: a corpus, an index, a list",
+        "Explain every triple of the INPUTs, --jobs at a time, each in a process of its own: "
+        "its JSON into --out DIR (NAME.json, NAME its path such as termes/p04), and its row "
+        "into DIR/summary.csv and DIR/summary.jsonl as it is done (steps, links, D-links, "
+        "E-links, causal links, superfluous steps, complete, CPU seconds, peak MB, error). A "
+        "triple that fails is a row with its error; the batch goes on.",
+        ["aspexplain batch ../shared/corpus --out results",
+         "aspexplain batch ../shared/corpus --out results --resume --timeout 60",
+         "aspexplain batch INDEX.tsv --out results --report --jobs 4"],
+        "every triple explained in full",
+        (EXIT_BAD_INPUT, EXIT_TIMEOUT),
+    ),
 }
 _ALWAYS = (EXIT_INTERNAL, EXIT_IO, EXIT_INTERRUPTED, EXIT_BROKEN_PIPE)
 
@@ -178,11 +230,22 @@ def build_parser() -> argparse.ArgumentParser:
                                   epilog=_epilog(examples, done, codes,
                                                  _COMMAND_MEANINGS.get(name)),
                                   formatter_class=raw)
-        sub.add_argument("inputs", nargs="+", metavar="INPUT", help=_INPUTS_HELP)
+        sub.add_argument("inputs", nargs="+", metavar="INPUT",
+                         help=_BATCH_INPUTS_HELP if name == "batch" else _INPUTS_HELP)
         sub.add_argument("--max-input-mb", type=_limit("--max-input-mb", "MB"),
                          default=DEFAULT_MAX_INPUT_MB, metavar="MB",
                          help="refuse an input (a file, the lexicon or standard input) larger "
                          f"than this (default: {DEFAULT_MAX_INPUT_MB})")
+        if name in ("plan", "whynot"):  # taken as by every command, and refused
+            sub.add_argument("--epsilon", type=_epsilon, default=None, metavar="TIME",
+                             help=f"temporal plans only, and {name} plans sequentially (a "
+                             "domain with durative actions is refused), so it is refused: its "
+                             "plans have no snaps to keep apart")
+        elif name != "lexicon":
+            sub.add_argument("--epsilon", type=_epsilon, default=None, metavar="TIME",
+                             help="temporal plans: interfering snaps must be at least this "
+                             "far apart (default 0.001, as VAL's -t 0.001 and the separation "
+                             "POPF and OPTIC print; 0: only snaps at the same time)")
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
     explain = subparsers["explain"]
@@ -216,6 +279,9 @@ def build_parser() -> argparse.ArgumentParser:
     cli_usage.add_no_lexicon(explain)
 
     cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
+    from aspexplain.cli import plan as cli_plan
+
+    cli_plan.add_options(subparsers, _limit)
     report = subparsers["report"]
     report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
                         help="the HTML file to write (default: '-', standard output); not one "
@@ -228,6 +294,30 @@ def build_parser() -> argparse.ArgumentParser:
                         help="under each step, what would have happened had a demander not "
                         "held (the counterfactual sentences of explain --why; on long plans "
                         "the witnesses cost more than the rest of the report)")
+
+    for name in ("explain", "report", "why"):
+        subparsers[name].add_argument(
+            "--jobs", type=_jobs, metavar="N",
+            help="decide the demanders in N worker processes (default: the CPUs this process "
+            "may use; a small plan is decided in one); the output is the same for every N")
+    for name in ("explain", "report", "why", "batch"):
+        subparsers[name].add_argument(
+            "--scheduler", metavar="ADDRESS",
+            help="decide on the workers of a Dask cluster, such as tcp://HOST:8786 (needs "
+            "pip install 'aspexplain[dask]'); the output is the same")
+    batch = subparsers["batch"]
+    batch.add_argument("--out", metavar="DIR",
+                       help="the folder for each triple's JSON (and report) and the summary "
+                       "(required)")
+    batch.add_argument("--jobs", type=_jobs, metavar="N",
+                       help="explain N triples at a time (default: the CPUs this process may "
+                       "use)")
+    batch.add_argument("--resume", action="store_true",
+                       help="skip the triples that DIR's summary has a row for already")
+    batch.add_argument("--timeout", type=_limit("--timeout", "seconds"), metavar="SECONDS",
+                       help="each triple's time limit, as explain --timeout")
+    batch.add_argument("--report", action="store_true",
+                       help="also write each triple's HTML report, DIR/NAME.html")
 
     from aspexplain.cli import words as cli_words
 
@@ -277,6 +367,34 @@ def _limit(name: str, unit: str) -> Callable[[str], float]:
                 f"'{text}' is not a finite number of {unit} above 0") from None
 
     return parse
+
+
+def _jobs(text: str) -> int:
+    """An argparse type: a number of worker processes, 1 or more."""
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number of processes (1, 2, ...)"
+                                         ) from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number of processes: at least 1")
+    return value
+
+
+def _epsilon(text: str) -> Decimal:
+    """An argparse type: a time of 0 or more, as an exact decimal."""
+    import argparse
+    from decimal import Decimal, InvalidOperation
+
+    try:
+        value = Decimal(text)
+    except InvalidOperation:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a time of 0 or more") from None
+    if not value.is_finite() or value < 0:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a finite time of 0 or more")
+    return value
 
 
 def _step_number(text: str) -> int:

@@ -35,41 +35,63 @@ if TYPE_CHECKING:
     from typing import Any
 
     from aspexplain.deadline import Deadline
+    from aspexplain.decide.witness import Witnesses
+    from aspexplain.explanation import Explanation, StepExplanation
+    from aspexplain.show.progress import Progress
     from aspexplain.task.sources import Loaded
+    from aspexplain.words.lexicon import Lexicon
 
 __all__ = ["EXIT_INTERNAL", "build_parser", "main"]
-
 
 
 def _check_usage(arguments: argparse.Namespace) -> None:
     """Refuse what the options cannot mean together, before any input is read: the wording
     commands' and `why`'s own checks first, then those of every command that reads a plan."""
+    from aspexplain.cli import plan as cli_plan
     from aspexplain.cli import why as cli_why
     from aspexplain.cli import words as cli_words
 
+    if cli_plan.check_usage(arguments):
+        return
     if cli_words.check_usage(arguments):
         usage.refuse_blank(arguments, ("DOMAIN", "PROBLEM"))
+        return
+    usage.scheduler(arguments)
+    if arguments.command == "batch":
+        from aspexplain.cli import batch
+
+        batch.check_usage(arguments)
         return
     cli_why.take_step(arguments)
     usage.check_usage(arguments)
 
 
-def _load(inputs: list[str], max_mb: float, deadline: Deadline) -> Loaded:
+def _load(inputs: list[str], max_mb: float, deadline: Deadline, progress: Progress) -> Loaded:
     from pathlib import Path
 
     from aspexplain.errors import InputError, Location
     from aspexplain.task.sources import STDIN_NAME, folder_triple, load, read_stream
 
     if len(inputs) == 1:
-        return load(*folder_triple(Path(inputs[0])), max_mb, deadline)
+        return load(*folder_triple(Path(inputs[0])), max_mb, deadline, progress.phase)
     if STDIN in inputs and sys.stdin is None:  # started with standard input closed (<&-)
         raise InputError("is closed, so '-' has nothing to read", Location(STDIN_NAME))
     domain, problem, plan = [read_stream(sys.stdin.buffer, max_mb) if name == STDIN else name
                              for name in inputs]
-    return load(domain, problem, plan, max_mb, deadline)
+    return load(domain, problem, plan, max_mb, deadline, progress.phase)
 
 
 def _run(arguments: argparse.Namespace) -> int:
+    """Run the command with the run's progress line (drawn only on a terminal), which the
+    commands find in `arguments.progress`."""
+    from aspexplain.show.progress import Progress
+
+    with Progress() as progress:
+        arguments.progress = progress
+        return _run_command(arguments, progress)
+
+
+def _run_command(arguments: argparse.Namespace, progress: Progress) -> int:
     from aspexplain.cli import words as cli_words
     from aspexplain.deadline import Deadline
     from aspexplain.task.validate import validate
@@ -83,15 +105,51 @@ def _run(arguments: argparse.Namespace) -> int:
             _say(f"warning: {warning}")
         write(lexicon)
         return EXIT_OK
-    loaded = _load(arguments.inputs, arguments.max_input_mb, deadline)
-    for warning in loaded.warnings:
-        _say(f"warning: {warning}")
+    if arguments.command == "batch":
+        from aspexplain.cli import batch
+        from aspexplain.cli.usage import jobs
+
+        return batch.run(arguments, write, jobs(arguments))
+    from aspexplain.cli import plan as cli_plan
+
+    if arguments.command == "plan" or cli_plan.plans_first(arguments):
+        from aspexplain.task.sources import read_stream
+
+        loaded = cli_plan.load_without_plan(
+            arguments.inputs, arguments.max_input_mb, deadline,
+            lambda: read_stream(sys.stdin.buffer, arguments.max_input_mb))
+        for warning in loaded.warnings:
+            _say(f"warning: {warning}")
+        cli_plan.say_other_metric(loaded, _say)
+        if arguments.command == "plan":
+            return cli_plan.plan(arguments, loaded, deadline, write, _say)
+        loaded = cli_plan.planned(arguments, loaded, deadline, _say)
+    else:
+        loaded = _load(arguments.inputs, arguments.max_input_mb, deadline, progress)
+        for warning in loaded.warnings:
+            _say(f"warning: {warning}")
+        cli_plan.refuse_temporal(arguments, loaded)
+        if arguments.command == "whynot":
+            cli_plan.say_other_metric(loaded, _say)
     steps = len(loaded.task.steps)
     if getattr(arguments, "step", None) is not None and arguments.step >= steps:
         command.error(f"--step {arguments.step}: the plan's steps are 0 to {steps - 1}"
                       if steps else f"--step {arguments.step}: the plan has no steps")
     cli_words.check_focus(arguments, loaded)
-    validate(loaded.task, loaded.plan_name)
+    if arguments.epsilon is not None and not loaded.task.temporal:
+        # never silently ignored: a sequential plan has no snaps to keep apart
+        command.error("--epsilon: the plan is sequential (no durative actions), so it has no "
+                      "snaps to keep apart")
+    if loaded.task.temporal and getattr(arguments, "format", None) == "plan-explainer":
+        from aspexplain.errors import UsageError
+
+        raise UsageError("--format plan-explainer: that format has no time, so it cannot hold "
+                         "a temporal plan's links between snaps; use --format json")
+    with progress.phase("validating"):
+        if arguments.epsilon is None:
+            validate(loaded.task, loaded.plan_name)
+        else:
+            validate(loaded.task, loaded.plan_name, arguments.epsilon)
     if arguments.command == "validate":
         write("valid\n")
         return EXIT_OK
@@ -100,6 +158,8 @@ def _run(arguments: argparse.Namespace) -> int:
 
         write(instance_facts(loaded.task))
         return EXIT_OK
+    if arguments.command == "whynot":
+        return cli_plan.whynot(arguments, loaded, deadline, write)
     if arguments.command == "why":
         from aspexplain.cli import why as cli_why
 
@@ -108,7 +168,9 @@ def _run(arguments: argparse.Namespace) -> int:
     if arguments.command == "minimize":
         from aspexplain.cli import why as cli_why
 
-        return EXIT_OK if cli_why.minimize(arguments, loaded, write, _say) else EXIT_TIMEOUT
+        with progress.phase("minimizing"):
+            optimal = cli_why.minimize(arguments, loaded, write, _say)
+        return EXIT_OK if optimal else EXIT_TIMEOUT
     if arguments.command == "report":
         return _report(arguments, loaded, deadline)
     return _explain(arguments, loaded, deadline)
@@ -117,31 +179,46 @@ def _run(arguments: argparse.Namespace) -> int:
 def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
     from aspexplain.api import explain_task
     from aspexplain.cli import usage as cli_usage
+    from aspexplain.cli.usage import jobs
     from aspexplain.cli.words import chosen_words
-    from aspexplain.show.progress import ProgressBar
-    from aspexplain.show.render import (
-        superfluous_warnings,
-        to_text,
-        undecided_text,
-        write_json,
-        write_plan_explainer,
-    )
+    from aspexplain.show.render import superfluous_warnings
 
     lexicon = cli_usage.lexicon(arguments, loaded)
-    with ProgressBar() as progress:
-        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
-                                   progress=progress, causal_only=arguments.links == "causal",
-                                   causal_words=arguments.links == "causal", deadline=deadline)
+    progress = arguments.progress
+    explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                               progress=progress, causal_only=arguments.links == "causal",
+                               causal_words=arguments.links == "causal", deadline=deadline,
+                               phase=progress.phase, jobs=jobs(arguments),
+                               scheduler=arguments.scheduler)
     for warning in superfluous_warnings(explanation):
         _say(warning)
     from aspexplain.cli import why as cli_why
     from aspexplain.cli import words as cli_words
 
-    explanation = cli_words.ordered(arguments, explanation, loaded, lexicon)
-    explanation, found = cli_why.with_why(arguments, loaded, explanation, lexicon)
-    entries = (explanation.causal_explanations if arguments.links == "causal"
-               else explanation.explanations)
-    entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
+    with progress.phase("words"):
+        explanation = cli_words.ordered(arguments, explanation, loaded, lexicon)
+    with progress.phase("witnesses" if arguments.why or arguments.shortest_witness else "words"):
+        explanation, found = cli_why.with_why(arguments, loaded, explanation, lexicon)
+    with progress.phase("words"):
+        entries = (explanation.causal_explanations if arguments.links == "causal"
+                   else explanation.explanations)
+        entries, summary = chosen_words(arguments, explanation, loaded, lexicon, entries)
+    with progress.writing(sys.stdout):
+        _write_explanation(arguments, explanation, entries, summary, loaded, lexicon, found)
+    if not explanation.complete:
+        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
+             "is listed as undecided")
+        return EXIT_TIMEOUT
+    return EXIT_OK
+
+
+def _write_explanation(arguments: argparse.Namespace, explanation: Explanation,
+                       entries: Sequence[StepExplanation], summary: StepExplanation | None,
+                       loaded: Loaded, lexicon: Lexicon, found: Witnesses | None) -> None:
+    """The explanation in the chosen format, written as it is made."""
+    from aspexplain.cli import why as cli_why
+    from aspexplain.show.render import to_text, undecided_text, write_json, write_plan_explainer
+
     output = ""  # JSON is written as it is made: its links can be quadratic in the plan
     if arguments.format == "json" and found is not None:
         cli_why.write_witness_json(explanation, entries, summary, loaded, found, write)
@@ -160,11 +237,6 @@ def _explain(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) 
     else:
         output = to_text(entries) + undecided_text(explanation)
     write(output)
-    if not explanation.complete:
-        _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
-             "is listed as undecided")
-        return EXIT_TIMEOUT
-    return EXIT_OK
 
 
 def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -> int:
@@ -173,16 +245,17 @@ def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -
 
     from aspexplain.api import explain_task
     from aspexplain.cli import usage as cli_usage
+    from aspexplain.cli.usage import jobs
     from aspexplain.show.pictures import fact_phrases
-    from aspexplain.show.progress import ProgressBar
     from aspexplain.show.render import superfluous_warnings
     from aspexplain.show.report import ReportExtras, to_html
     from aspexplain.words.summary import summarize
 
     lexicon = cli_usage.lexicon(arguments, loaded)
-    with ProgressBar() as progress:
-        explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
-                                   progress=progress, deadline=deadline)
+    progress = arguments.progress
+    explanation = explain_task(loaded.task, lexicon=lexicon, timeout=arguments.timeout,
+                               progress=progress, deadline=deadline, phase=progress.phase,
+                               jobs=jobs(arguments), scheduler=arguments.scheduler)
     for warning in superfluous_warnings(explanation):
         _say(warning)
     title = f"{loaded.domain.name} \N{EM DASH} {loaded.problem.name} ({loaded.plan_name})"
@@ -190,19 +263,23 @@ def _report(arguments: argparse.Namespace, loaded: Loaded, deadline: Deadline) -
     if arguments.why:
         from aspexplain.words.why import counterfactuals, demander_witnesses
 
-        found = demander_witnesses(loaded.task, explanation)
-        notes = {step: [sentence.text for sentence in sentences] for step, sentences in
-                 counterfactuals(explanation, loaded.task, lexicon, found).items()}
-    extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text,
-                          step_notes=notes)
-    page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
-    if arguments.output == STDIN:
-        write(page)
-    else:
-        try:
-            Path(arguments.output).write_text(page, encoding="utf-8")
-        except OSError as error:
-            raise OutputError(f"{arguments.output}: {error.strerror or error}", error) from None
+        with progress.phase("witnesses"):
+            found = demander_witnesses(loaded.task, explanation)
+            notes = {step: [sentence.text for sentence in sentences] for step, sentences in
+                     counterfactuals(explanation, loaded.task, lexicon, found).items()}
+    with progress.phase("words"):
+        extras = ReportExtras(summary=summarize(explanation, loaded.task, lexicon).text,
+                              step_notes=notes)
+    with progress.writing(sys.stdout if arguments.output == STDIN else None):
+        page = to_html(explanation, fact_phrases(loaded.task, lexicon), title, extras)
+        if arguments.output == STDIN:
+            write(page)
+        else:
+            try:
+                Path(arguments.output).write_text(page, encoding="utf-8")
+            except OSError as error:
+                raise OutputError(f"{arguments.output}: {error.strerror or error}",
+                                  error) from None
     if not explanation.complete:
         _say(f"the time limit of {arguments.timeout:g} s was reached; what was not decided "
              "is listed as undecided in the report")
@@ -232,6 +309,9 @@ def _say(message: str) -> None:
     line = f"aspexplain: {brief(message)}\n"
     if sys.stderr is None:  # started with stderr closed (2>&-)
         return
+    progress = sys.modules.get("aspexplain.show.progress")  # not imported for this alone
+    if progress is not None:
+        progress.clear_line()
     with contextlib.suppress(OSError):
         try:
             sys.stderr.write(line)

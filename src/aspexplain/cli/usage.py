@@ -42,14 +42,15 @@ def _explain_options(arguments: argparse.Namespace) -> list[tuple[str, str]]:
     given = [("--step", arguments.step is not None), ("--why", arguments.why),
              ("--shortest-witness", arguments.shortest_witness),
              ("--summary", arguments.summary), ("--object", arguments.focus_object is not None),
-             ("--steps", arguments.steps is not None), ("--order", arguments.order is not None)]
+             ("--steps", arguments.steps is not None), ("--order", arguments.order is not None),
+             ("--detail", arguments.detail is not None), ("--static", arguments.static)]
     return [(name, _ACTS[name]) for name, present in given if present]
 
 
 # what each of these options does to explain's paragraphs, for the messages
 _ACTS = {"--step": "chooses", "--steps": "chooses", "--object": "cuts down",
          "--order": "orders", "--why": "adds to", "--shortest-witness": "adds to",
-         "--summary": "replaces"}
+         "--summary": "replaces", "--detail": "sets how much is said in", "--static": "adds to"}
 
 
 def check(arguments: argparse.Namespace) -> None:
@@ -79,19 +80,25 @@ def _check_explain(arguments: argparse.Namespace) -> None:
             if name in ("--why", "--shortest-witness"):
                 error(f"{name} gives the demanders (of D-links) a witness, and --links causal "
                       "computes no demanders: drop one of them")
-            if name == "--order":
-                error("--order places D-links and E-links, which --links causal does not "
+            if name in ("--order", "--detail", "--static"):
+                error(f"{name} words the D-links and E-links, which --links causal does not "
                       "compute: drop one of them")
         if arguments.timeout is not None:
             error("--timeout limits deciding the demanders, which --links causal does not "
                   "compute (it does not search): drop one of them")
     if arguments.summary and arguments.format == "text":
         for name, acts in options:
-            if name != "--summary" and name != "--object":  # --object cuts the summary too
+            # --object cuts the summary too, and --detail sets its length
+            if name not in ("--summary", "--object", "--detail"):
                 error(f"--summary prints the summary alone in text, not the paragraphs "
                       f"{name} {acts}: add --format json for both, or drop one of them")
     if arguments.order is None:  # not given: explain's default
         arguments.order = "d-first"
+    if arguments.detail is None:
+        arguments.detail = "normal"
+    if arguments.static and arguments.detail == "full":
+        error("--static: --detail full says the facts no step changes already: drop one of "
+              "them")
 
 
 def _check_output(arguments: argparse.Namespace) -> None:
@@ -163,7 +170,9 @@ def check_usage(arguments: argparse.Namespace) -> None:
     commands that read a plan, after their own checks (run._check_usage)."""
     command = arguments.command_parser
     inputs = arguments.inputs
-    if len(inputs) not in (1, 3):
+    # explain, report and why plan first when given DOMAIN PROBLEM alone (cli/plan.py)
+    planning = len(inputs) == 2 and arguments.command in ("explain", "report", "why")
+    if len(inputs) not in (1, 3) and not planning:
         command.error(f"expected DOMAIN PROBLEM PLAN or FOLDER, given {len(inputs)} inputs")
     refuse_blank(arguments, ("FOLDER",) if len(inputs) == 1 else ("DOMAIN", "PROBLEM", "PLAN"))
     if inputs.count(STDIN) > 1:
@@ -212,3 +221,31 @@ def refuse_blank(arguments: argparse.Namespace, roles: tuple[str, ...]) -> None:
             arguments.command_parser.error(
                 f"{role} {name!r} is {'blank' if name else 'empty'}, so it names no file"
                 + _BLANK_HINTS.get(role, ""))
+
+
+def jobs(arguments: argparse.Namespace) -> int:
+    """The --jobs given, else the CPUs this process may use (with --scheduler and no --jobs,
+    1: the cluster's threads say how many shares, api.explain_task)."""
+    if getattr(arguments, "jobs", None) is not None:
+        return int(arguments.jobs)
+    if getattr(arguments, "scheduler", None) is not None and arguments.command != "batch":
+        return 1
+    from aspexplain.decide.parallel import usable_cpus
+
+    return usable_cpus()
+
+
+def scheduler(arguments: argparse.Namespace) -> str | None:
+    """--scheduler, refused when the dask extra is not installed (before any input is read)."""
+    address = getattr(arguments, "scheduler", None)
+    if address is None:
+        return None
+    import importlib.util
+
+    if importlib.util.find_spec("distributed") is None:
+        arguments.command_parser.error("--scheduler needs the dask extra: pip install "
+                                       "'aspexplain[dask]'")
+    if not address.strip():
+        arguments.command_parser.error("--scheduler needs an address, such as "
+                                       "tcp://HOST:8786")
+    return str(address)

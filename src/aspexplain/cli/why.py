@@ -7,6 +7,8 @@ options. Like run.py, nothing is imported at the top that costs start-up time.
 
 from __future__ import annotations
 
+import sys
+
 TYPE_CHECKING = False  # not `from typing import ...`: typing alone costs milliseconds
 if TYPE_CHECKING:
     import argparse
@@ -53,9 +55,9 @@ def take_step(arguments: argparse.Namespace) -> None:
     if arguments.command != "why":
         return
     inputs = arguments.inputs
-    if len(inputs) not in (2, 4):
-        arguments.command_parser.error("expected DOMAIN PROBLEM PLAN STEP or FOLDER STEP, "
-                                       f"given {len(inputs)} arguments")
+    if len(inputs) not in (2, 3, 4):
+        arguments.command_parser.error("expected DOMAIN PROBLEM PLAN STEP, DOMAIN PROBLEM STEP "
+                                       f"or FOLDER STEP, given {len(inputs)} arguments")
     arguments.step_text = inputs.pop()
 
 
@@ -70,20 +72,27 @@ def why(arguments: argparse.Namespace, loaded: Loaded, write: Callable[[str], No
     """`aspexplain why`: everything about one step, as text or JSON."""
     from aspexplain.api import explain_task
     from aspexplain.cli import usage as cli_usage
-    from aspexplain.show.progress import ProgressBar
+    from aspexplain.cli.usage import jobs
     from aspexplain.show.render import superfluous_warnings
     from aspexplain.words.why import answer, answer_text, demander_witnesses, step_number
 
     step = step_number(loaded.task, arguments.step_text)
     lexicon = cli_usage.lexicon(arguments, loaded)
-    with ProgressBar() as progress:
-        explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress)
+    progress = arguments.progress
+    explanation = explain_task(loaded.task, lexicon=lexicon, progress=progress,
+                               phase=progress.phase, jobs=jobs(arguments),
+                               scheduler=arguments.scheduler)
     for warning in superfluous_warnings(explanation):
         say(warning)
-    found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness, step=step)
-    result = answer(explanation, loaded.task, lexicon, step, found)
-    write(_dump(result.to_json()) if arguments.format == "json"
-          else answer_text(result, explanation.plan))
+    with progress.phase("witnesses"):
+        found = demander_witnesses(loaded.task, explanation, arguments.shortest_witness,
+                                   step=step)
+    with progress.phase("words"):
+        result = answer(explanation, loaded.task, lexicon, step, found)
+        text = (_dump(result.to_json()) if arguments.format == "json"
+                else answer_text(result, explanation.plan))
+    with progress.writing(sys.stdout):
+        write(text)
 
 
 def minimize(arguments: argparse.Namespace, loaded: Loaded, write: Callable[[str], None],
@@ -92,7 +101,9 @@ def minimize(arguments: argparse.Namespace, loaded: Loaded, write: Callable[[str
     from aspexplain.decide.minimize import minimize_task
 
     minimized = minimize_task(loaded.task, arguments.timeout)
-    write(_dump(minimized.to_json()) if arguments.format == "json" else minimized.plan_file())
+    with arguments.progress.writing(sys.stdout):
+        write(_dump(minimized.to_json()) if arguments.format == "json"
+              else minimized.plan_file())
     say(minimized.removed_line())
     if not minimized.optimal:
         say(f"the time limit of {arguments.timeout:g} s was reached before the subsequence was "

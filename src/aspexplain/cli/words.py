@@ -1,5 +1,5 @@
 """The command line's options for what is said: `--summary`, `--object`, `--steps`, `--order`,
-and the `aspexplain lexicon DOMAIN [PROBLEM]` command.
+`--detail`, `--static`, and the `aspexplain lexicon DOMAIN [PROBLEM]` command.
 
 Kept apart from `cli.py`, which only calls in here, so the options of the wording stay in one
 place. Like run.py, nothing is imported at the top that costs start-up time.
@@ -51,6 +51,16 @@ def add_word_options(explain: argparse.ArgumentParser,
                          help="per step, why it is required (D-links) before what it makes "
                          "possible (E-links), as the paper's demonstrator did (default), or "
                          "the other way round")
+    explain.add_argument("--detail", choices=("brief", "normal", "full"),  # None: normal
+                         help="how much is said: brief, one sentence per step (why it is "
+                         "needed, what it leads to); normal (default), one sentence per fact "
+                         "and its producers, naming every consumer; full, one sentence per "
+                         "fact and consumer, with every fact; the summary is bounded unless "
+                         "full")
+    explain.add_argument("--static", action="store_true",
+                         help="also say the facts no step of the plan can change (types, "
+                         "connections), which are otherwise counted in one closing sentence "
+                         "(--detail full says them always)")
 
 
 def add_lexicon_command(commands: argparse._SubParsersAction[Any],
@@ -150,13 +160,21 @@ def starter(arguments: argparse.Namespace, stdin: TextIO | None) -> tuple[str, l
 
 def ordered(arguments: argparse.Namespace, explanation: Explanation, loaded: Loaded,
             lexicon: Lexicon) -> Explanation:
-    """The explanation with its paragraphs in --order (before --why adds to them)."""
-    if arguments.order == "d-first" or arguments.links == "causal":
+    """The explanation with its paragraphs in --order, --detail and --static (before --why
+    adds to them); a temporal plan is worded in full, so other details are refused."""
+    if arguments.links == "causal":
         return explanation
-    from aspexplain.words.verbalize import explanations
+    if loaded.task.temporal and (arguments.detail == "brief" or arguments.static):
+        option = "--static" if arguments.static else f"--detail {arguments.detail}"
+        arguments.command_parser.error(f"{option}: a temporal plan is worded in full, with "
+                                       "every fact (drop the option)")
+    if arguments.order == "d-first" and arguments.detail == "normal" and not arguments.static:
+        return explanation
+    from aspexplain.words.paragraphs import step_explanations
 
     return explanation._replace(explanations=tuple(
-        explanations(explanation, loaded.task, lexicon, arguments.order)))
+        step_explanations(explanation, loaded.task, lexicon, arguments.order, arguments.detail,
+                          arguments.static)))
 
 
 def chosen_words(arguments: argparse.Namespace, explanation: Explanation, loaded: Loaded,
@@ -179,7 +197,7 @@ def chosen_words(arguments: argparse.Namespace, explanation: Explanation, loaded
     from aspexplain.explanation import StepExplanation
     from aspexplain.words.summary import summarize
 
-    summary = summarize(explanation, loaded.task, lexicon)
+    summary = summarize(explanation, loaded.task, lexicon, arguments.detail)
     if arguments.focus_object is not None:  # the summary's sentences are focused alike
         focused = focus_on((summary,), arguments.focus_object)
         summary = focused[0] if focused else StepExplanation(

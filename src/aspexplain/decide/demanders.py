@@ -39,13 +39,13 @@ The numbered task and its runs (literals as integers, states as bits) are in run
 above are asked of them through one interface (runs/protocol.py), written once here for every
 semantics. runs_for picks the semantics of a task: STRIPS (runs/strips.py), or beyond it
 (formulas, conditional effects: runs/adl.py, which says how each test is extended and why it
-stays sound; it takes no step as necessary).
+stays sound).
 """
 
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Container
 
 from aspexplain.deadline import Deadline
 from aspexplain.decide.decided import Decisions
@@ -59,9 +59,11 @@ from aspexplain.task.runs import Runs, StepTests, runs_for
 
 def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Deadline | None = None,
                progress: Callable[[int, int], None] = lambda done, total: None,
-               decisions: Decisions | None = None) -> Decisions:
+               decisions: Decisions | None = None,
+               steps: Container[int] | None = None) -> Decisions:
     """Every demander of every step, and every superfluous step, into `decisions` (which the
-    deadline may look at while they are found)."""
+    deadline may look at while they are found). With `steps`, only the questions about those
+    steps (parallel.py gives each worker its share of them)."""
     deadline = deadline or Deadline(None)
     lits = runs_for(task, deadline)
     pool = WitnessPool(lits) if shortcuts else None
@@ -72,6 +74,9 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
     droppable: dict[int, bool] = {}
     consumed = set(lits.goal)
     for t, state, bits in lits.states_backwards():
+        if steps is not None and t not in steps:
+            consumed.update(lits.pre[t])
+            continue
         if deadline.passed():
             decisions.unexamined_steps.add(t)
             consumed.update(lits.pre[t])
@@ -151,7 +156,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.undecided.add((fact, t))
         elif answer:
             decisions.demanders.add((fact, t))
-    decide_superfluous(lits, instance, shortcuts, droppable, decisions, deadline)
+    decide_superfluous(lits, instance, shortcuts, droppable, decisions, deadline, steps)
     return decisions
 
 
@@ -173,7 +178,7 @@ def _droppable_step(lits: Runs, step: StepTests, exact: list[int], only_if: list
     decisions.demanders.update((lits.fact_of[e], t) for e in exact)
     if deadline.passed():
         return [(lits.fact_of[e], t) for e in only_if]
-    reached, read = lits.greedy_reads(step.bits, range(t + 1, lits.n))
+    reached, read = lits.greedy_reads(step.bits, range(t + 1, lits.n), t)
     questions: list[Question] = []
     late = False
     for asked, e in enumerate(only_if):

@@ -99,7 +99,8 @@ class WitnessPool:
             by_step.setdefault(question[1], []).append(question)
         yes: set[Question] = set()
         for t, asked in by_step.items():
-            recent = [w for w in reversed(self.recent) if t <= w.step <= t + REACH]
+            reach = min(REACH, self.lits.reuse_reach)
+            recent = [w for w in reversed(self.recent) if t <= w.step <= t + reach]
             starts = {q: self.start(q) for q in asked}
             yes.update(q for q in asked
                        if any(not (starts[q] ^ w.start) & w.read for w in recent))
@@ -114,8 +115,9 @@ class WitnessPool:
         """Keep the witness the search found for `question`; return which of `others` (of
         the same step) it witnesses too."""
         start = self.start(question)
-        witness = _Witness(question[1], kept, start, self.lits.greedy_reads(start, kept)[1],
-                           self.lits.greedy_over(kept))
+        t = question[1]
+        witness = _Witness(t, kept, start, self.lits.greedy_reads(start, kept, t)[1],
+                           self.lits.greedy_over(kept, t))
         self.recent.append(witness)
         del self.recent[:-RECENT]
         yes: set[Question] = set()

@@ -9,6 +9,8 @@ goal, is superfluous; the relaxed run without it refutes; the rest go to the ASP
 
 from __future__ import annotations
 
+from collections.abc import Container
+
 from aspexplain.deadline import Deadline
 from aspexplain.decide.decided import Decisions
 from aspexplain.solve import solver
@@ -16,13 +18,17 @@ from aspexplain.task.runs import Runs
 
 
 def decide_superfluous(lits: Runs, instance: str, shortcuts: bool, droppable: dict[int, bool],
-                       decisions: Decisions, deadline: Deadline) -> None:
+                       decisions: Decisions, deadline: Deadline,
+                       steps: Container[int] | None = None) -> None:
     """Steps some valid subsequence of the whole plan leaves out, into `decisions`; the runs
-    that leave out step t start where the runs say (Runs.starts_leaving_out)."""
+    that leave out step t start where the runs say (Runs.starts_leaving_out). With `steps`,
+    only whether those steps are superfluous."""
     open_steps: list[int] = []
     paths = decisions.paths
     necessary = lits.necessary_steps(deadline.passed) if shortcuts else set()
     for t, (relaxed, state, first) in enumerate(lits.starts_leaving_out()):
+        if steps is not None and t not in steps:
+            continue
         # what is settled without work is settled even after the deadline
         if t in necessary:
             paths["necessity"] += 1

@@ -21,7 +21,9 @@ the ASP for every witness instead, with the fewest kept steps (asp/shortest_witn
 
 A task beyond STRIPS (design-adl.md: conditional effects, formulas) has effects that depend
 on the state, which the bit runs here do not follow: there the ASP gives every witness, with
-the fewest steps, as for `shortest=True`.
+the fewest steps, as for `shortest=True`. So it does for a temporal plan (design-temporal.md),
+whose witnesses are steps kept whole beside the ends of the steps already running, which
+are no part of the witness: they always run.
 
 The greedy runs share their prefix as the decisions do: with e negated the run is the run from
 s_t until the first later step that reads e's atom, unless a step it runs before then writes
@@ -49,7 +51,9 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     a witness is missing from the result. `shortcuts=False` asks the ASP for every witness,
     the greedy run for none (as explain_task's `shortcuts`)."""
     deadline = deadline or Deadline(None)
-    shortest = shortest or getattr(task, "adl", False)  # `adl`: the ADL reader's flag
+    # `adl`, `temporal`: the reader's flags; a temporal witness keeps steps whole, which the
+    # STRIPS bit runs here do not follow
+    shortest = shortest or getattr(task, "adl", False) or getattr(task, "temporal", False)
     wanted = sorted(set(demanders), key=lambda d: (d[1], d[0]))
     found: Witnesses = {}
     lits = None if shortest else StripsRuns(task)

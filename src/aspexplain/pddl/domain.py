@@ -13,6 +13,8 @@ a large problem, by `pddl_facts.py`.
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.adl import check_condition, check_effect
 from aspexplain.pddl.forms import (
@@ -28,20 +30,27 @@ from aspexplain.pddl.forms import (
 from aspexplain.pddl.model import (
     ROOT_TYPE,
     Action,
+    Arithmetic,
     AtomTemplate,
     Domain,
+    DurationBound,
+    DurationTerm,
+    Durative,
     EffectTemplate,
     FormulaTemplate,
+    FunctionTerm,
     GroundLiteral,
     LiteralTemplate,
     Name,
     Predicate,
     Problem,
+    Snap,
     TypedName,
 )
 from aspexplain.pddl.problem import parse_problem
 from aspexplain.pddl.requirements import FeatureUses, read_requirements, refuse_section
 from aspexplain.pddl.sexpr import SList, Token
+from aspexplain.pddl.temporal import read_duration, read_durative_condition, read_durative_effect
 
 __all__ = [
     "ROOT_TYPE",
@@ -72,6 +81,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     raw_actions: list[tuple[SList, Token]] = []
     type_uses: list[tuple[str, Location]] = []
     declares_functions = False
+    functions: dict[str, tuple[Name, int]] = {}
     uses = FeatureUses()
     for node in sections:
         head, section = read_section(node)
@@ -109,10 +119,18 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 predicates[pname.lower] = Predicate(Name(pname.text, pname.location), tuple(params))
                 type_uses.extend((t, p.name.location) for p in params for t in p.types)
         elif head == ":functions":
-            declares_functions = True  # only total-cost is meaningful to us, and it is ignored
+            # total-cost is the actions' cost (:action-costs); the others are static: they may
+            # give durations (design-temporal.md 1) and costs
+            declares_functions = True
+            functions.update(_functions(section))
         elif head == ":action":
             if len(section.items) < 2:
                 raise PDDLSyntaxError("expected an action name after :action", section.location)
+            raw_actions.append((section, expect_name(section.items[1], "an action name")))
+        elif head == ":durative-action":
+            if len(section.items) < 2:
+                raise PDDLSyntaxError("expected an action name after :durative-action",
+                                      section.location)
             raw_actions.append((section, expect_name(section.items[1], "an action name")))
         else:
             refuse_section(section)
@@ -120,7 +138,7 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
     undeclared: dict[str, Name] = {}
     for section, action_name in raw_actions:
         action = _action(section, action_name, predicates, constants, type_uses, undeclared,
-                         uses)
+                         uses, functions)
         if action_name.lower in actions:
             first = actions[action_name.lower].name.location
             raise PDDLSemanticError(
@@ -128,6 +146,14 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
                 action_name.location,
             )
         actions[action_name.lower] = action
+    if any(a.durative is not None for a in actions.values()):
+        # the temporal runs apply a snap's effects whatever the state (design-temporal.md 1)
+        for action in actions.values():
+            conditioned = _first_condition(action.effects)
+            if conditioned is not None:
+                raise UnsupportedError(
+                    f"action '{action.name.text}': conditional effects ('when') in a domain "
+                    "with durative actions are not supported", conditioned)
     for type_name, location in type_uses:
         if type_name != ROOT_TYPE and type_name not in types:
             raise PDDLSemanticError(f"undefined type '{type_name}'", location)
@@ -141,8 +167,30 @@ def parse_domain(text: str, file: str) -> tuple[Domain, list[str]]:
         warnings.extend(feature_warnings)
     domain = Domain(name.text, file, requirements or frozenset(), types, type_names, constants,
                     predicates, actions, undeclared, declares_functions,
-                    requirements_given=requirements is not None, warned_features=warned)
+                    requirements_given=requirements is not None, warned_features=warned,
+                    functions=functions)
     return domain, warnings
+
+
+def _functions(section: SList) -> dict[str, tuple[Name, int]]:
+    """`(:functions (f ?x - t) - number (g))`: each function's name and arity."""
+    found: dict[str, tuple[Name, int]] = {}
+    items = section.items[1:]
+    i = 0
+    while i < len(items):
+        item = items[i]
+        if isinstance(item, Token):
+            if item.text == "-" and i + 1 < len(items):
+                i += 2  # a function type: number, or an object type (refused where used)
+                continue
+            raise PDDLSyntaxError("expected a function declaration (f ?x ...)", item.location)
+        if not item.items or not isinstance(item.items[0], Token):
+            raise PDDLSyntaxError("expected a function declaration (f ?x ...)", item.location)
+        fname = expect_name(item.items[0], "a function name")
+        params = typed_list(item.items[1:], "variable", variables=True)
+        found[fname.lower] = (Name(fname.text, fname.location), len(params))
+        i += 1
+    return found
 
 
 def _repeated_parameters(predicate: Token, params: list[TypedName]) -> list[str]:
@@ -199,13 +247,19 @@ def _action(
     type_uses: list[tuple[str, Location]],
     undeclared: dict[str, Name],
     uses: FeatureUses,
+    functions: dict[str, tuple[Name, int]] | None = None,
 ) -> Action:
+    durative = section.head() == ":durative-action"
+    duration: tuple[DurationBound, ...] = ()
+    timed_conditions: dict[str, Snap] = {}
+    timed_effects: dict[str, Snap] = {}
     parameters: list[TypedName] = []
     precondition: list[LiteralTemplate] = []
     formulas: list[FormulaTemplate] = []
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
     effects: list[EffectTemplate] = []
+    costs: list[Decimal | FunctionTerm] = []
     items = section.items[2:]
     seen: dict[str, Location] = {}
     if len(items) % 2:
@@ -228,17 +282,45 @@ def _action(
             parameters = typed_list(params.items, "variable", variables=True, uses=uses)
             declare({}, parameters, f"action '{name.text}': parameter")
             type_uses.extend((t, p.name.location) for p in parameters for t in p.types)
-        elif key == ":precondition":
+        elif key == ":precondition" and not durative:
             precondition, formulas = read_condition(value, variables=True,
                                                     where="preconditions", uses=uses)
+        elif key == ":effect" and not durative:
+            add, delete, effects = read_effect(value, uses, costs=costs)
         elif key == ":effect":
-            add, delete, effects = read_effect(value, uses)
+            timed_effects = read_durative_effect(value, uses)
+        elif key == ":condition" and durative:
+            timed_conditions = read_durative_condition(value, uses)
+        elif key == ":duration" and durative:
+            duration = read_duration(value, name.text)
         elif key in (":duration", ":condition"):
-            raise UnsupportedError(f"durative actions ('{key}') are not supported",
-                                   key_node.location)
+            raise PDDLSyntaxError(f"action '{name.text}': '{key}' belongs to a "
+                                  ":durative-action, not an :action", key_node.location)
+        elif key == ":precondition":
+            raise PDDLSyntaxError(f"durative action '{name.text}': use :condition with "
+                                  "(at start ...), (over all ...) and (at end ...), not "
+                                  ":precondition", key_node.location)
         else:
             raise PDDLSyntaxError(f"action '{name.text}': unknown key '{key_node.text}'",
                                   key_node.location)
+    if durative:
+        if not duration:
+            raise PDDLSyntaxError(f"durative action '{name.text}' has no :duration",
+                                  name.location)
+        none = Snap()
+        timing = Durative(duration, _joined(timed_conditions.get("start", none),
+                                            timed_effects.get("start", none)),
+                          timed_conditions.get("all", none),
+                          _joined(timed_conditions.get("end", none),
+                                  timed_effects.get("end", none)))
+        variables = {p.name.text.lower() for p in parameters}
+        for bound in duration:
+            _check_term(bound.term, variables, functions or {}, f"durative action '{name.text}'",
+                        "its duration")
+        for snap in (timing.start, timing.invariant, timing.end):
+            _check_snap(snap, name, predicates, variables, constants, undeclared, type_uses)
+        return Action(Name(name.text, name.location), tuple(parameters), (), (), (),
+                      durative=timing)
     variables = {p.name.text.lower() for p in parameters}
     for literal in precondition:
         _check_atom(literal.atom, predicates, variables, constants, undeclared,
@@ -255,8 +337,68 @@ def _action(
         check_condition(formula, variables, check, type_uses)
     for effect in effects:
         check_effect(effect, variables, check, type_uses)
+    for cost in costs:
+        _check_term(cost, variables, functions or {}, f"action '{name.text}'", "its cost")
     return Action(Name(name.text, name.location), tuple(parameters), tuple(precondition),
-                  tuple(add), tuple(delete), tuple(formulas), tuple(effects))
+                  tuple(add), tuple(delete), tuple(formulas), tuple(effects),
+                  cost=tuple(costs))
+
+
+def _first_condition(effects: tuple[EffectTemplate, ...]) -> Location | None:
+    for effect in effects:
+        if effect.condition:
+            return effect.location
+        inner = _first_condition(effect.nested)
+        if inner is not None:
+            return inner
+    return None
+
+
+def _joined(condition: Snap, effect: Snap) -> Snap:
+    return condition._replace(add=effect.add, delete=effect.delete, effects=effect.effects)
+
+
+def _check_term(term: DurationTerm, variables: set[str], functions: dict[str, tuple[Name, int]],
+                where: str, what: str) -> None:
+    """A duration's (or a cost's) function terms name declared functions, with their arity
+    and variables of the action; `where` names the action, `what` the term."""
+    if isinstance(term, Arithmetic):
+        for part in term.parts:
+            _check_term(part, variables, functions, where, what)
+    elif isinstance(term, FunctionTerm):
+        declared = functions.get(term.name)
+        if declared is None:
+            raise PDDLSemanticError(f"{where}: undefined function '{term.name}' in {what}",
+                                    term.location)
+        if declared[1] != len(term.terms):
+            raise PDDLSemanticError(f"{where}: function '{declared[0].text}' takes "
+                                    f"{declared[1]} argument(s), given {len(term.terms)}",
+                                    term.location)
+        for arg in term.terms:
+            if arg.startswith("?") and arg not in variables:
+                raise PDDLSemanticError(f"{where}: undefined variable '{arg}' in {what}",
+                                        term.location)
+
+
+def _check_snap(snap: Snap, name: Token, predicates: dict[str, Predicate], variables: set[str],
+                constants: dict[str, TypedName], undeclared: dict[str, Name],
+                type_uses: list[tuple[str, Location]]) -> None:
+    """What _action checks of an instantaneous action, for one timed part."""
+    where = f"durative action '{name.text}'"
+    for literal in snap.precondition:
+        _check_atom(literal.atom, predicates, variables, constants, undeclared, where)
+    for atom in (*snap.add, *snap.delete):
+        if atom.predicate == "=":
+            raise PDDLSemanticError("equality cannot be an effect", atom.location)
+        _check_atom(atom, predicates, variables, constants, undeclared, where)
+
+    def check(atom: AtomTemplate, scope: set[str]) -> None:
+        _check_atom(atom, predicates, scope, constants, undeclared, where)
+
+    for formula in snap.formulas:
+        check_condition(formula, variables, check, type_uses)
+    for effect in snap.effects:
+        check_effect(effect, variables, check, type_uses)
 
 
 def _check_atom(

@@ -9,8 +9,10 @@ messages and their places are those of the general reader.
 
 from __future__ import annotations
 
-from aspexplain.errors import Location, PDDLSemanticError, UnsupportedError
-from aspexplain.pddl.forms import expect_list, read_atom
+from decimal import Decimal
+
+from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
+from aspexplain.pddl.forms import describe, expect_list, read_atom, read_number
 from aspexplain.pddl.model import AtomTemplate, Domain, GroundLiteral, Name, TypedName
 from aspexplain.pddl.requirements import UNSUPPORTED_CONSTRUCTS, refuse_construct
 from aspexplain.pddl.sexpr import SList, Source, Token, flat_items, source_of
@@ -63,9 +65,12 @@ class GroundUses:
 
 
 def read_init(section: SList, domain: Domain, uses: GroundUses, init: list[GroundLiteral],
-              unchecked: list[GroundLiteral]) -> None:
+              unchecked: list[GroundLiteral],
+              numbers: dict[tuple[str, tuple[str, ...]], Decimal] | None = None,
+              places: dict[tuple[str, tuple[str, ...]], Location] | None = None) -> None:
     """Append the facts of `section` (`(:init ...)`) to `init`, and those that the problem's
-    final check of predicates and arities must still see to `unchecked`."""
+    final check of predicates and arities must still see to `unchecked`; functions' values
+    go into `numbers`, and where each is given into `places`."""
     arities = {key: len(p.parameters) for key, p in domain.predicates.items()}
     source = source_of(section)
     file = source.file if source else ""
@@ -94,20 +99,42 @@ def read_init(section: SList, domain: Domain, uses: GroundUses, init: list[Groun
                         continue
             assert source is not None
             item = source.node_at(offset)
-        general = _general_fact(item, domain, uses)  # type: ignore[arg-type]
+        general = _general_fact(item, domain, uses, numbers, places)  # type: ignore[arg-type]
         if general is not None:
             add(general)
             unchecked.append(general)
 
 
-def _general_fact(item: SList | Token, domain: Domain, uses: GroundUses) -> GroundLiteral | None:
+def _general_fact(item: SList | Token, domain: Domain, uses: GroundUses,
+                  numbers: dict[tuple[str, tuple[str, ...]], Decimal] | None = None,
+                  places: dict[tuple[str, tuple[str, ...]], Location] | None = None
+                  ) -> GroundLiteral | None:
     """One fact by the general reader; None for one that says nothing (a negative fact or the
-    cost fluent)."""
+    cost fluent). A function's value goes into `numbers` (durations from static functions)."""
     fact = expect_list(item, "an initial fact in parentheses")
+    if (fact.head() == "at" and len(fact.items) == 3 and isinstance(fact.items[1], Token)
+            and isinstance(fact.items[2], SList) and fact.items[1].text[:1].isdigit()):
+        raise UnsupportedError("timed initial literals ('(at TIME FACT)' in :init) are not "
+                               "supported", fact.location)
     if fact.head() == "=":
-        # (= (total-cost) 0) under :action-costs: the cost fluent is ignored
+        # (= (total-cost) 0) under :action-costs, (= (road-length a b) 5): functions' values
         if len(fact.items) == 3 and isinstance(fact.items[1], SList):
             _check_numeric_fact(fact, fact.items[1], domain)
+            function, value = fact.items[1], fact.items[2]
+            if (numbers is not None and isinstance(value, Token) and function.items
+                    and isinstance(function.items[0], Token)
+                    and function.items[0].lower in domain.functions):
+                args = tuple(a.lower for a in function.items[1:] if isinstance(a, Token))
+                key = (function.items[0].lower, args)
+                if len(args) != len(function.items) - 1:
+                    raise PDDLSyntaxError("expected names as a function's arguments",
+                                          function.location)
+                if key in numbers:
+                    raise PDDLSemanticError(f"'{describe(function)}' is given a value twice",
+                                            fact.location)
+                numbers[key] = read_number(value, "a function's value")
+                if places is not None:
+                    places[key] = value.location
             return None
         raise UnsupportedError("equalities in :init are not supported", fact.location)
     refuse_construct(fact, ":init")

@@ -5,6 +5,7 @@ lists, atoms, conditions and effects.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from decimal import Decimal, InvalidOperation
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.model import (
@@ -14,6 +15,7 @@ from aspexplain.pddl.model import (
     Condition,
     EffectTemplate,
     FormulaTemplate,
+    FunctionTerm,
     LiteralTemplate,
     Name,
     TypedName,
@@ -286,10 +288,13 @@ def read_formula(node: SExpr, variables: bool, where: str,
     return literal
 
 
-def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0
+def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0,
+                costs: list[Decimal | FunctionTerm] | None = None
                 ) -> tuple[list[AtomTemplate], list[AtomTemplate], list[EffectTemplate]]:
     """Read a conjunction of effects into add and delete lists, and the when and forall
-    effects (noted in `uses` as conditional effects); `depth` as for read_condition."""
+    effects (noted in `uses` as conditional effects); `depth` as for read_condition. The
+    amounts of `(increase (total-cost) X)` go into `costs` (an action's top level only: where
+    `costs` is None, such as inside a `when`, one is refused)."""
     add: list[AtomTemplate] = []
     delete: list[AtomTemplate] = []
     nested: list[EffectTemplate] = []
@@ -304,7 +309,7 @@ def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0
                 shape = "CONDITION" if head == "when" else "(?x - type ...)"
                 raise PDDLSyntaxError(f"expected ({head} {shape} EFFECT)", current.location)
             inner_add, inner_delete, inner_nested = read_effect(current.items[2], uses,
-                                                                inner_level)
+                                                                inner_level, None)
             if head == "when":
                 literals, formulas = read_condition(current.items[1], True, "conditions", uses,
                                                     inner_level)
@@ -321,7 +326,17 @@ def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0
         if head in ("increase", "decrease"):
             target = current.items[1] if len(current.items) == 3 else None
             if isinstance(target, SList) and target.head() == TOTAL_COST:
-                continue  # :action-costs: the cost fluent plays no part in the explanation
+                # :action-costs: the cost is the planner's and whynot's, not the links'
+                if head == "decrease":
+                    raise UnsupportedError("'(decrease (total-cost) ...)' is not supported: "
+                                           "action costs only increase (total-cost)",
+                                           current.location)
+                if costs is None:
+                    raise UnsupportedError("action costs inside 'when' or 'forall' are not "
+                                           "supported: '(increase (total-cost) ...)' goes at "
+                                           "the top of an action's effect", current.location)
+                costs.append(read_cost(current.items[2]))
+                continue
             raise UnsupportedError(
                 f"numeric effects ('{head}') are not supported", current.location
             )
@@ -341,3 +356,47 @@ def read_effect(node: SExpr, uses: FeatureUses | None = None, depth: int = 0
         else:
             add.append(read_atom(current, True))
     return add, delete, nested
+
+
+def read_cost(node: SExpr) -> Decimal | FunctionTerm:
+    """The amount of `(increase (total-cost) X)`: a non-negative number, or a static function
+    term `(f ?x c)` (whose values :init gives; domain.py checks its name, parse_problem that
+    the values are not negative). Anything else is refused where it stands."""
+    if isinstance(node, Token):
+        if node.text.startswith("?"):
+            raise UnsupportedError(f"'{node.text}' as an action cost: a cost is a number or a "
+                                   "static function such as (road-length ?from ?to)",
+                                   node.location)
+        value = read_number(node, "an action cost")
+        if value < 0:
+            raise PDDLSemanticError(f"negative action cost {node.text}: action costs must "
+                                    "not be negative", node.location)
+        return value
+    head = node.head()
+    if head in ("+", "-", "*", "/") or not node.items or not isinstance(node.items[0], Token):
+        raise UnsupportedError("an action cost must be a number or a static function such as "
+                               "(road-length ?from ?to); arithmetic in costs is not supported",
+                               node.location)
+    if head == TOTAL_COST:
+        raise UnsupportedError("(total-cost) as an action cost: a cost is a number or a static "
+                               "function (one that no effect changes), and actions change "
+                               "total-cost", node.location)
+    terms = []
+    for item in node.items[1:]:
+        if not isinstance(item, Token):
+            raise PDDLSyntaxError("expected names as a function's arguments", item.location)
+        terms.append(item.lower)
+    return FunctionTerm(node.items[0].lower, tuple(terms), node.location)
+
+
+def read_number(token: Token, what: str) -> Decimal:
+    """A number as an exact decimal: `5`, `2.01`, `1e-3`."""
+    try:
+        value = Decimal(token.text)
+    except InvalidOperation:
+        raise PDDLSyntaxError(f"expected a number as {what}, found '{token.text}'",
+                              token.location) from None
+    if not value.is_finite():
+        raise PDDLSyntaxError(f"expected a finite number as {what}, found '{token.text}'",
+                              token.location)
+    return value

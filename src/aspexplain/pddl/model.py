@@ -5,6 +5,7 @@ Kept apart from the reader so that grounding, lexicons and the reader's modules 
 
 from __future__ import annotations
 
+from decimal import Decimal
 from typing import NamedTuple
 
 from aspexplain.errors import Location
@@ -77,6 +78,54 @@ class Predicate(NamedTuple):
     parameters: tuple[TypedName, ...]
 
 
+class Snap(NamedTuple):
+    """One timed part of a durative action (design-temporal.md 1): the conditions `at start`
+    (or `over all`, or `at end`) and the effects at that time; an instantaneous action's
+    precondition and effect have the same shape."""
+
+    precondition: tuple[LiteralTemplate, ...] = ()
+    formulas: tuple[FormulaTemplate, ...] = ()
+    add: tuple[AtomTemplate, ...] = ()
+    delete: tuple[AtomTemplate, ...] = ()
+    effects: tuple[EffectTemplate, ...] = ()  # forall effects
+
+
+class FunctionTerm(NamedTuple):
+    """`(f a ?x)` in a duration: a static function whose values :init gives."""
+
+    name: str
+    terms: tuple[str, ...]
+    location: Location
+
+
+class Arithmetic(NamedTuple):
+    """`(+ X Y)`, `(- X Y)`, `(- X)`, `(* X Y)`, `(/ X Y)` in a duration."""
+
+    op: str
+    parts: tuple[DurationTerm, ...]
+    location: Location
+
+
+DurationTerm = Decimal | FunctionTerm | Arithmetic
+
+
+class DurationBound(NamedTuple):
+    """`(= ?duration X)`, `(<= ?duration X)` or `(>= ?duration X)`."""
+
+    relation: str
+    term: DurationTerm
+    location: Location
+
+
+class Durative(NamedTuple):
+    """What makes an action durative: its duration constraint and its three timed parts."""
+
+    duration: tuple[DurationBound, ...]
+    start: Snap
+    invariant: Snap  # conditions only
+    end: Snap
+
+
 class Action(NamedTuple):
     name: Name
     parameters: tuple[TypedName, ...]
@@ -86,6 +135,11 @@ class Action(NamedTuple):
     # beyond STRIPS: precondition conjuncts that are formulas, and when/forall effects
     formulas: tuple[FormulaTemplate, ...] = ()
     effects: tuple[EffectTemplate, ...] = ()
+    # a durative action (design-temporal.md): the fields above are empty, its parts are here
+    durative: Durative | None = None
+    # :action-costs: the amounts of its `(increase (total-cost) X)` effects, each a number or
+    # a static function `(f ?x c)` (their sum is the action's cost, under a cost metric)
+    cost: tuple[Decimal | FunctionTerm, ...] = ()
 
 
 class Domain(NamedTuple):
@@ -107,6 +161,8 @@ class Domain(NamedTuple):
     # feature), and the undeclared features its warnings named, so the problem does not repeat
     requirements_given: bool = True
     warned_features: frozenset[str] = frozenset()
+    # the functions :functions declares, by lower-case name, with their arity (durations)
+    functions: dict[str, tuple[Name, int]] = {}  # noqa: RUF012  (a NamedTuple's default)
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """Whether type `sub` is `sup` or below it (lower-case names)."""
@@ -140,3 +196,11 @@ class Problem(NamedTuple):
     init: tuple[GroundLiteral, ...]
     goal: tuple[GroundLiteral, ...]
     goal_formulas: tuple[FormulaTemplate, ...] = ()
+    # the values :init gives functions, `(= (f a b) 10)`, keyed by (name, args), lower case
+    numbers: dict[tuple[str, tuple[str, ...]], Decimal] = {}  # noqa: RUF012
+    # `(:metric minimize (total-cost))`: plans are compared by the sum of their actions' costs
+    # (without it, as Fast Downward does, every action costs 1)
+    metric: bool = False
+    # any other metric, as written (`maximize (total-cost)`, `minimize (total-time)`) with its
+    # place: no part of the explanation, and not what the planner optimizes (it is said so)
+    other_metric: str = ""

@@ -13,7 +13,8 @@ from aspexplain.errors import Location, PlanError
 from aspexplain.pddl.sexpr import LINE_BREAK
 
 _STEP = re.compile(
-    r"^(?P<prefix>\s*(?:\d+(?:\.\d*)?\s*:)?\s*)\((?P<body>[^()]*)\)\s*(?:\[[^\[\]]*\])?\s*$"
+    r"^(?P<prefix>\s*(?:(?P<time>\d+(?:\.\d*)?|\.\d+)\s*:)?\s*)\((?P<body>[^()]*)\)\s*"
+    r"(?:\[(?P<duration>[^\[\]]*)\])?\s*$"
 )
 
 
@@ -23,6 +24,10 @@ class PlanStep(NamedTuple):
     action: str
     args: tuple[str, ...]
     location: Location
+    # a temporal plan's `TIME:` and `[DURATION]`, as written (design-temporal.md 1); a
+    # sequential plan's are ignored
+    time: str | None = None
+    duration: str | None = None
 
 
 def _step(text: str, location: Location) -> PlanStep:
@@ -34,7 +39,8 @@ def _step(text: str, location: Location) -> PlanStep:
     if not names:
         raise PlanError("empty step '()': expected (action arg ...)", location)
     column = location.column + len(match.group("prefix"))
-    return PlanStep(names[0], tuple(names[1:]), Location(location.file, location.line, column))
+    return PlanStep(names[0], tuple(names[1:]), Location(location.file, location.line, column),
+                    match.group("time"), match.group("duration"))
 
 
 def parse_plan_file(text: str, file: str) -> list[PlanStep]:

@@ -3,8 +3,10 @@ objects, init, goal, and the names the files use without declaring them."""
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 from aspexplain.deadline import Deadline
-from aspexplain.errors import PDDLSemanticError, PDDLSyntaxError
+from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError
 from aspexplain.pddl.adl import check_goal_formulas, formula_atoms
 from aspexplain.pddl.facts import GroundUses, read_init
 from aspexplain.pddl.forms import (
@@ -17,13 +19,16 @@ from aspexplain.pddl.forms import (
 )
 from aspexplain.pddl.model import (
     ROOT_TYPE,
+    TOTAL_COST,
     Domain,
     FormulaTemplate,
+    FunctionTerm,
     GroundLiteral,
     Problem,
     TypedName,
 )
 from aspexplain.pddl.requirements import FeatureUses, read_requirements, refuse_section
+from aspexplain.pddl.sexpr import SExpr, SList, Token
 
 
 def parse_problem(text: str, file: str, domain: Domain,
@@ -40,6 +45,10 @@ def parse_problem(text: str, file: str, domain: Domain,
     goal_formulas: list[FormulaTemplate] = []
     seen_goal = seen_init = False
     unchecked: list[GroundLiteral] = []  # the init facts that _check_ground must see
+    numbers: dict[tuple[str, tuple[str, ...]], Decimal] = {}  # static functions
+    places: dict[tuple[str, tuple[str, ...]], Location] = {}  # where each value is given
+    metric = False
+    other_metric = ""
     ground_uses = GroundUses(domain, objects)
     uses = FeatureUses()
     requirements: set[str] = set(domain.requirements)
@@ -72,7 +81,7 @@ def parse_problem(text: str, file: str, domain: Domain,
                     warnings.extend(_object_as_constant(entry, domain))
         elif head == ":init":
             seen_init = True
-            read_init(section, domain, ground_uses, init, unchecked)
+            read_init(section, domain, ground_uses, init, unchecked, numbers, places)
         elif head == ":goal":
             if len(section.items) != 2:
                 raise PDDLSyntaxError("expected (:goal CONDITION)", section.location)
@@ -85,7 +94,12 @@ def parse_problem(text: str, file: str, domain: Domain,
                 goal.append(GroundLiteral(literal.atom.predicate, literal.atom.terms,
                                           literal.positive, literal.atom.location))
         elif head == ":metric":
-            continue  # plan quality plays no part in the explanation
+            # plan quality plays no part in the explanation; minimizing total-cost makes the
+            # planner's plans the cheapest (other metrics, such as total-time, are not read)
+            if _minimizes_cost(section):
+                metric = True
+            else:
+                other_metric = f"{section.location}: ({' '.join(map(_shown, section.items))})"
         else:
             refuse_section(section)
         deadline.poll(len(section.items), lambda: f"reading {file}")
@@ -102,9 +116,40 @@ def parse_problem(text: str, file: str, domain: Domain,
     for atom in formula_atoms(goal_formulas):
         ground_uses.note(atom)
     warnings.extend(_declare_undeclared(domain, objects, ground_uses))
+    _refuse_negative_costs(domain, numbers, places)
     problem = Problem(name.text, file, domain_name, objects, tuple(init), tuple(goal),
-                      tuple(goal_formulas))
+                      tuple(goal_formulas), numbers, metric, other_metric)
     return problem, warnings
+
+
+def _shown(item: SExpr) -> str:
+    """An S-expression as written, with single spaces."""
+    if isinstance(item, Token):
+        return item.text
+    return "(" + " ".join(map(_shown, item.items)) + ")"
+
+
+def _minimizes_cost(section: SList) -> bool:
+    """Whether a :metric section is `(:metric minimize (total-cost))`."""
+    items = section.items
+    return (len(items) == 3 and isinstance(items[1], Token) and items[1].lower == "minimize"
+            and isinstance(items[2], SList) and len(items[2].items) == 1
+            and items[2].head() == TOTAL_COST)
+
+
+def _refuse_negative_costs(domain: Domain, numbers: dict[tuple[str, tuple[str, ...]], Decimal],
+                           places: dict[tuple[str, tuple[str, ...]], Location]) -> None:
+    """A function that gives an action's cost has no negative value (the first refused, in
+    file order): the cheapest plan would be unbounded, and the planner's proof needs costs
+    of at least 0."""
+    used = {term.name for action in domain.actions.values() for term in action.cost
+            if isinstance(term, FunctionTerm)}
+    negative = [key for key, value in numbers.items() if key[0] in used and value < 0]
+    if negative:
+        first = min(negative, key=lambda k: (places[k].line, places[k].column))
+        shown = " ".join((domain.functions[first[0]][0].text, *first[1]))
+        raise PDDLSemanticError(f"negative action cost: ({shown}) is {numbers[first]}, and "
+                                "action costs must not be negative", places[first])
 
 
 def _declare_undeclared(

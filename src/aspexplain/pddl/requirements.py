@@ -12,7 +12,10 @@ from aspexplain.errors import Location, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.sexpr import SList, Token
 
 SUPPORTED_REQUIREMENTS = frozenset(
-    {":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs"}
+    {":strips", ":typing", ":negative-preconditions", ":equality", ":action-costs",
+     # design-temporal.md: durative actions, with durations from static functions only (a
+     # function that an effect changes is refused where the effect stands)
+     ":durative-actions", ":duration-inequalities", ":numeric-fluents", ":fluents"}
 )
 # The ADL requirements (design-adl.md): read where their constructs are used.
 CONSTRUCT_REQUIREMENTS = frozenset(
@@ -42,11 +45,7 @@ IMPLIED_REQUIREMENTS = {
     ":quantified-preconditions": (":existential-preconditions", ":universal-preconditions"),
 }
 UNSUPPORTED_REQUIREMENTS = {
-    ":numeric-fluents": "numeric fluents",
-    ":fluents": "numeric fluents",
     ":object-fluents": "object fluents",
-    ":durative-actions": "durative actions",
-    ":duration-inequalities": "duration inequalities",
     ":continuous-effects": "continuous effects",
     ":derived-predicates": "derived predicates",
     ":timed-initial-literals": "timed initial literals",
@@ -74,7 +73,6 @@ UNSUPPORTED_CONSTRUCTS = {
 # Constructs that only effects have: a message about one in an effect need not say where it is.
 EFFECT_CONSTRUCTS = frozenset({"when", "assign", "scale-up", "scale-down"})
 UNSUPPORTED_SECTIONS = {
-    ":durative-action": "durative actions",
     ":derived": "derived predicates",
     ":process": "processes",
     ":event": "events",
@@ -92,7 +90,7 @@ def read_requirements(section: SList) -> frozenset[str]:
         if key in UNSUPPORTED_REQUIREMENTS:
             raise UnsupportedError(
                 f"requirement {key} ({UNSUPPORTED_REQUIREMENTS[key]}) is not supported; "
-                "aspexplain handles STRIPS with negation, typing, constants and equality",
+                "aspexplain handles STRIPS, ADL and durative actions with static durations",
                 token.location,
             )
         if key not in SUPPORTED_REQUIREMENTS and key not in CONSTRUCT_REQUIREMENTS:

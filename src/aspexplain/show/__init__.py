@@ -5,5 +5,5 @@ JSON, plan-explainer JSON, streamed by jsontext.py), dot.py (a Graphviz graph), 
 self-contained HTML page from templates/, with timeline.py's SVG), pictures.py (the arcs both
 pictures share), progress.py (the progress bar on standard error).
 
-Public surface: render.to_text, render.to_json, dot.to_dot, report.to_html, progress.ProgressBar.
+Public surface: render.to_text, render.to_json, dot.to_dot, report.to_html, progress.Progress.
 """

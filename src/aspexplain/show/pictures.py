@@ -41,6 +41,9 @@ class Arc(NamedTuple):
     consumer: Consumer
     phrase: str
     producers: int = 1
+    # a temporal plan: the snaps, as in Link (design-temporal.md 6)
+    producer_snap: str | None = None
+    consumer_snap: str | None = None
 
 
 def fact_phrases(task: Task, lexicon: Lexicon) -> Phrases:
@@ -67,19 +70,22 @@ def link_arcs(explanation: Explanation, phrase: Phrases,
     """The E- and D-links as arcs, in `Explanation.links` order, and whether they had to be
     condensed to one arc per group (more than `limit` links)."""
     if link_count(explanation) <= limit:
-        return [Arc(link.kind, link.producer, link.fact, link.consumer, phrase(link.fact))
+        return [Arc(link.kind, link.producer, link.fact, link.consumer, phrase(link.fact), 1,
+                    link.producer_snap, link.consumer_snap)
                 for link in explanation.links], False
     arcs = []
     for group in explanation.link_groups:  # sorted by consumer, then fact
         nearest: Producer = group.steps[-1] if group.steps else INIT
+        snap = group.producer_snaps[-1] if group.producer_snaps and group.steps else None
         arcs.append(Arc(group.kind, nearest, group.fact, group.consumer, phrase(group.fact),
-                        len(group.producers)))
+                        len(group.producers), snap, group.consumer_snap))
     return arcs, True
 
 
 def causal_arcs(explanation: Explanation, phrase: Phrases) -> list[Arc]:
     """The causal links as arcs, in `Explanation.causal_links` order."""
-    return [Arc("C", link.producer, link.fact, link.consumer, phrase(link.fact))
+    return [Arc("C", link.producer, link.fact, link.consumer, phrase(link.fact), 1,
+                link.producer_snap, link.consumer_snap)
             for link in explanation.causal_links]
 
 
@@ -88,10 +94,19 @@ def node_name(end: Producer | Consumer) -> str:
     return str(end)
 
 
+def snap_node(end: Producer | Consumer, snap: str | None) -> str:
+    """A temporal plan's node of a step's snap: "3" (instantaneous), "3-start", "3-end"; an
+    invariant ("over all") is drawn to the end of its step."""
+    if snap is None:
+        return str(end)
+    return f"{end}-{'end' if snap in ('end', 'over all') else 'start'}"
+
+
 def by_ends(arcs: Iterable[Arc]) -> dict[tuple[Kind, str, str], list[Arc]]:
     """Arcs of one kind between the same two nodes, in order: drawn side by side."""
     bundles: dict[tuple[Kind, str, str], list[Arc]] = {}
     for arc in arcs:
-        key = (arc.kind, node_name(arc.producer), node_name(arc.consumer))
+        key = (arc.kind, snap_node(arc.producer, arc.producer_snap),
+               snap_node(arc.consumer, arc.consumer_snap))
         bundles.setdefault(key, []).append(arc)
     return bundles

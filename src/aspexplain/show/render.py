@@ -14,7 +14,7 @@ def to_text(entries: Sequence[StepExplanation]) -> str:
     paragraphs = []
     for entry in entries:
         heading = ("Goal" if entry.action == "goal" else "Summary" if entry.action == "summary"
-                   else f"{entry.step} {entry.action}")
+                   else f"{entry.step} {entry.action}" + (f" {entry.when}" if entry.when else ""))
         paragraphs.append(f"{heading}\n{entry.text}\n")
     return "\n".join(paragraphs)
 

@@ -19,6 +19,7 @@ E, D, C (causal). Coordinates are integers, so the same plan gives the same byte
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping, Sequence
 from html import escape
 from typing import NamedTuple
@@ -31,6 +32,7 @@ WIDEST_GAP, NARROWEST_GAP = 200, 34  # pixels from one box to the next
 WIDTH_TO_FILL = 1100  # a short plan spreads over about this width; a long one scrolls
 LABELLED_GAP = 120  # from this gap on, boxes name their action and arcs their fact
 MAX_STACK = 8  # arcs between the same two boxes stacked one above the other, at most
+LONG_SPAN = 30  # in a compact drawing, a link across more steps is two stubs, one at each end
 
 
 class Layout(NamedTuple):
@@ -63,9 +65,12 @@ class Layout(NamedTuple):
     def x(self, position: int) -> int:
         return MARGIN + self.gap // 2 + position * self.gap
 
-    def stubbed(self, arc: Arc) -> bool:
-        """Whether `arc` is drawn as a stub at its step rather than as an arc."""
-        return not self.labelled and (arc.producer == INIT or arc.consumer == GOAL)
+    def stubbed(self, arc: Arc, steps: int) -> bool:
+        """Whether `arc` is drawn as a stub at its step (its steps) rather than as an arc."""
+        if self.labelled:
+            return False
+        return (arc.producer == INIT or arc.consumer == GOAL or
+                _position(arc.consumer, steps) - _position(arc.producer, steps) > LONG_SPAN)
 
 
 def layout_of(steps: int) -> Layout:
@@ -97,12 +102,12 @@ def _rises(arcs: Sequence[Arc], layout: Layout, steps: int) -> list[_Rise]:
     placed = []
     for bundle in by_ends(arcs).values():
         for rank, arc in enumerate(bundle):
-            if layout.stubbed(arc):
-                base = layout.stub_width // 2
-            else:
-                span = (_position(arc.consumer, steps) - _position(arc.producer, steps)) * \
-                    layout.gap
-                base = min(span // 2, layout.max_rise)
+            if layout.stubbed(arc, steps):  # counted, not stacked
+                placed.append(_Rise(arc, layout.stub_width // 2))
+                continue
+            span = (_position(arc.consumer, steps) - _position(arc.producer, steps)) * \
+                layout.gap
+            base = min(span // 2, layout.max_rise)
             placed.append(_Rise(arc, base + min(rank, MAX_STACK) * layout.stacking))
     return placed
 
@@ -145,14 +150,16 @@ def _link(placed: _Rise, layout: Layout, steps: int, axis: int,
              f'data-from="{node_name(arc.producer)}" data-to="{node_name(arc.consumer)}" '
              f'data-fact="{escape(arc.fact)}"><title>{escape(tip)}</title>']
     top = y - rise if above else y + rise
-    if not layout.stubbed(arc):
+    if not layout.stubbed(arc, steps):
         parts.append(f'<path d="M{x1} {y}A{(x2 - x1) // 2} {rise} 0 0 {1 if above else 0} '
                      f'{x2} {y}"/>')
-    elif arc.producer == INIT:  # from a dot up and left of the consumer, down into it
+    if layout.stubbed(arc, steps) and (arc.consumer != GOAL or arc.producer == INIT):
+        # into the consumer from a dot up (down) and left of it: Init or a step far before
         start = x2 - layout.stub_width
         parts.append(f'<path d="M{start} {top}Q{x2} {top} {x2} {y}"/>'
                      f'<circle cx="{start}" cy="{top}" r="2"/>')
-    else:  # up out of the producer, to a dot on its right: the goal
+    if layout.stubbed(arc, steps) and arc.producer != INIT:
+        # out of the producer to a dot up (down) and right of it: the goal or a step far after
         end = x1 + layout.stub_width
         parts.append(f'<path d="M{x1} {y}Q{x1} {top} {end} {top}"/>'
                      f'<circle cx="{end}" cy="{top}" r="2"/>')
@@ -163,12 +170,47 @@ def _link(placed: _Rise, layout: Layout, steps: int, axis: int,
     return "".join(parts)
 
 
+def _counts(placed: Sequence[_Rise], layout: Layout, steps: int,
+            axis: int) -> list[tuple[str, str]]:
+    """A number at the dot of each side of a box where more than one stub of a kind ends."""
+    ends: dict[tuple[int, str, str], tuple[int, int, int]] = {}  # position, side, kind
+    for rise in placed:
+        arc = rise.arc
+        if not layout.stubbed(arc, steps):
+            continue
+        above = arc.kind != "D"
+        y = axis - layout.box_height // 2 if above else axis + layout.box_height // 2
+        top = y - rise.rise if above else y + rise.rise
+        if arc.consumer != GOAL or arc.producer == INIT:
+            x = layout.x(_position(arc.consumer, steps)) - layout.stub_width
+            key = (_position(arc.consumer, steps), "in", arc.kind)
+            ends[key] = (x, top, ends.get(key, (0, 0, 0))[2] + 1)
+        if arc.producer != INIT:
+            x = layout.x(_position(arc.producer, steps)) + layout.stub_width
+            key = (_position(arc.producer, steps), "out", arc.kind)
+            ends[key] = (x, top, ends.get(key, (0, 0, 0))[2] + 1)
+    said = []
+    for (position, side, kind), (x, y, count) in sorted(ends.items()):
+        if count < 2:
+            continue
+        node = "init" if position == 0 else "goal" if position == steps + 1 else str(position - 1)
+        anchor = "end" if side == "in" else "start"
+        shift = -3 if side == "in" else 3
+        said.append((node, f'<text class="count {kind}" data-node="{node}" data-side="{side}" '
+                           f'x="{x + shift}" y="{y + (-2 if kind != "D" else 9)}" '
+                           f'text-anchor="{anchor}">{count}</text>'))
+    return said
+
+
 def timeline_svg(plan: Sequence[str], superfluous: Sequence[int], arcs: Sequence[Arc],
-                 notes: Mapping[tuple[str, Producer, str, Consumer], str] | None = None) -> str:
+                 notes: Mapping[tuple[str, Producer, str, Consumer], str] | None = None,
+                 lazy_links: bool = False) -> str:
     """The arc diagram of `arcs` over the steps of `plan` (each step as in the plan file).
 
     `notes` adds a sentence to a link's tooltip, by (kind, producer, fact, consumer): the slot
-    for what other parts say about one link (a D-link's counterfactual witness).
+    for what other parts say about one link (a D-link's counterfactual witness). With
+    `lazy_links`, the links and counts are data after the drawing, for the report's script to
+    draw those in view.
     """
     steps = len(plan)
     layout = layout_of(steps)
@@ -181,19 +223,49 @@ def timeline_svg(plan: Sequence[str], superfluous: Sequence[int], arcs: Sequence
     height = axis + layout.box_height // 2 + below + MARGIN
     # links first, so that boxes are drawn over the arcs' ends; E and causal, then D
     ordered = sorted(placed, key=lambda p: p.arc.kind == "D")
-    layer = [_link(p, layout, steps, axis, notes or {}) for p in ordered]
+    layer = [(p.arc, _link(p, layout, steps, axis, notes or {})) for p in ordered]
     dropped = set(superfluous)
     boxes = [_node(INIT, "Init: the initial state", layout, steps, axis, False)]
     boxes += [_node(step, f"{step} {action}", layout, steps, axis, step in dropped)
               for step, action in enumerate(plan)]
     boxes.append(_node(GOAL, "Goal", layout, steps, axis, False))
     size = "labelled" if layout.labelled else "compact"
-    return "\n".join([
-        f'<svg class="arcs {size}" width="{width}" height="{height}" '
-        f'viewBox="0 0 {width} {height}" role="img" aria-label="The plan\'s links on a timeline">',
+    return drawing(f"arcs {size}", width, height, "The plan's links on a timeline", [
         f'<line class="axis" x1="{layout.x(0)}" y1="{axis}" x2="{layout.x(steps + 1)}" '
-        f'y2="{axis}"/>',
-        '<g class="links">', *layer, "</g>",
-        '<g class="nodes">', *boxes, "</g>",
-        "</svg>",
-    ])
+        f'y2="{axis}"/>'], layer, _counts(placed, layout, steps, axis), boxes, lazy_links)
+
+
+def drawing(classes: str, width: int, height: int, label: str, head: list[str],
+            links: Sequence[tuple[Arc, str]], counts: Sequence[tuple[str, str]],
+            boxes: list[str], lazy_links: bool) -> str:
+    """The SVG of a plan's picture: `head` (its axis), its `links` (each arc and its markup),
+    the `counts` of stubs (each box's name and the markup) and its `boxes`.
+
+    With `lazy_links`, the links and counts are not in it but data after it, for the report's
+    script to draw from, into an empty layer of their own under the boxes:
+    `<script type="application/json" id="all-links">` holds
+    `{"links": [[kind, from, to, markup], ...], "counts": [[node, markup], ...]}`.
+    """
+    size = f'width="{width}" height="{height}" viewBox="0 0 {width} {height}"'
+    drawn = [] if lazy_links else [*(markup for _, markup in links),
+                                   *(markup for _, markup in counts)]
+    named = escape(label, quote=False)
+    parts = [f'<svg class="{classes}" {size} role="img" aria-label="{named}">', *head,
+             '<g class="links">', *drawn, "</g>", '<g class="nodes">', *boxes, "</g>", "</svg>"]
+    if lazy_links:
+        layer = classes.replace("arcs", "link-layer")
+        parts.append(f'<svg class="{layer}" {size} aria-hidden="true"><g class="links"></g></svg>')
+        data = {"links": [[arc.kind, node_name(arc.producer), node_name(arc.consumer), markup]
+                          for arc, markup in links],
+                "counts": [list(count) for count in counts]}
+        parts.append(data_script("all-links", data))
+    return "\n".join(parts)
+
+
+def data_script(name: str, data: object) -> str:
+    """`data` as JSON in a script element that is not run, `<script type="application/json"
+    id="NAME">`, for the report's script to read."""
+    text = json.dumps(data, ensure_ascii=False, separators=(",", ":"))
+    # nothing in it may end the script element, or open a comment in it
+    text = text.replace("</", "<\\/").replace("<!--", "<\\u0021--")
+    return f'<script type="application/json" id="{name}">{text}</script>'

@@ -3,9 +3,16 @@
 from __future__ import annotations
 
 from aspexplain.deadline import Deadline
-from aspexplain.task.model import Atom, Fact, Formula, Junction, Task
+from aspexplain.task.model import Atom, Fact, Formula, Junction, Step, Task
+from aspexplain.task.timeline import Timeline, shown_time
 
 _WRITING = "writing the plan's ASP instance"
+# the first line of a temporal plan's instance: the encodings for it are temporal_*.lp
+TEMPORAL_HEADER = "% aspexplain facts: one valid temporal plan"
+
+
+def is_temporal(instance: str) -> bool:
+    return instance.startswith(TEMPORAL_HEADER)
 
 
 def quote(text: str) -> str:
@@ -44,8 +51,27 @@ class _Nodes:
         return str(number)
 
 
-def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
-    """The instance: plan length, steps, fact universe, init, goal, preconditions and effects.
+def cost_scale(task: Task) -> int:
+    """The power of ten that makes every step's cost an integer (1 for integral costs), for
+    cost/2: ASP sums integers."""
+    places = 0
+    for step in task.steps:
+        if step.cost is not None:
+            exponent = step.cost.normalize().as_tuple().exponent
+            assert isinstance(exponent, int)  # costs are finite (the reader's read_number)
+            places = max(places, -exponent)
+    return 10 ** places
+
+
+def scaled_cost(step: Step, scale: int) -> int:
+    """A step's cost as cost/2 gives it (1 without a cost metric)."""
+    return scale if step.cost is None else int(step.cost * scale)
+
+
+def instance_facts(task: Task, deadline: Deadline | None = None, costs: bool = False) -> str:
+    """The instance: plan length, steps, fact universe, init, goal, preconditions and effects;
+    with `costs`, the planner's (`aspexplain plan --format facts`), each step's cost/2 under a
+    cost metric (the explanation's links ignore costs, so its instance has none).
 
     The first line says what follows, every predicate with its arity, and where the format is
     described, so a file of facts read on its own says what it is. Past `deadline`, polled as
@@ -53,6 +79,8 @@ def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
     """
     deadline = deadline or Deadline(None)
     deadline.poll(len(task.atoms) + len(task.init), lambda: _WRITING)
+    if task.temporal:
+        return _temporal_facts(task, deadline)
     lines = [
         "% aspexplain facts: one valid plan as ASP instance facts: length/1, atom/1 (the fact "
         "universe), init/1, goal/1, and per step step/2, pre/2, add/2, del/2 "
@@ -67,6 +95,11 @@ def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
     nodes = _Nodes(lines, deadline)
     lines += [f"goal({fact_term(f)})." for f in task.goal]
     lines += [f"goal_formula({nodes.term(f)})." for f in task.goal_formulas]
+    costs = costs and any(step.cost is not None for step in task.steps)
+    scale = cost_scale(task) if costs else 1
+    if costs:
+        lines.append("% cost/2: each action's cost under the metric (total-cost)"
+                     + (f", times {scale}" if scale != 1 else ""))
     for step in task.steps:
         t = step.index
         deadline.poll(1 + len(step.precondition) + len(step.add) + len(step.delete)
@@ -77,6 +110,8 @@ def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
         lines += [f"pre_formula({nodes.term(f)},{t})." for f in step.formulas]
         lines += [f"add({atom_term(a)},{t})." for a in step.add]
         lines += [f"del({atom_term(a)},{t})." for a in step.delete]
+        if costs:
+            lines.append(f"cost({t},{scaled_cost(step, scale)}).")
         for e, effect in enumerate(step.conditional):
             lines.append(f"cond({e},{t}).")
             for part in effect.condition:
@@ -84,4 +119,43 @@ def instance_facts(task: Task, deadline: Deadline | None = None) -> str:
                 lines.append(f"{kind}({e},{nodes.term(part)},{t}).")
             lines += [f"cond_add({e},{atom_term(a)},{t})." for a in effect.add]
             lines += [f"cond_del({e},{atom_term(a)},{t})." for a in effect.delete]
+    return "\n".join(lines) + "\n"
+
+
+def _temporal_facts(task: Task, deadline: Deadline) -> str:
+    """A temporal plan's instance (asp/lib/temporal_input.lp): the happenings take the place
+    of the steps as the points of time, and each step says which happenings are its snaps."""
+    timeline = Timeline(task)
+    lines = [
+        f"{TEMPORAL_HEADER} as ASP instance facts: length/1 (the "
+        "happenings), atom/1, init/1, goal/1, per step step/2, invariant/2, during/2, "
+        "read_point/2, and per happening happening/3, pre/2, add/2, del/2 "
+        "(format: asp/README.md in aspexplain's sources)",
+        f"length({timeline.m}).",
+    ]
+    lines += [f"atom({atom_term(a)})." for a in task.atoms]
+    lines += [f"init({atom_term(a)})." for a in sorted(task.init)]
+    nodes = _Nodes(lines, deadline)
+    lines += [f"goal({fact_term(f)})." for f in task.goal]
+    lines += [f"goal_formula({nodes.term(f)})." for f in task.goal_formulas]
+    for step in task.steps:
+        j = step.index
+        deadline.poll(1 + len(step.precondition), lambda: _WRITING)
+        lines.append(f"% step {j}")
+        lines.append(f"step({j},{quote(str(step))}).")
+        if step.invariant is not None and (step.invariant.precondition
+                                           or step.invariant.formulas):
+            lines += [f"invariant({fact_term(f)},{j})." for f in step.invariant.precondition]
+            lines += [f"inv_formula({nodes.term(f)},{j})." for f in step.invariant.formulas]
+            a, b = timeline.interval[j]
+            lines += [f"during({j},{k})." for k in range(a, b + 1)]
+            lines.append(f"read_point({j},{a}).")
+    for k, h in enumerate(timeline.happenings):
+        snap = timeline.snap(k)
+        lines.append(f"% happening {k} at {shown_time(h.time)}")
+        lines.append(f"happening({k},{h.step},{h.snap}).")
+        lines += [f"pre({fact_term(f)},{k})." for f in snap.precondition]
+        lines += [f"pre_formula({nodes.term(f)},{k})." for f in snap.formulas]
+        lines += [f"add({atom_term(a)},{k})." for a in snap.add]
+        lines += [f"del({atom_term(a)},{k})." for a in snap.delete]
     return "\n".join(lines) + "\n"

@@ -53,3 +53,26 @@ def plan_uses_facts(task: Task) -> str:
     lines = [f"fired({e},{t})." for e, t in fired]
     lines += [f"uses({fact_term(f)},{t})." for f, t in uses]
     return "".join(line + "\n" for line in sorted(lines))
+
+
+def temporal_support_facts(task: Task) -> str:
+    """A temporal plan's support/2 for asp/temporal_links.lp: what the formulas of each snap
+    condition, invariant (at its read point) and the goal use in the plan's run (design-adl.md
+    3 over the happenings); nothing when no condition has a formula."""
+    from aspexplain.task.timeline import Timeline
+
+    timeline = Timeline(task)
+    states = timeline.states
+    lines: set[str] = set()
+    for k, h in enumerate(timeline.happenings):
+        snap = timeline.snap(k)
+        lines.update(f"support({fact_term(f)},c({h.step},{h.snap}))."
+                     for f in _support(snap.formulas, states[k]))
+    for i, (a, _) in timeline.interval.items():
+        invariant = task.steps[i].invariant
+        if invariant is not None:
+            lines.update(f"support({fact_term(f)},c({i},all))."
+                         for f in _support(invariant.formulas, states[a]))
+    lines.update(f"support({fact_term(f)},goal)."
+                 for f in _support(task.goal_formulas, states[-1]))
+    return "".join(f"{line}\n" for line in sorted(lines))

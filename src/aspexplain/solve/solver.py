@@ -9,16 +9,16 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import clingo
 
 from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.solve.encodings import encoding
-from aspexplain.solve.instance import fact_term
+from aspexplain.solve.instance import fact_term, is_temporal
 from aspexplain.solve.plan_uses import plan_uses_facts
 from aspexplain.solve.questions import Question, Reuse
-from aspexplain.solve.windows import Windows, read_windows
+from aspexplain.solve.windows import TemporalLinks, Windows, read_temporal_links, read_windows
 from aspexplain.task.model import Fact, Task
 
 
@@ -28,6 +28,12 @@ def _on_message(code: clingo.MessageCode, message: str) -> None:
     import logging
 
     logging.getLogger("aspexplain.clingo").warning("clingo %s: %s", code.name, message.strip())
+
+
+def _root(instance: str, name: str) -> Path:
+    """The encoding `name` for the instance's semantics: a temporal plan's are temporal_*.lp
+    (design-temporal.md), over its happenings."""
+    return encoding("temporal_" + name if is_temporal(instance) else name)
 
 
 def _control(arguments: list[str], root: Path, program: str) -> clingo.Control:
@@ -170,14 +176,14 @@ def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadli
     if not deadline.affords(grounding_estimate(instance + facts)):
         return False
     if reuse is None:
-        control = _control(["--enum-mode=brave", "--models=0"], encoding("decide.lp"),
+        control = _control(["--enum-mode=brave", "--models=0"], _root(instance, "decide.lp"),
                            instance + facts)
 
         def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
             return _step_brave(control, step, asked, deadline)
     else:
         pool = reuse
-        control = _control(["--models=0"], encoding("witness.lp"), instance + facts)
+        control = _control(["--models=0"], _root(instance, "witness.lp"), instance + facts)
         steps = _kept_steps(control)
 
         def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:
@@ -284,6 +290,15 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
     return read_windows(task, map(str, _single_model(control)))
 
 
+def temporal_links(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
+                   support: str = "") -> TemporalLinks:
+    """A temporal plan's E-links, D-links and causal links (asp/temporal_links.lp), given
+    the demanders and, for formulas, the facts their support uses (support/2)."""
+    demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
+    control = _control([], encoding("temporal_links.lp"), instance + demander_facts + support)
+    return read_temporal_links(task, map(str, _single_model(control)))
+
+
 def _plan_uses(task: Task, instance: str) -> str:
     """Beyond STRIPS: the conditional effects that fire in the plan's run and the facts its
     formulas use, as facts for link_windows.lp; nothing for a STRIPS task. Computed in Python
@@ -305,7 +320,7 @@ def omittable(instance: str, steps: Sequence[int], deadline: Deadline) -> dict[i
     (termes p04 has 171 superfluous steps)."""
     if not steps or not deadline.affords(grounding_estimate(instance)):
         return {}
-    control = _control([], encoding("superfluous.lp"), instance)
+    control = _control([], _root(instance, "superfluous.lp"), instance)
     answers: dict[int, bool] = {}
     left_out: list[clingo.Symbol] = []
 
@@ -355,7 +370,7 @@ def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
     (asp/shortest_witness.lp), proven so. One solve per question, assuming its negate/2, in
     programs grounded for a chunk of questions each, as `decide` does (and for its reason).
     A question is missing from the result when it has no witness or the deadline passed."""
-    root = "shortest_witness.lp" if shortest else "witness.lp"
+    root = _root(instance, "shortest_witness.lp" if shortest else "witness.lp")
     arguments = ["--opt-mode=opt"] if shortest else ["--models=1"]
     found: dict[Question, tuple[int, ...]] = {}
     for chunk in _chunks(questions, WITNESS_CHUNK):
@@ -363,7 +378,7 @@ def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
         facts = "".join(f"candidate({_question_term(q)}).\n" for q in asked)
         if not deadline.affords(grounding_estimate(instance + facts)):
             break
-        control = _control(arguments, encoding(root), instance + facts)
+        control = _control(arguments, root, instance + facts)
         steps = _kept_steps(control)
         for question in asked:
             negate = clingo.parse_term(f"negate({_question_term(question)})")
@@ -381,7 +396,7 @@ def shortest_subsequence(instance: str, steps: int,
     """The steps of a shortest valid subsequence of the plan of `steps` steps (asp/minimize.lp),
     and whether it is proven shortest; when the deadline passes first, the shortest found so
     far (the plan itself when none was found: a valid plan is its own valid subsequence)."""
-    control = _control(["--opt-mode=opt"], encoding("minimize.lp"), instance)
+    control = _control(["--opt-mode=opt"], _root(instance, "minimize.lp"), instance)
     symbols, finished = _last_model(control, [], deadline)
     if symbols is None:
         if finished:
@@ -393,9 +408,86 @@ def shortest_subsequence(instance: str, steps: int,
 def subsequence_without(instance: str, step: int) -> tuple[int, ...]:
     """The steps of a shortest valid subsequence of the plan that leaves out `step` (a
     superfluous step: one exists), from asp/minimize.lp with `step` assumed out."""
-    control = _control(["--opt-mode=opt"], encoding("minimize.lp"), instance)
+    control = _control(["--opt-mode=opt"], _root(instance, "minimize.lp"), instance)
     symbols, _ = _last_model(control, [(clingo.Function("in", [clingo.Number(step)]), False)],
                              Deadline(None))
     if symbols is None:
         raise RuntimeError(f"step {step} is not superfluous: a bug in aspexplain")
     return tuple(sorted(s.arguments[0].number for s in symbols if s.name == "in"))
+
+
+class Searched(NamedTuple):
+    """What incremental_plan found: the action numbers of the plan's steps (None: no plan),
+    its cost as the instance counts it (scaled cost/2; without costs, its steps), whether
+    the search finished (False: the deadline passed first), and whether it proved that no
+    plan is cheaper (without costs: shorter) than the one found."""
+
+    steps: list[int] | None
+    cost: int
+    finished: bool
+    proven: bool
+
+
+def incremental_plan(instance: str, max_steps: int, deadline: Deadline,
+                     longest: Callable[[int], int | None] | None = None) -> Searched:
+    """A shortest plan for a planning instance (asp/plan.lp), by clingo's multi-shot solving
+    over a growing horizon, as its incremental mode (and asp/incremental.py) does: ground
+    base and check(0), solve with query(0); then release query(t-1), ground step(t) and
+    check(t), solve with query(t). The first horizon that has a model is the fewest steps.
+
+    With costs (`longest`, given the instance's cost/2), each horizon's model is the cheapest
+    plan of that many steps (lib/plan_cost.lp's #minimize), and the search goes on: a plan
+    cheaper than the best cost B found has at most longest(B) steps (None: no bound, where
+    actions cost 0), so the horizons up to that bound, and up to max_steps, are solved with
+    cheaper(t,B) grounded: only a plan that costs less than B is a model there. The last
+    plan found is the cheapest of at most max_steps steps; it is proven the cheapest of all
+    when the bound stopped the search before max_steps did. Past the deadline, the best plan
+    found so far is returned, unproven."""
+    # with costs every model counts: each improves on the last, until the optimum is proven
+    control = clingo.Control(["--models=1" if longest is None else "--models=0",
+                              "--opt-mode=opt"], logger=_on_message)
+    control.load(str(encoding("plan.lp")))  # what asp/incremental.py runs on the command line
+    control.add("base", [], instance)
+    parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", [])]
+    found: list[tuple[list[int], int]] = []  # each model, improving
+
+    def keep(model: clingo.Model) -> None:
+        at: dict[int, int] = {}
+        for symbol in model.symbols(shown=True):
+            action, time_ = symbol.arguments
+            at[time_.number] = action.number
+        cost = model.cost[0] if longest is not None and model.cost else len(at)
+        found.append(([at[k] for k in sorted(at)], cost))
+
+    def best(finished: bool, proven: bool) -> Searched:
+        steps, cost = found[-1] if found else (None, 0)
+        return Searched(steps, cost, finished, proven and steps is not None)
+
+    for t in range(max_steps + 1):
+        if found:
+            assert longest is not None
+            reach = longest(found[-1][1])
+            if reach is not None and t > reach:
+                return best(True, True)  # no cheaper plan has t steps or more
+        if deadline.passed():
+            return best(False, False)
+        horizon = clingo.Number(t)
+        if t > 0:
+            control.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
+            parts.append(("step", [horizon]))
+        parts.append(("check", [horizon]))
+        if found:
+            parts.append(("cheaper", [horizon, clingo.Number(found[-1][1])]))
+        control.ground(parts)
+        parts = []
+        control.assign_external(clingo.Function("query", [horizon]), True)
+        result = _solve_by(control, deadline, on_model=keep)
+        if result is None:
+            return best(False, False)
+        if found and longest is None:
+            return best(True, True)  # without costs the first plan is the shortest
+    if found:
+        assert longest is not None
+        reach = longest(found[-1][1])
+        return best(True, reach is not None and reach <= max_steps)
+    return best(True, False)

@@ -77,3 +77,54 @@ def read_windows(task: Task, atoms: Iterable[str]) -> Windows:
             windows[name][fact, consumer] = None if rest[1] == "#inf" else int(rest[1])
     return Windows(windows["e_window"], windows["d_window"], frozenset(from_init),
                    frozenset(causal))
+
+
+class TemporalLink(NamedTuple):
+    """A link of a temporal plan as asp/temporal_links.lp gives it: `producer` a happening
+    number (None: Init); `consumer` (step, snap) with snap start, end, at or all, or None for
+    the goal. A D-link's consumer is the start (or the only snap) of its step."""
+
+    kind: str  # "E", "D" or "causal"
+    producer: int | None
+    fact: Fact
+    consumer: tuple[int, str] | None
+
+
+TemporalLinks = list[TemporalLink]
+
+
+def read_temporal_links(task: Task, atoms: Iterable[str]) -> TemporalLinks:
+    """The links of temporal_links.lp's shown atoms, given as text."""
+    facts: dict[str, Fact] = {}
+    for atom in task.atoms:
+        for positive in (True, False):
+            fact = Fact(atom, positive)
+            facts[fact_term(fact)] = fact
+    kinds = {"e_link": "E", "d_link": "D", "causal_link": "causal"}
+    links: TemporalLinks = []
+    for text in atoms:
+        name, _, inner = text.partition("(")
+        producer_text, _, rest = inner[:-1].partition(",")
+        fact_text, consumer_text = _split_consumer(rest)
+        producer = None if producer_text == "init" else int(producer_text)
+        consumer: tuple[int, str] | None
+        if name == "d_link":
+            step = int(consumer_text)
+            snap = "at" if task.steps[step].end is None else "start"
+            consumer = (step, snap)
+        elif consumer_text == "goal":
+            consumer = None
+        else:
+            step_text, snap = consumer_text[2:-1].split(",")
+            consumer = (int(step_text), snap)
+        links.append(TemporalLink(kinds[name], producer, facts[fact_text], consumer))
+    return links
+
+
+def _split_consumer(text: str) -> tuple[str, str]:
+    """`pos("(a b)"),c(1,start)` into the fact's text and the consumer's."""
+    if text.endswith(")") and text.rfind(",c(") > 0:
+        cut = text.rfind(",c(")
+        return text[:cut], text[cut + 1:]
+    fact, _, consumer = text.rpartition(",")
+    return fact, consumer

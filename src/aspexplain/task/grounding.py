@@ -7,13 +7,24 @@ and with a deadline (`--timeout`, counted from the start of the command) groundi
 
 from __future__ import annotations
 
+from decimal import Decimal, InvalidOperation
+from typing import NamedTuple
+
 from aspexplain.deadline import Deadline
 from aspexplain.errors import InvalidPlanError, PlanError
 from aspexplain.pddl.domain import AtomTemplate, Domain, GroundLiteral, Problem, TypedName
-from aspexplain.pddl.model import Condition, LiteralTemplate
+from aspexplain.pddl.model import (
+    Action,
+    Condition,
+    DurationTerm,
+    EffectTemplate,
+    FormulaTemplate,
+    FunctionTerm,
+    LiteralTemplate,
+)
 from aspexplain.pddl.plan import PlanStep
 from aspexplain.task.grounding_adl import FormulaGrounder, ground_effects, split
-from aspexplain.task.model import Atom, Fact, Step, Task
+from aspexplain.task.model import Atom, Conditional, Fact, Junction, Snap, Step, Task
 
 
 class _Names:
@@ -25,6 +36,11 @@ class _Names:
         self.formulas = FormulaGrounder(domain, self.objects, self.atom, deadline)
         self.deadline = deadline
         self.bounded: set[str] = set()  # the actions whose expansion was bounded
+        self.numbers = problem.numbers
+        self.metric = problem.metric
+        # a temporal plan: the domain has durative actions (design-temporal.md 1: a plan with
+        # times for a sequential domain reads as today, its times ignored)
+        self.temporal = any(a.durative is not None for a in domain.actions.values())
 
     def atom(self, predicate: str, args: tuple[str, ...]) -> Atom:
         name = self.domain.predicates[predicate].name.text
@@ -74,14 +90,72 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
                 written.location,
             )
         binding[parameter.name.text.lower()] = arg.lower()
+    if action.durative is not None:
+        return _ground_durative(index, written, label, action, binding, names)
     if action.name.text not in names.bounded and (action.formulas or action.effects):
         names.formulas.refuse_blow_up((*action.formulas, *action.effects),
                                       f"action '{action.name.text}'")
         names.bounded.add(action.name.text)
     names.formulas.doing = f"grounding step {index} {label}"
+    part = _ground_part(action.precondition, action.formulas, action.add, action.delete,
+                        action.effects, binding, names)
+    time = _time(written, label, index) if names.temporal else None
+    if names.temporal and written.duration is not None and _number(
+            written.duration, written, f"step {index} {label}: duration") != 0:
+        raise PlanError(f"step {index} {label}: '{action.name.text}' is instantaneous, but the "
+                        f"plan gives it a duration [{written.duration.strip()}]",
+                        written.location)
+    return Step(
+        index=index,
+        action=action.name.text,
+        args=tuple(names.objects[a.lower()].name.text for a in written.args),
+        precondition=part.precondition,
+        add=part.add,
+        delete=part.delete,
+        line=written.location.line,
+        failed_equalities=part.failed_equalities,
+        formulas=part.formulas,
+        conditional=part.conditional,
+        time=time,
+        cost=_cost(action, binding, names, label) if names.metric else None,
+    )
+
+
+def _cost(action: Action, binding: dict[str, str], names: _Names, label: str) -> Decimal:
+    """What a step costs under a cost metric: the sum of its `(increase (total-cost) X)`
+    amounts, 0 without any (as Fast Downward counts). Both are at least 0: the reader refuses
+    a negative number, and a static function's negative values."""
+    total = Decimal(0)
+    for term in action.cost:
+        if isinstance(term, FunctionTerm):
+            args = tuple(binding.get(t, t) for t in term.terms)
+            value = names.numbers.get((term.name, args))
+            if value is None:
+                raise PlanError(f"{label}: its cost {_shown_term(term, binding, names)} is "
+                                "given no value in :init", term.location)
+            total += value
+        else:
+            total += term
+    return total
+
+
+class _Part(NamedTuple):
+    precondition: tuple[Fact, ...]
+    formulas: tuple[Junction, ...]
+    add: tuple[Atom, ...]
+    delete: tuple[Atom, ...]
+    failed_equalities: tuple[str, ...]
+    conditional: tuple[Conditional, ...]
+
+
+def _ground_part(literals: tuple[LiteralTemplate, ...], templates: tuple[FormulaTemplate, ...],
+                 adds: tuple[AtomTemplate, ...], deletes: tuple[AtomTemplate, ...],
+                 effects: tuple[EffectTemplate, ...], binding: dict[str, str],
+                 names: _Names) -> _Part:
+    """A precondition (or a timed condition) and an effect, the step's arguments put in."""
     precondition: list[Fact] = []
     failed_equalities: list[str] = []
-    for literal in action.precondition:
+    for literal in literals:
         if literal.atom.predicate == "=":
             left, right = (binding.get(t, t) for t in literal.atom.terms)
             if (left == right) != literal.positive:
@@ -90,7 +164,7 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
             continue
         precondition.append(Fact(_ground_atom(literal.atom, binding, names), literal.positive))
     formulas = []
-    for template in action.formulas:
+    for template in templates:
         parts = names.formulas.conjuncts((template,), binding)
         if parts is None:
             failed_equalities.append(_shown(template, binding, names))
@@ -98,23 +172,140 @@ def _ground_step(index: int, written: PlanStep, domain: Domain, names: _Names) -
         facts, junctions = split(parts)
         precondition += facts
         formulas += junctions
-    add_atoms = [_ground_atom(a, binding, names) for a in action.add]
-    delete_atoms = [_ground_atom(a, binding, names) for a in action.delete]
-    more_add, more_delete, conditional = ground_effects(names.formulas, action.effects, binding)
-    add = tuple(dict.fromkeys(add_atoms + more_add))
-    delete = tuple(dict.fromkeys(delete_atoms + more_delete))
+    add_atoms = [_ground_atom(a, binding, names) for a in adds]
+    delete_atoms = [_ground_atom(a, binding, names) for a in deletes]
+    more_add, more_delete, conditional = ground_effects(names.formulas, effects, binding)
+    return _Part(tuple(dict.fromkeys(precondition)), tuple(dict.fromkeys(formulas)),
+                 tuple(dict.fromkeys(add_atoms + more_add)),
+                 tuple(dict.fromkeys(delete_atoms + more_delete)), tuple(failed_equalities),
+                 tuple(conditional))
+
+
+def _snap(part: _Part) -> Snap:
+    return Snap(part.precondition, part.formulas, part.add, part.delete,
+                part.failed_equalities)
+
+
+# planners print three decimals: a duration is compared with its constraint this closely
+DURATION_TOLERANCE = Decimal("0.001")
+
+
+def _number(text: str, written: PlanStep, what: str) -> Decimal:
+    try:
+        value = Decimal(text.strip())
+    except InvalidOperation:
+        raise PlanError(f"{what} '{text.strip()}' is not a number", written.location) from None
+    if not value.is_finite():
+        raise PlanError(f"{what} '{text.strip()}' is not a finite number", written.location)
+    return value
+
+
+def _time(written: PlanStep, label: str, index: int) -> Decimal:
+    if written.time is None:
+        raise PlanError(f"step {index} {label}: a temporal plan needs a time on every line, "
+                        "such as '0.000: (action ...) [2.000]'", written.location)
+    return _number(written.time, written, f"step {index} {label}: time")
+
+
+def _ground_durative(index: int, written: PlanStep, label: str, action: Action,
+                     binding: dict[str, str], names: _Names) -> Step:
+    """A durative step: its start snap as the step's fields, its invariant and end beside."""
+    timing = action.durative
+    assert timing is not None
+    names.formulas.doing = f"grounding step {index} {label}"
+    time = _time(written, label, index)
+    if written.duration is None:
+        raise PlanError(f"step {index} {label}: the durative action '{action.name.text}' "
+                        "needs a duration, such as '[2.000]' after the step",
+                        written.location)
+    duration = _number(written.duration, written, f"step {index} {label}: duration")
+    if duration <= 0:
+        raise PlanError(f"step {index} {label}: the duration {written.duration.strip()} is "
+                        "not above 0 (PDDL 2.1 durations are positive)", written.location)
+    for bound in timing.duration:
+        value = _evaluate(bound.term, binding, names, index, label, written)
+        fits = {"=": abs(duration - value) <= DURATION_TOLERANCE,
+                "<=": duration <= value + DURATION_TOLERANCE,
+                ">=": duration >= value - DURATION_TOLERANCE}[bound.relation]
+        if not fits:
+            raise InvalidPlanError(
+                f"step {index} {label} [{_shown_decimal(time)}\N{EN DASH}"
+                f"{_shown_decimal(time + duration)}]: the duration "
+                f"{_shown_decimal(duration)} is outside the constraint "
+                f"({bound.relation} ?duration {_shown_term(bound.term, binding, names)}), "
+                f"which is {_shown_decimal(value)} here",
+                written.location)
+    start = _snap(_ground_part(timing.start.precondition, timing.start.formulas,
+                               timing.start.add, timing.start.delete, timing.start.effects,
+                               binding, names))
+    invariant = _snap(_ground_part(timing.invariant.precondition, timing.invariant.formulas,
+                                   (), (), (), binding, names))
+    end = _snap(_ground_part(timing.end.precondition, timing.end.formulas, timing.end.add,
+                             timing.end.delete, timing.end.effects, binding, names))
     return Step(
         index=index,
         action=action.name.text,
         args=tuple(names.objects[a.lower()].name.text for a in written.args),
-        precondition=tuple(dict.fromkeys(precondition)),
-        add=add,
-        delete=delete,
+        precondition=start.precondition,
+        add=start.add,
+        delete=start.delete,
         line=written.location.line,
-        failed_equalities=tuple(failed_equalities),
-        formulas=tuple(dict.fromkeys(formulas)),
-        conditional=tuple(conditional),
+        failed_equalities=start.failed_equalities,
+        formulas=start.formulas,
+        time=time,
+        duration=duration,
+        invariant=invariant,
+        end=end,
     )
+
+
+def _evaluate(term: DurationTerm, binding: dict[str, str], names: _Names, index: int,
+              label: str, written: PlanStep) -> Decimal:
+    """A duration term's value, exactly: functions from :init, + - * /."""
+    if isinstance(term, Decimal):
+        return term
+    if isinstance(term, FunctionTerm):
+        args = tuple(binding.get(t, t) for t in term.terms)
+        value = names.numbers.get((term.name, args))
+        if value is None:
+            raise PlanError(f"step {index} {label}: its duration needs "
+                            f"{_shown_term(term, binding, names)}, which :init gives no "
+                            "value", written.location)
+        return value
+    values = [_evaluate(p, binding, names, index, label, written) for p in term.parts]
+    if term.op == "-" and len(values) == 1:
+        return -values[0]
+    if term.op == "+":
+        return sum(values, Decimal(0))
+    if term.op == "-":
+        return values[0] - values[1]
+    if term.op == "*":
+        result = Decimal(1)
+        for v in values:
+            result *= v
+        return result
+    if values[1] == 0:
+        raise PlanError(f"step {index} {label}: its duration divides by zero",
+                        written.location)
+    return values[0] / values[1]
+
+
+def _shown_term(term: DurationTerm, binding: dict[str, str], names: _Names) -> str:
+    if isinstance(term, Decimal):
+        return _shown_decimal(term)
+    if isinstance(term, FunctionTerm):
+        shown = [names.domain.functions[term.name][0].text]
+        for t in term.terms:
+            key = binding.get(t, t)
+            shown.append(names.objects[key].name.text if key in names.objects else t)
+        return "(" + " ".join(shown) + ")"
+    return "(" + " ".join((term.op, *(_shown_term(p, binding, names) for p in term.parts))) + ")"
+
+
+def _shown_decimal(value: Decimal) -> str:
+    """A time or duration as a person writes it: 7.01, 2, 0.5 (no exponent, no trailing 0)."""
+    text = format(value.normalize(), "f")
+    return text
 
 
 def _shown(template: Condition, binding: dict[str, str], names: _Names) -> str:
@@ -166,4 +357,12 @@ def ground(domain: Domain, problem: Problem, plan: list[PlanStep],
         # worded at once, if at all: steps holds the steps done so far
         deadline.poll(1, lambda: f"grounding the plan's steps ({len(steps)} of {len(plan)} done)")
         steps.append(_ground_step(i, written, domain, names))
+        if i and names.temporal:
+            before, now = steps[-2].time, steps[-1].time
+            assert before is not None and now is not None
+            if now < before:
+                raise PlanError(
+                    f"step {i} {steps[-1]} starts at {_shown_decimal(now)}, before step {i - 1} "
+                    f"({_shown_decimal(before)}): steps are numbered in the order they start, "
+                    "so sort the plan by start time", written.location)
     return Task.build(init, goal, steps, goal_formulas)

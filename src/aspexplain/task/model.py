@@ -8,6 +8,7 @@ negation normal form) and conditional effects, and the goal may have formulas.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from decimal import Decimal
 from functools import cached_property
 from typing import NamedTuple
 
@@ -121,10 +122,43 @@ class Conditional(NamedTuple):
         return _literals(self.condition)
 
 
+class Snap(NamedTuple):
+    """A timed part of a durative step (design-temporal.md): its conditions (facts, formulas,
+    and equalities false whatever the state) and, at start and at end, its effects. A
+    durative step's start snap is the step's own fields; its invariant and end are these."""
+
+    precondition: tuple[Fact, ...] = ()
+    formulas: tuple[Junction, ...] = ()
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+    failed_equalities: tuple[str, ...] = ()
+
+    def holds_in(self, state: frozenset[Atom] | set[Atom]) -> bool:
+        return (not self.failed_equalities and all(f.holds_in(state) for f in self.precondition)
+                and all(f.holds_in(state) for f in self.formulas))
+
+    def effects(self) -> tuple[Fact, ...]:
+        added = set(self.add)
+        return tuple(Fact(a) for a in self.add) + tuple(
+            Fact(a, False) for a in self.delete if a not in added)
+
+    def uses(self, state: frozenset[Atom] | set[Atom]) -> tuple[Fact, ...]:
+        if not self.formulas:
+            return self.precondition
+        return tuple(dict.fromkeys((*self.precondition, *_support(self.formulas, state))))
+
+    def literals(self) -> Iterable[Fact]:
+        yield from self.precondition
+        yield from _literals(self.formulas)
+
+
 class Step(NamedTuple):
     """Step `index` of the plan, its action grounded: precondition facts, add and delete atoms.
 
     `line` is the plan file line the step came from (0 when unknown), for error messages.
+    In a temporal plan (design-temporal.md) `time` is when it starts; a durative step has a
+    `duration`, an `invariant` (over all) and an `end` snap, and its precondition, formulas,
+    adds and deletes are those of its start.
     """
 
     index: int  # type: ignore[assignment]  # the step number; it shadows tuple.index
@@ -138,9 +172,30 @@ class Step(NamedTuple):
     # beyond STRIPS: precondition conjuncts that are and/or formulas, and conditional effects
     formulas: tuple[Junction, ...] = ()
     conditional: tuple[Conditional, ...] = ()
+    time: Decimal | None = None
+    duration: Decimal | None = None
+    invariant: Snap | None = None
+    end: Snap | None = None
+    # under a cost metric (`:action-costs`, `(:metric minimize (total-cost))`), what doing the
+    # step costs (0 for an action without a cost effect); None without a metric, where each
+    # step counts 1. The explanation's links ignore it: it is for the planner and whynot.
+    cost: Decimal | None = None
 
     def __str__(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
+
+    @property
+    def start(self) -> Snap:
+        """The start snap (an instantaneous step's only one) as a Snap."""
+        return Snap(self.precondition, self.formulas, self.add, self.delete,
+                    self.failed_equalities)
+
+    @property
+    def finish(self) -> Decimal | None:
+        """When a durative step ends (its start time, for an instantaneous one)."""
+        if self.time is None:
+            return None
+        return self.time + (self.duration or 0)
 
     def applicable(self, state: frozenset[Atom]) -> bool:
         return (not self.failed_equalities and all(f.holds_in(state) for f in self.precondition)
@@ -186,6 +241,9 @@ class Step(NamedTuple):
         yield from _literals(self.formulas)
         for effect in self.conditional:
             yield from effect.literals()
+        for snap in (self.invariant, self.end):
+            if snap is not None:
+                yield from snap.literals()
 
     def effects(self) -> tuple[Fact, ...]:
         """The facts that hold after this step whatever held before."""
@@ -193,6 +251,11 @@ class Step(NamedTuple):
         return tuple(Fact(a) for a in self.add) + tuple(
             Fact(a, False) for a in self.delete if a not in added
         )
+
+
+def plan_cost(steps: Iterable[Step]) -> Decimal:
+    """What the steps cost in all: their costs under a cost metric, else 1 each."""
+    return sum((Decimal(1) if s.cost is None else s.cost for s in steps), Decimal(0))
 
 
 class _TaskFields(NamedTuple):
@@ -230,8 +293,16 @@ class Task(_TaskFields):
             for effect in step.conditional:
                 universe.update(dict.fromkeys(effect.add))
                 universe.update(dict.fromkeys(effect.delete))
+            if step.end is not None:
+                universe.update(dict.fromkeys(step.end.add))
+                universe.update(dict.fromkeys(step.end.delete))
         # atoms compare as the tuples they are, in C: no Python call per comparison
         return Task(init, goal, steps, tuple(sorted(universe)), goal_formulas)
+
+    @property
+    def temporal(self) -> bool:
+        """Whether the plan is temporal (design-temporal.md): its steps have times."""
+        return any(s.time is not None for s in self.steps)
 
     @property
     def adl(self) -> bool:
@@ -252,10 +323,30 @@ class Task(_TaskFields):
         yield from self.goal
         yield from _literals(self.goal_formulas)
 
+    @cached_property
+    def changed_atoms(self) -> frozenset[Atom]:
+        """The atoms some step of the plan can change: those in an effect of a step, its
+        conditional effects (fired or not) and its end. The others are *static*: they hold
+        (or not) from Init to the goal whatever the plan does (types, connections)."""
+        changed: set[Atom] = set()
+        for step in self.steps:
+            changed.update(step.add, step.delete)
+            for effect in step.conditional:
+                changed.update(effect.add, effect.delete)
+            if step.end is not None:
+                changed.update(step.end.add, step.end.delete)
+        return frozenset(changed)
+
+    def static(self, fact: Fact) -> bool:
+        """Whether no step of the plan can change `fact` (see changed_atoms)."""
+        return fact.atom not in self.changed_atoms
+
     def made(self, index: int) -> tuple[Fact, ...]:
         """The facts step `index` makes in the plan's run: its effects, with the conditional
         ones that fire there (design-adl 4: the producers)."""
         step = self.steps[index]
+        if step.end is not None:
+            return tuple(dict.fromkeys((*step.effects(), *step.end.effects())))
         if not step.conditional:
             return step.effects()
         return self._fired_effects[index]

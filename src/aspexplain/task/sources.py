@@ -19,7 +19,7 @@ import stat
 from pathlib import Path
 from typing import BinaryIO, NamedTuple
 
-from aspexplain.deadline import Deadline
+from aspexplain.deadline import Deadline, Phase, no_phase
 from aspexplain.errors import AspexplainError, InputError, Location
 from aspexplain.pddl.domain import Domain, Problem, parse_domain, parse_problem
 from aspexplain.pddl.limits import DEFAULT_MAX_INPUT_MB as DEFAULT_MAX_INPUT_MB
@@ -192,6 +192,7 @@ def load(
     plan: Source | Text,
     max_mb: float = DEFAULT_MAX_INPUT_MB,
     deadline: Deadline | None = None,
+    phase: Phase = no_phase,
 ) -> Loaded:
     """Parse domain, problem and plan, and ground the plan's steps.
 
@@ -199,6 +200,7 @@ def load(
     itself when it spans lines or starts with '(' (or ';', or a plan's `N:`; for the plan, a
     blank string is the empty plan too); else it is a file that is missing. A `Text` was read
     already (standard input). Grounding the steps stops at `deadline` (a TimeLimitError).
+    `phase` names the two parts, "reading" and "grounding", to the progress line.
     """
     # Reading makes millions of objects for a large problem and no reference cycles, so the
     # cycle collector, which would walk them all again each time a generation fills, is off
@@ -207,16 +209,18 @@ def load(
     gc.disable()
     try:
         deadline = deadline or Deadline(None)
-        domain_text = read_pddl(domain, "domain", max_mb)
-        problem_text = read_pddl(problem, "problem", max_mb)
-        parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
-        deadline.poll(len(domain_text.text) // _BYTES_PER_POLL_UNIT,
-                      lambda: f"reading {domain_text.name}")
-        parsed_problem, problem_warnings = parse_problem(problem_text.text, problem_text.name,
-                                                         parsed_domain, deadline)
-        steps, plan_name = _plan_steps(plan, max_mb)
-        deadline.poll(len(steps), lambda: f"reading {plan_name}")
-        task = ground(parsed_domain, parsed_problem, steps, deadline)
+        with phase("reading"):
+            domain_text = read_pddl(domain, "domain", max_mb)
+            problem_text = read_pddl(problem, "problem", max_mb)
+            parsed_domain, domain_warnings = parse_domain(domain_text.text, domain_text.name)
+            deadline.poll(len(domain_text.text) // _BYTES_PER_POLL_UNIT,
+                          lambda: f"reading {domain_text.name}")
+            parsed_problem, problem_warnings = parse_problem(
+                problem_text.text, problem_text.name, parsed_domain, deadline)
+            steps, plan_name = _plan_steps(plan, max_mb)
+            deadline.poll(len(steps), lambda: f"reading {plan_name}")
+        with phase("grounding"):
+            task = ground(parsed_domain, parsed_problem, steps, deadline)
     finally:
         if collecting:
             gc.enable()

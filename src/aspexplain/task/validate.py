@@ -2,31 +2,25 @@
 
 from __future__ import annotations
 
+from decimal import Decimal
+
 from aspexplain.errors import InvalidPlanError, Location
-from aspexplain.task.model import Atom, Fact, Formula, Task
+from aspexplain.task.model import Atom, Task
+from aspexplain.task.timeline import EPSILON, validate_temporal, why_false
+
+__all__ = ["EPSILON", "validate", "why_false"]
 
 
-def why_false(formula: Formula, state: set[Atom]) -> list[str]:
-    """The parts of a false formula that fail, as VAL names them: each false fact of an
-    `and`, the first false instance of a `forall`, and a whole `or` (every disjunct false)."""
-    if isinstance(formula, Fact):
-        return [] if formula.holds_in(state) else [str(formula)]
-    if formula.holds_in(state):
-        return []
-    if formula.kind == "or":
-        return [str(formula)]
-    failing = [part for part in formula.parts if not part.holds_in(state)]
-    if formula.quantified:
-        failing = failing[:1]
-    return [text for part in failing for text in why_false(part, state)]
-
-
-def validate(task: Task, plan_file: str) -> frozenset[Atom]:
+def validate(task: Task, plan_file: str, epsilon: Decimal = EPSILON) -> frozenset[Atom]:
     """Return the final state of a valid plan, or raise `InvalidPlanError` like VAL would.
+    A temporal plan is checked over its happenings (timeline.validate_temporal), interfering
+    snaps at least `epsilon` apart.
 
     One state is kept and changed in place by each step's effects: a plan of 5,000 steps over
     16,000 atoms (visitall) would need gigabytes to keep every state.
     """
+    if task.temporal:
+        return validate_temporal(task, plan_file, epsilon)
     state = set(task.init)
     for step in task.steps:
         unsatisfied = list(step.failed_equalities)

@@ -58,14 +58,15 @@ def _d_groups(explanation: Explanation, step: int) -> list[LinkGroup]:
 
 def counterfactuals(explanation: Explanation, task: Task, lexicon: Lexicon,
                     found: Witnesses) -> dict[int, list[Sentence]]:
-    """Each step's counterfactual sentences, one per demander that has a witness, each with
-    its D-link group and the objects of its fact and witness steps."""
+    """Each step's counterfactual sentences, one per demander that has a witness (but not for
+    a fact no step can change: nothing could have made it otherwise), each with its D-link
+    group and the objects of its fact and witness steps."""
     facts = fact_index(task)
     sentences: dict[int, list[Sentence]] = {}
     for step in range(len(task.steps)):
         for group in _d_groups(explanation, step):
             fact = facts[group.fact]
-            if (fact, step) not in found:
+            if (fact, step) not in found or group.static:
                 continue
             witness = found[fact, step]
             text = counterfactual(task, lexicon, fact, step, witness, group.init)
@@ -145,6 +146,7 @@ class Answer(NamedTuple):
     plan_without: tuple[str, ...] | None
     without_alone: str | None  # what fails when the step alone is removed; None: nothing
     goal_facts: tuple[str, ...]
+    when: str = ""  # a temporal plan's step: its times (in the heading only)
 
     def to_json(self) -> dict[str, Any]:
         return {"step": self.step, "action": self.action, "text": self.text,
@@ -172,52 +174,75 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
     for group in _d_groups(explanation, step):
         fact = facts[group.fact]
         kept = found.get((fact, step))
-        sentence = (None if kept is None
+        sentence = (None if kept is None or group.static
                     else counterfactual(task, lexicon, fact, step, kept, group.init))
+        snaps = ((None,) if group.init else ()) + tuple(group.producer_snaps or
+                                                         (None,) * len(group.steps))
         d_links += [{"producer": producer, "fact": group.fact,
                      "witness": None if kept is None else list(kept),
-                     "counterfactual": sentence} for producer in group.producers]
+                     "counterfactual": sentence, **_snapped(snap, None)}
+                    for producer, snap in zip(group.producers, snaps, strict=True)]
     e_in: list[dict[str, Any]] = []
     e_out: list[dict[str, Any]] = []
     for link in explanation.iter_links():  # one pass, not `e_links`: the links of a repeated
         if link.kind == "E":               # plan spelled out can take gigabytes
             if link.consumer == step:
-                e_in.append({"producer": link.producer, "fact": link.fact})
+                e_in.append({"producer": link.producer, "fact": link.fact,
+                             **_snapped(link.producer_snap, link.consumer_snap)})
             if link.producer == step:
-                e_out.append({"fact": link.fact, "consumer": link.consumer})
+                e_out.append({"fact": link.fact, "consumer": link.consumer,
+                              **_snapped(link.producer_snap, link.consumer_snap)})
     superfluous = step in explanation.superfluous_steps
     plan_without = None
     if superfluous:
         kept_steps = solver.subsequence_without(instance_facts(task), step)
         plan_without = tuple(str(task.steps[j]) for j in kept_steps)
-    text = next(e.text for e in explanation.explanations if e.step == step and e.action != "goal")
-    return Answer(step, str(task.steps[step]), text, tuple(d_links), tuple(e_in), tuple(e_out),
-                  superfluous, plan_without, _without(task, step),
-                  tuple(sorted(goal_facts_served(explanation)[step])))
+    entry = next(e for e in explanation.explanations if e.step == step and e.action != "goal")
+    return Answer(step, str(task.steps[step]), entry.text, tuple(d_links), tuple(e_in),
+                  tuple(e_out), superfluous, plan_without, _without(task, step),
+                  tuple(sorted(goal_facts_served(explanation)[step])), entry.when)
 
 
-def _link_text(producer: Producer, fact: str, consumer: Consumer, plan: tuple[str, ...]) -> str:
-    def name(point: Producer | Consumer) -> str:
-        return str(point) if point in (INIT, GOAL) else f"{point} {plan[int(point)]}"
+def _snapped(producer: str | None, consumer: str | None) -> dict[str, str]:
+    """A temporal plan's snaps of a link, for the JSON and the text (design-temporal.md 6)."""
+    found = {}
+    if producer is not None:
+        found["producer_snap"] = producer
+    if consumer is not None:
+        found["consumer_snap"] = consumer
+    return found
 
-    return f"{name(producer)} -> {fact} -> {name(consumer)}"
+
+def _link_text(producer: Producer, fact: str, consumer: Consumer, plan: tuple[str, ...],
+               link: dict[str, Any] | None = None) -> str:
+    link = link or {}
+
+    def name(point: Producer | Consumer, snap: str | None) -> str:
+        named = str(point) if point in (INIT, GOAL) else f"{point} {plan[int(point)]}"
+        return named if snap is None else f"{snap} of {named}"
+
+    return (f"{name(producer, link.get('producer_snap'))} -> {fact} -> "
+            f"{name(consumer, link.get('consumer_snap'))}")
 
 
 def answer_text(found: Answer, plan: tuple[str, ...]) -> str:
     """`aspexplain why` as text: the step's paragraph, then one section per question."""
-    lines = [f"{found.step} {found.action}", found.text, "", "Why it is there (D-links):"]
+    heading = f"{found.step} {found.action}" + (f" {found.when}" if found.when else "")
+    lines = [heading, found.text, "", "Why it is there (D-links):"]
     if not found.d_links:
         lines.append("  nothing demands it")
     for link in found.d_links:
-        lines.append("  " + _link_text(link["producer"], link["fact"], found.step, plan))
+        lines.append("  " + _link_text(link["producer"], link["fact"], found.step, plan, link))
         if link["witness"] is not None:
             witness = ", ".join(f"{j} {plan[j]}" for j in link["witness"]) or "no step"
-            lines += [f"    witness: {witness}", f"    {link['counterfactual']}"]
+            lines.append(f"    witness: {witness}")
+            if link["counterfactual"] is not None:  # none for a fact no step changes
+                lines.append(f"    {link['counterfactual']}")
     lines.append("What it needs (E-links in):")
-    lines += [f"  {_link_text(e['producer'], e['fact'], found.step, plan)}"
+    lines += [f"  {_link_text(e['producer'], e['fact'], found.step, plan, e)}"
               for e in found.e_links_in] or ["  nothing"]
     lines.append("What it makes possible (E-links out):")
-    lines += [f"  {_link_text(found.step, e['fact'], e['consumer'], plan)}"
+    lines += [f"  {_link_text(found.step, e['fact'], e['consumer'], plan, e)}"
               for e in found.e_links_out] or ["  nothing"]
     if found.superfluous and found.plan_without is not None:
         lines.append("Superfluous: yes; a valid plan without it:")

@@ -1,10 +1,11 @@
 ; A robot carries two balls from room a to room b, one at a time (issue 26's option matrix:
-; its witnesses have a shortest one that differs, so --shortest-witness shows).
+; its witnesses have a shortest one that differs, so --shortest-witness shows; the doors
+; between the rooms are facts no step changes, so --static shows).
 (define (domain carry)
   (:requirements :strips)
-  (:predicates (robot-at ?r) (ball-at ?b ?r) (holding ?b) (free))
+  (:predicates (robot-at ?r) (ball-at ?b ?r) (holding ?b) (free) (door ?from ?to))
   (:action move :parameters (?from ?to)
-    :precondition (robot-at ?from)
+    :precondition (and (robot-at ?from) (door ?from ?to))
     :effect (and (robot-at ?to) (not (robot-at ?from))))
   (:action pick :parameters (?b ?r)
     :precondition (and (ball-at ?b ?r) (robot-at ?r) (free))

@@ -2,8 +2,9 @@
 
 Takes a `Task` (task.py); gives its `Runs` (protocol.py), the one interface the deciders
 (decisions.py, superfluous.py, reuse.py) ask, with one implementation per semantics:
-strips.StripsRuns (bit-set runs, the necessity fixpoint) and adl.AdlRuns (formulas compiled
-to tests of the bits, conditional effects). `runs_for` picks the implementation; it is the
+strips.StripsRuns (bit-set runs, the necessity fixpoint), adl.AdlRuns (formulas compiled
+to tests of the bits, conditional effects) and temporal.TemporalRuns (durative actions: the
+runs over happenings, steps kept whole). `runs_for` picks the implementation; it is the
 only place that tells the semantics apart.
 
 Public names: runs_for, Runs, StepTests, GreedyRuns, bits_of, ones.
@@ -22,6 +23,12 @@ __all__ = ["GreedyRuns", "Runs", "StepTests", "bits_of", "ones", "runs_for"]
 
 
 def runs_for(task: Task, deadline: Deadline | None = None) -> Runs:
-    """The runs of the task's semantics: ADL when it goes beyond STRIPS (task.adl), whose
-    compilation of the formulas polls `deadline`."""
+    """The runs of the task's semantics: temporal when its steps have times (task.temporal),
+    ADL when it goes beyond STRIPS (task.adl), whose compilation of the formulas polls
+    `deadline`."""
+    if task.temporal:
+        # imported here: a sequential plan's start-up does not load the temporal runs
+        from aspexplain.task.runs.temporal import TemporalRuns
+
+        return TemporalRuns(task, deadline)
     return AdlRuns(task, deadline) if task.adl else StripsRuns(task)

@@ -11,7 +11,15 @@ Which tests stay, and why they stay sound:
   of literals (a literal holds when it is in the set; and/or are monotone), and adds the
   literals of every conditional effect whose condition holds over the set: any real run of a
   subsequence holds only literals of the set, since a condition that holds in a real state
-  holds over any superset of it. The cheaper bound on the last producer is left out.
+  holds over any superset of it.
+- The last-producer bound, in bulk (AdlStep.candidates). STRIPS refutes a negation read
+  first after the last producer of a goal fact the relaxed run misses. Here a goal conjunct
+  (a goal fact, or a literal a goal formula holds through "and" alone) that the relaxed run
+  from s_t misses is traced back through the effects that may make it (AdlRuns.sources,
+  where a condition on a literal no step writes rules an effect out, or keys it to the one
+  question that negates that literal) and through what each of them lacks over the run from
+  s_t (AdlRuns.needs); only the negations every missing conjunct leads back to are asked,
+  the others are refuted as the relaxed run would (miconic p05: 2,700 of 162,000 asked).
 - Witness. The greedy run applies each applicable step with the effects that fire in its
   own state: a real run, so reaching the goal is a witness.
 - Shared runs. A run with one fact negated is followed as its difference from the run from
@@ -19,10 +27,19 @@ Which tests stay, and why they stay sound:
   precondition, formula or condition) is applicable in both or neither, fires the same
   effects, and so only shrinks the difference (the relaxed run: by what it adds; the greedy
   run: by the atoms it writes). Only the steps that read the difference are evaluated, and
-  the result is exactly that of the negated run.
-- Necessity is switched off: a disjunctive precondition does not need any one literal, and a
-  conditional delete may not fire in another subsequence; no step is taken as necessary, and
-  each step's superfluousness goes to the relaxed, greedy and ASP tests.
+  the result is exactly that of the negated run. Where a step reads the difference, its
+  precondition over the run from s_t is read once per step t (_stays): for one literal
+  changed, exactly (critical: its removal alone fails it; enabling: its addition alone makes
+  it hold), for more, soundly (a support, over any superset of which it holds; what it
+  needs, AdlRuns.needs), so that it is settled for the negated run without evaluating it,
+  and when no effect's condition reads the difference its effects are those of the run
+  from s_t. The greedy run is asked first: it
+  holds only literals the relaxed run holds, so its yes leaves the relaxed test nothing.
+- Necessity (_Necessity), by the fixpoint of runs/necessity.py on what a step surely needs
+  (its precondition's mask and the literals its formulas hold through "and" alone: a
+  disjunction needs no one literal) and surely makes (its unconditional effects, less a
+  delete an effect of it may undo), with every effect that may make a literal, conditional
+  ones included, as its achievers.
 - A step whose droppability the greedy witness shows reads like STRIPS, with the literals a
   step reads (its formulas' literals, its conditions' atoms either way) in place of its
   preconditions.
@@ -30,15 +47,19 @@ Which tests stay, and why they stay sound:
 
 from __future__ import annotations
 
-from bisect import bisect_left
+from bisect import bisect_left, bisect_right
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import NamedTuple
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Formula, Junction, Step, Task
 from aspexplain.task.runs.formulas import SECONDS_PER_COMPILED_PART, Node, Tree, compile_tree
-from aspexplain.task.runs.numbering import Numbered, bits_of
-from aspexplain.task.runs.protocol import by_the_runs
+from aspexplain.task.runs.necessity import necessary_steps
+from aspexplain.task.runs.numbering import Numbered, bits_of, ones
+
+# next_reader and next_producer look up more literals than this one step at a time, fewer
+# literal by literal
+_FEW = 4
 
 
 class _Effect(NamedTuple):
@@ -48,6 +69,7 @@ class _Effect(NamedTuple):
     nodes: tuple[Node, ...]
     pos: int  # the true literals of the atoms it adds
     neg: int  # the false literals of the atoms it deletes
+    trees: tuple[Tree, ...]  # the formulas of `nodes`, as trees (_needs)
 
 
 class _Action(NamedTuple):
@@ -57,6 +79,8 @@ class _Action(NamedTuple):
     neg: int
     effects: tuple[_Effect, ...]
     reads: int  # every literal the step reads (conditions' atoms both ways)
+    trees: tuple[Tree, ...]  # the formulas of `nodes`, as trees (_critical, _enabling, _needs)
+    conditions: int  # both literals of every atom its effects' conditions read
 
 
 class AdlRuns(Numbered):
@@ -67,6 +91,7 @@ class AdlRuns(Numbered):
         # compiling a formula of a million nodes takes seconds: polled per node (_tree)
         self.deadline = deadline or Deadline(None)
         self._tree_size = 0
+        self._compiled: dict[Junction, tuple[Node, Tree]] = {}
         self.actions = [self._action(s) for s in task.steps]
         self.pre = [self._unbits(a.reads) for a in self.actions]
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
@@ -86,19 +111,125 @@ class AdlRuns(Numbered):
         for j, action in enumerate(self.actions):
             for atom in sorted(_atoms_of(action.reads)):
                 self.readers[atom].append(j)
+        # the last-producer bound (AdlStep.demands): per literal, the steps that read it and
+        # those with it among their effects (AdlStep.flipped_relaxed_reaches)
+        self.producers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        self.makes: list[int] = []  # per step, every literal its effects may make
+        written = 0
+        for j, action in enumerate(self.actions):
+            made = action.pos | action.neg
+            for effect in action.effects:
+                made |= effect.pos | effect.neg
+            written |= made
+            self.makes.append(made)
+            for literal in ones(made):
+                self.producers[literal].append(j)
+            for literal in ones(action.reads):
+                self.consumers[literal].append(j)
+        # the literals of the atoms no step writes: in a run over the plan's steps from s_t
+        # with one fact negated, each holds as in s_0 but for that fact
+        self.static = ((1 << 2 * len(self.atoms)) - 1) & ~(
+            written | (written & even) << 1 | (written >> 1) & even)
+        self.goal_conjuncts = self._goal_conjuncts(task)
+        self.sources = self._sources()
+        self.last_producer, self.keyed_producer = self._goal_producers()
+        self.goal_by_last = sorted((self.last_producer.get(g, -1), g)
+                                   for g in ones(self.goal_conjuncts))
         # what a step does depends only on the literals it reads: its results, memoised by
         # those literals, serve every run that reaches the step with the same ones
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
         self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
 
+    def _goal_conjuncts(self, task: Task) -> int:
+        """The goal's literal conjuncts: its facts and the literals its formulas hold through
+        "and" alone (miconic's goal (and (served p0) ...)). The goal holds over a set of
+        literals only if each of them is in it."""
+        conjuncts = self.goal_mask
+        formulas = list(task.goal_formulas)
+        while formulas:
+            formula = formulas.pop()
+            if formula.kind == "and":
+                for part in formula.parts:
+                    if isinstance(part, Fact):
+                        conjuncts |= 1 << self.literal_of[part]
+                    else:
+                        formulas.append(part)
+        return conjuncts
+
+    def _sources(self) -> list[list[tuple[int, int, int]]]:
+        """Per literal, the effects that may make it in a relaxed run over the plan's steps
+        from s_t with one fact negated, in plan order: (step, effect index, -1 for the
+        unconditional effects; key), where key is -1, or l when that effect fires only in the
+        runs whose negation is l.
+
+        A conditional effect fires only when the literals of its condition hold. Those of an
+        atom no step writes (`static`) hold in such a run exactly as in s_0 (s_t agrees with
+        it there), but for the negated fact and its negation: so an effect with two of them
+        false in s_0 never fires, and one with one, l, fires only in the runs that negate
+        l ^ 1. Miconic's stop at floor f serves p only when (destin p f), which holds for one
+        floor: without this, every stop would make every (served p). An unconditional delete
+        of an atom the step also adds makes nothing (relaxed_effects)."""
+        sources: list[list[tuple[int, int, int]]] = [[] for _ in range(2 * len(self.atoms))]
+        off_init = self.static & ~bits_of(self.init)
+        for j, action in enumerate(self.actions):
+            for literal in ones(action.pos | (action.neg & ~(action.pos << 1))):
+                sources[literal].append((j, -1, -1))
+            for e, effect in enumerate(action.effects):
+                off = effect.mask & off_init
+                if off & (off - 1):
+                    continue
+                key = off.bit_length() - 1
+                for literal in ones(effect.pos | effect.neg):
+                    sources[literal].append((j, e, key))
+        return sources
+
+    def _goal_producers(self) -> tuple[dict[int, int], dict[int, dict[int, int]]]:
+        """Per goal conjunct g, the last step that may make it in a run from s_t with one fact
+        negated (absent: none), and, per literal l, the last step that may make it only when
+        l is the negation (_sources; AdlStep.demands)."""
+        last: dict[int, int] = {}
+        keyed: dict[int, dict[int, int]] = {}
+        for g in ones(self.goal_conjuncts):
+            for j, _, key in self.sources[g]:
+                if key < 0:
+                    last[g] = j
+                else:
+                    keyed.setdefault(g, {})[key] = j
+        return last, keyed
+
+    def needs(self, j: int, e: int, literals: int) -> int | None:
+        """For effect e of step j (-1: its unconditional ones), which do not happen over
+        `literals`: literals of which a set D must hold one for them to happen over
+        `literals` and D (None: they happen). The step's precondition and the effect's
+        condition are a conjunction; a failing conjunct is enough (_needs)."""
+        action = self.actions[j]
+        missing = action.mask & ~literals
+        if missing:
+            return missing & -missing
+        for tree in action.trees:
+            need = _needs(tree, literals)
+            if need is not None:
+                return need
+        if e < 0:
+            return None
+        effect = action.effects[e]
+        missing = effect.mask & ~literals
+        if missing:
+            return missing & -missing
+        for tree in effect.trees:
+            need = _needs(tree, literals)
+            if need is not None:
+                return need
+        return None
+
     def step(self, bits: int, t: int) -> AdlStep:
         return AdlStep(self, bits, t)
 
     def necessary_steps(self, passed: Callable[[], bool]) -> set[int]:
-        """None are taken as necessary (the empty set is sound): a disjunctive precondition
-        needs no one literal, and a conditional effect that makes a literal false in the plan
-        may not fire in another subsequence."""
-        return set()
+        """Steps in every valid subsequence: the fixpoint of runs/necessity.py on what a step
+        surely needs and surely makes (_Necessity), which keeps its argument sound here."""
+        return necessary_steps(_Necessity(self), passed)
 
     def starts_leaving_out(self) -> Iterator[tuple[int, int, int]]:
         """The runs that leave out a step start at 0, from s_0: a conditional effect may fire
@@ -113,13 +244,23 @@ class AdlRuns(Numbered):
 
 
     def _node(self, formula: Junction) -> Node:
+        return self._node_and_tree(formula)[0]
+
+    def _node_and_tree(self, formula: Junction) -> tuple[Node, Tree]:
+        """The formula as a tree over literal masks and compiled to one test, once per ground
+        formula: the steps of one action with the same arguments (miconic's stops at a
+        floor) have the same formulas."""
+        known = self._compiled.get(formula)
+        if known is not None:
+            return known
         self._tree_size = 0
         tree = self._tree(formula)
         # Python compiles the whole tree in one call, which no poll can cut: it starts only
         # when it fits in the time left
         self.deadline.starting(self._tree_size, SECONDS_PER_COMPILED_PART,
                                "compiling the plan's formulas")
-        return compile_tree(tree)
+        known = self._compiled[formula] = compile_tree(tree), tree
+        return known
 
     def _tree(self, formula: Junction) -> Tree:
         self._tree_size += 1 + len(formula.parts)
@@ -128,25 +269,31 @@ class AdlRuns(Numbered):
         nodes = tuple(self._tree(p) for p in formula.parts if isinstance(p, Junction))
         return formula.kind == "and", bits_of(self.literal_of[f] for f in facts), nodes
 
-    def _condition(self, parts: tuple[Formula, ...]) -> tuple[int, tuple[Node, ...]]:
+    def _condition(self, parts: tuple[Formula, ...]
+                   ) -> tuple[int, tuple[Node, ...], tuple[Tree, ...]]:
         mask = bits_of(self.literal_of[p] for p in parts if isinstance(p, Fact))
-        return mask, tuple(self._node(p) for p in parts if isinstance(p, Junction))
+        compiled = [self._node_and_tree(p) for p in parts if isinstance(p, Junction)]
+        return mask, tuple(node for node, _ in compiled), tuple(tree for _, tree in compiled)
 
     def _action(self, step: Step) -> _Action:
         index = self.literal_of
         effects = []
+        conditions = 0
         reads = bits_of(index[f] for f in step.precondition)
         reads |= bits_of(index[f] for f in step.literals() if f not in step.precondition)
         for effect in step.conditional:
-            mask, nodes = self._condition(effect.condition)
+            mask, nodes, trees = self._condition(effect.condition)
             effects.append(_Effect(mask, nodes, bits_of(index[Fact(a)] for a in effect.add),
-                                   bits_of(index[Fact(a, False)] for a in effect.delete)))
+                                   bits_of(index[Fact(a, False)] for a in effect.delete), trees))
             both = bits_of(i for f in effect.literals() for i in (index[f], index[f] ^ 1))
             reads |= both
+            conditions |= both
         mask = bits_of(index[f] for f in step.precondition)
-        return _Action(mask, tuple(self._node(f) for f in step.formulas),
+        compiled = [self._node_and_tree(f) for f in step.formulas]
+        return _Action(mask, tuple(node for node, _ in compiled),
                        bits_of(index[Fact(a)] for a in step.add),
-                       bits_of(index[Fact(a, False)] for a in step.delete), tuple(effects), reads)
+                       bits_of(index[Fact(a, False)] for a in step.delete), tuple(effects), reads,
+                       tuple(tree for _, tree in compiled), conditions)
 
     # -- the runs --------------------------------------------------------------------------
 
@@ -163,21 +310,22 @@ class AdlRuns(Numbered):
         known = self._results[j].get(key)
         if known is not None:
             return known
-        action = self.actions[j]
-        if not self.applicable(j, bits):
-            answer = (False, 0, 0)
-        else:
-            pos, neg = action.pos, action.neg
-            for effect in action.effects:
-                if (bits & effect.mask == effect.mask
-                        and all(n(bits) for n in effect.nodes)):
-                    pos |= effect.pos
-                    neg |= effect.neg
-            neg &= ~(pos << 1)
-            answer = (True, (pos << 1) | (neg >> 1), pos | neg)
+        answer = self.applied(j, bits) if self.applicable(j, bits) else (False, 0, 0)
         if memo:
             self._results[j][key] = answer
         return answer
+
+    def applied(self, j: int, bits: int) -> tuple[bool, int, int]:
+        """result() for step j applicable in state `bits`."""
+        action = self.actions[j]
+        pos, neg = action.pos, action.neg
+        for effect in action.effects:
+            if (bits & effect.mask == effect.mask
+                    and all(n(bits) for n in effect.nodes)):
+                pos |= effect.pos
+                neg |= effect.neg
+        neg &= ~(pos << 1)
+        return True, (pos << 1) | (neg >> 1), pos | neg
 
     def relax(self, j: int, literals: int, memo: bool = True) -> int:
         """The relaxed step: the literals after it, if it may fire (else unchanged)."""
@@ -225,7 +373,8 @@ class AdlRuns(Numbered):
                     state = (state & ~clear) | made
         return self.reaches_goal(state)
 
-    def greedy_over(self, steps: Sequence[int]) -> Callable[[int, Sequence[int], int], int]:
+    def greedy_over(self, steps: Sequence[int], after: int = -1
+                    ) -> Callable[[int, Sequence[int], int], int]:
         """Literals.greedy_over for formulas and conditional effects: run(base, flips, i)
         runs from each start base ^ flips[q], beginning at steps[i], and bit q of what it
         returns tells whether that run reaches the goal. One run at a time: an effect's
@@ -245,7 +394,8 @@ class AdlRuns(Numbered):
 
         return run
 
-    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
+    def greedy_reads(self, start: int, steps: Iterable[int], after: int = -1
+                     ) -> tuple[bool, int]:
         """As greedy_reaches, and the start literals the run read before anything overwrote
         them: the literals of the steps it ran, read as `reads` says."""
         state, written, read = start, 0, 0
@@ -258,15 +408,162 @@ class AdlRuns(Numbered):
         read |= bits_of(self.goal) & ~written
         return self.reaches_goal(state), read
 
+    def first_consumer_after(self, literal: int, t: int) -> int:
+        """The first step after t that reads `literal` (n: none does)."""
+        consumers = self.consumers[literal]
+        i = bisect_right(consumers, t)
+        return consumers[i] if i < len(consumers) else self.n
+
+    def next_producer(self, literals: int, j: int) -> int:
+        """The first step from j on with a literal of `literals` among its effects (n: none
+        has)."""
+        return _first_from(j, literals, self.makes, self.producers, ones(literals))
+
+    def support(self, j: int, literals: int) -> int:
+        """Literals of `literals`, over which step j's precondition holds, over every set
+        holding which it holds too (_support)."""
+        action = self.actions[j]
+        found = action.mask
+        for tree in action.trees:
+            part = _support(tree, literals)
+            assert part is not None, "the precondition holds over the literals"
+            found |= part
+        return found
+
+    def critical(self, j: int, literals: int) -> int:
+        """Of the literals step j reads, those whose removal alone from `literals`, over which
+        its precondition holds, makes it fail."""
+        action = self.actions[j]
+        found = action.mask
+        for tree in action.trees:
+            part = _critical(tree, literals)
+            assert part is not None, "the precondition holds over the literals"
+            found |= part
+        return found
+
+    def enabling(self, j: int, literals: int) -> int:
+        """The literals whose addition alone to `literals`, over which step j's precondition
+        fails, makes it hold (a conjunction: what each failing conjunct needs)."""
+        action = self.actions[j]
+        missing = action.mask & ~literals
+        if missing & (missing - 1):
+            return 0
+        found = missing or -1
+        for tree in action.trees:
+            part = _enabling(tree, literals)
+            if part is not None:
+                found &= part
+                if not found:
+                    return 0
+        return found
+
     def next_reader(self, literals: int, j: int) -> int:
         """The first step from j on that reads an atom of `literals` (n: none does)."""
-        first = self.n
-        for atom in _atoms_of(literals):
-            readers = self.readers[atom]
-            i = bisect_left(readers, j)
-            if i < len(readers) and readers[i] < first:
-                first = readers[i]
-        return first
+        return _first_from(j, literals, self.read_atoms, self.readers, _atoms_of(literals))
+
+
+def _needs(tree: Tree, literals: int) -> int | None:
+    """None if the formula holds over `literals`; else literals of which any set D that makes
+    it hold over `literals` and D has one: all of an "or"'s (each of its parts fails), one
+    failing part's of an "and" (its lowest missing literal, or its first failing child's)."""
+    is_and, mask, children = tree
+    if is_and:
+        missing = mask & ~literals
+        if missing:
+            return missing & -missing
+        for child in children:
+            need = _needs(child, literals)
+            if need is not None:
+                return need
+        return None
+    if literals & mask:
+        return None
+    found = mask
+    for child in children:
+        need = _needs(child, literals)
+        if need is None:
+            return None
+        found |= need
+    return found
+
+
+def _support(tree: Tree, literals: int) -> int | None:
+    """None if the formula fails over `literals`; else literals of them over any set holding
+    which it holds (it is monotone): an "and"'s parts' all, an "or"'s first holding part's."""
+    is_and, mask, children = tree
+    if is_and:
+        if literals & mask != mask:
+            return None
+        found = mask
+        for child in children:
+            part = _support(child, literals)
+            if part is None:
+                return None
+            found |= part
+        return found
+    hit = literals & mask
+    if hit:
+        return hit & -hit
+    for child in children:
+        part = _support(child, literals)
+        if part is not None:
+            return part
+    return None
+
+
+def _critical(tree: Tree, literals: int) -> int | None:
+    """None if the formula fails over `literals`; else the literals whose removal alone
+    makes it fail. It is monotone (negation normal form), and a removal changes only the
+    leaves of that literal: an "and" fails when one of its parts does (the union of theirs),
+    an "or" when every part that holds does (the intersection)."""
+    is_and, mask, children = tree
+    if is_and:
+        if literals & mask != mask:
+            return None
+        found = mask
+        for child in children:
+            part = _critical(child, literals)
+            if part is None:
+                return None
+            found |= part
+        return found
+    hit = literals & mask
+    if hit & (hit - 1):
+        return 0  # two literals hold: no one removal fails both
+    common = hit or None
+    for child in children:
+        part = _critical(child, literals)
+        if part is not None:
+            common = part if common is None else common & part
+            if not common:
+                return 0
+    return common
+
+
+def _enabling(tree: Tree, literals: int) -> int | None:
+    """None if the formula holds over `literals`; else the literals whose addition alone
+    makes it hold (-1: any): an "or" holds when one of its parts does (the union), an "and"
+    when every part that fails does (the intersection)."""
+    is_and, mask, children = tree
+    if not is_and:
+        if literals & mask:
+            return None
+        found = mask
+        for child in children:
+            part = _enabling(child, literals)
+            if part is None:
+                return None
+            found |= part
+        return found
+    missing = mask & ~literals
+    failing = bool(missing)
+    found = 0 if missing & (missing - 1) else missing or -1
+    for child in children:
+        part = _enabling(child, literals)
+        if part is not None:
+            failing = True
+            found &= part
+    return found if failing else None
 
 
 def _atoms_of(literals: int) -> set[int]:
@@ -276,6 +573,51 @@ def _atoms_of(literals: int) -> set[int]:
         atoms.add((low.bit_length() - 1) >> 1)
         literals ^= low
     return atoms
+
+
+class _Necessity:
+    """An ADL task as runs/necessity.py reads a STRIPS one, so that its argument holds: a step
+    in a valid subsequence is applicable there, so it has every literal its precondition
+    needs whatever the state: the literals of its mask and those its formulas hold through
+    "and" alone (`pre`); and it makes `eff`: its unconditional adds, and its unconditional
+    deletes of atoms no effect of it may add (deletes come first). A literal made false is
+    made true again only by a step with some effect that may make it (`achievers`: every
+    one that AdlRuns.sources does not rule out, conditional ones included). The goal needs
+    its conjuncts."""
+
+    def __init__(self, lits: AdlRuns) -> None:
+        self.atoms, self.n, self.init = lits.atoms, lits.n, lits.init
+        self.pre: list[tuple[int, ...]] = []
+        self.eff: list[tuple[int, ...]] = []
+        for action in lits.actions:
+            needed = action.mask
+            for tree in action.trees:
+                needed |= _conjuncts(tree)
+            self.pre.append(tuple(ones(needed)))
+            may_add = action.pos
+            for effect in action.effects:
+                may_add |= effect.pos
+            self.eff.append(tuple(ones(action.pos | (action.neg & ~(may_add << 1)))))
+        self.goal = tuple(ones(lits.goal_conjuncts))
+        self.goal_set = frozenset(self.goal)
+        self.achievers: list[list[int]] = []
+        for made in lits.sources:
+            self.achievers.append(sorted({j for j, _, key in made if key < 0}))
+        self.consumers: list[list[int]] = [[] for _ in range(2 * len(self.atoms))]
+        for j, needed_literals in enumerate(self.pre):
+            for literal in needed_literals:
+                self.consumers[literal].append(j)
+
+
+def _conjuncts(tree: Tree) -> int:
+    """The literals a formula holds only with: those it has through "and" alone."""
+    is_and, mask, children = tree
+    if not is_and:
+        return 0
+    found = mask
+    for child in children:
+        found |= _conjuncts(child)
+    return found
 
 
 class AdlStep:
@@ -305,34 +647,151 @@ class AdlStep:
             self.wrote.append(clear | made)
         self.relaxed_before.append(literals)
         self.greedy_before.append(state)
+        # per later step and run, what settles its precondition where the runs differ (_stays)
+        self._keep_sets: dict[tuple[int, bool], int] = {}
+        self._bar_sets: dict[tuple[int, bool], int] = {}
+        self._greedy_keep_sets: dict[tuple[int, bool], int] = {}
+        self._greedy_bar_sets: dict[tuple[int, bool], int] = {}
+        # the goal's literal conjuncts the relaxed run from s_t misses, the two whose last
+        # producers come first, with those producers (demands)
+        self.missing: list[tuple[int, int]] = []
+        self.absent = lits.goal_conjuncts & ~literals
+        if self.absent:
+            self.missing = [(last, g) for last, g in lits.goal_by_last
+                            if self.absent >> g & 1][:2]
+        self._candidates: int | None = None
         if not lits.reaches_goal(literals):
             self.droppable: bool | None = False
         else:
             self.droppable = True if lits.reaches_goal(state) else None
 
     def worth_asking(self, consumed: set[int], state: set[int]) -> list[int]:
-        """The negations (read later, false in s_t) to ask about: all of them, since the
-        bound on the last producer that lets a STRIPS step refute most of them in bulk is
-        left out here (a disjunctive goal has no one missing fact to bound by)."""
-        return [n for n in consumed if n not in state]
+        """The negations (read later, false in s_t) that `demands` does not refute in bulk:
+        those among the candidates (`candidates`), when the relaxed run from s_t misses a goal
+        conjunct; else all."""
+        if not self.absent:
+            return [n for n in consumed if n not in state]
+        candidates = self.candidates()
+        return [n for n in consumed if n not in state and candidates >> n & 1]
+
+    def candidates(self) -> int:
+        """The negations whose relaxed negated run may make every goal conjunct the relaxed
+        run from s_t misses (`absent`): of every other, the relaxed test says no.
+
+        Let R be the relaxed run from s_t, R_k its literals before step k, R' the run with the
+        fact e = n ^ 1 negated (e taken out, n put in), and D_k = R'_k less R_k. Say that d
+        before k leads back to n when d is n, or when some effect of a step j < k that may
+        make d (AdlRuns.sources: one keyed to l only in the runs whose negation is l, and
+        then n = l) has a literal d' of AdlRuns.needs(j, ., R_j) that before j leads back to
+        n. Every d of D_k leads back to n before k. D_{t+1} is within {n}. A literal that
+        step j adds to D is not in R_{j+1}, so the effect that makes it does not happen over
+        R_j; it happens over R'_j, within R_j and D_j, so D_j holds a literal of what it
+        needs there, which leads back to n before j. So a goal conjunct g that R misses and
+        that does not lead back to n before the end stays missing from R': only the negations
+        n to which each missing g leads back are candidates. In miconic, a passenger not
+        served without step t leads back to where the lift must be for the stops that serve
+        or board them, and to the floors it goes through: a few dozen of the thousand facts
+        read later."""
+        if self._candidates is None:
+            candidates = -1
+            for g in ones(self.absent):
+                candidates &= self._leading_to(g)
+                if not candidates:
+                    break
+            self._candidates = candidates
+        return self._candidates
+
+    def _leading_to(self, goal: int) -> int:
+        """The literals to which `goal` before the end leads back (`candidates`), as bits."""
+        lits, t = self.lits, self.t
+        sources, before = lits.sources, self.relaxed_before
+        found = 1 << goal
+        looked: dict[int, int] = {}  # per literal, the steps t+1..k-1 whose effects were read
+        stack = [(goal, lits.n)]
+        while stack:
+            d, k = stack.pop()
+            low = looked.get(d, t + 1)
+            if k <= low:
+                continue
+            looked[d] = k
+            made = sources[d]
+            for i in range(bisect_left(made, (low, -2, -2)), len(made)):
+                j, e, key = made[i]
+                if j >= k:
+                    break
+                if key >= 0:
+                    found |= 1 << key
+                    continue
+                need = lits.needs(j, e, before[j - t - 1])
+                if need is None:
+                    # the effect happens over R_j, so d is in R from j + 1 on: no d of D
+                    continue
+                found |= need
+                stack += [(n, j) for n in ones(need)]
+        return found
 
     def demands(self, negation: int) -> bool | None:
-        """Does the fact negation ^ 1, holding before t, demand t? None: search must tell."""
-        return by_the_runs(self, negation)
+        """Does the fact negation ^ 1, holding before t, demand t? None: search must tell.
+
+        The last-producer bound, as for STRIPS, on the monotone relaxed run. Let R be the
+        relaxed run from s_t and R' the one from s_t with the fact e = negation ^ 1 negated
+        (e taken out, negation put in), and f the first step after t that reads `negation`
+        (in a formula, a precondition or, either way, an effect's condition). Before step f,
+        R' holds only literals of R and `negation`: by induction, a step that does not read
+        `negation` tests formulas in negation normal form, which hold over R' only if over
+        R' less `negation`, a subset of R; so it fires, and each of its conditional effects
+        fires, only if it does in R, and adds only what it adds there. Take a goal literal
+        conjunct g (not `negation`; AdlRuns.goal_conjuncts) missing from R, and p the last
+        step that may make it in R' (AdlRuns._goal_producers). If p < f, R' lacks g before
+        f (R lacks it everywhere: R only grows), and no step from f on makes it: R' misses
+        the goal, and the relaxed test would say no. So the answer is that test's, without
+        the run."""
+        if self.absent and not self.candidates() >> negation & 1:
+            return False
+        if self.missing:
+            lits = self.lits
+            first = lits.first_consumer_after(negation, self.t)
+            for last, goal in self.missing:
+                if goal != negation:
+                    keyed = lits.keyed_producer.get(goal)
+                    if keyed:
+                        last = max(last, keyed.get(negation, -1))
+                    if last < first:
+                        return False
+        # the greedy run first: it holds only literals the relaxed run holds, so when it
+        # reaches the goal the relaxed run does too, and the answer is by_the_runs' either
+        # way; most questions left here are yes (miconic p05: 2,000 of 2,700), which the
+        # relaxed run could not have settled
+        if self.flipped_greedy_reaches(negation):
+            return True
+        if not self.flipped_relaxed_reaches(negation):
+            return False
+        return None
 
     def flipped_relaxed_reaches(self, negation: int) -> bool:
         """The relaxed run from s_t with the fact negated, as the literals it has more
         (`plus`) and fewer (`minus`) than the run from s_t: a step that reads the atom of
-        neither does the same in both runs, and only takes from `minus` what it adds. The
+        neither does the same in both runs, and only takes from `minus` what it adds. So the
+        run goes from one step that reads an atom of either, or makes a literal of `minus`,
+        to the next (next_reader, next_producer), and the steps in between are skipped. The
         relaxed test is monotone in the literals, so a step that reads no literal of `minus`
         is applicable if it was in the run from s_t (only its conditional effects are
-        evaluated), and one that reads none of `plus` stays inapplicable if it was."""
-        lits, t = self.lits, self.t
+        evaluated), and one that reads none of `plus` stays inapplicable if it was. Beyond
+        that, the precondition of step k over the run from s_t is read once per step k for
+        every question of step t: the literals whose removal alone would make it fail
+        (critical) and whose addition alone would make it hold (enabling), exactly, so that
+        one literal of `minus` outside the first leaves it applicable, and one of `plus`
+        outside the second leaves it inapplicable, without evaluating it."""
+        lits, t, n = self.lits, self.t, self.lits.n
         before, added, applicable = self.relaxed_before, self.relaxed_added, self.relaxed_applicable
         read_atoms, actions = lits.read_atoms, lits.actions
         plus, minus = 1 << negation, 1 << (negation ^ 1)
         differ = plus | minus
-        for k in range(t + 1, lits.n):
+        k = t + 1
+        while k < n:
+            k = min(lits.next_reader(differ, k), lits.next_producer(minus, k))
+            if k >= n:
+                break
             i = k - t - 1
             if not read_atoms[k] & differ:
                 if minus & added[i]:
@@ -340,13 +799,17 @@ class AdlStep:
                     differ = plus | minus
                     if not differ:
                         break
+                k += 1
                 continue
             plus ^= plus & before[i]
             literals = (before[i] | plus) & ~minus
             reads = actions[k].reads
-            if applicable[i] and not minus & reads:
-                after = literals | lits.relaxed_effects(k, literals)
-            elif not applicable[i] and not plus & reads:
+            if applicable[i] and (not minus & reads or self._keeps(i, k, minus & reads)):
+                if differ & actions[k].conditions:
+                    after = literals | lits.relaxed_effects(k, literals)
+                else:
+                    after = literals | added[i]
+            elif not applicable[i] and (not plus & reads or self._bars(i, k, plus & reads)):
                 after = literals
             else:
                 after = lits.relax(k, literals, memo=False)
@@ -354,7 +817,18 @@ class AdlStep:
             differ = plus | minus
             if not differ:
                 break
+            k += 1
         return lits.reaches_goal((before[-1] | plus) & ~minus)
+
+    def _keeps(self, i: int, k: int, taken: int) -> bool:
+        """Whether step k, applicable over the run from s_t, stays so with the literals
+        `taken` removed (False: evaluate it)."""
+        return _stays(self._keep_sets, self.lits, i, k, self.relaxed_before[i], taken, True)
+
+    def _bars(self, i: int, k: int, given: int) -> bool:
+        """Whether step k, inapplicable over the run from s_t, stays so with the literals
+        `given` added (False: evaluate it)."""
+        return _stays(self._bar_sets, self.lits, i, k, self.relaxed_before[i], given, False)
 
     def flipped_greedy_reaches(self, negation: int) -> bool:
         """The greedy run from s_t with the fact negated, as the atoms where its state
@@ -372,9 +846,80 @@ class AdlStep:
                     break
             if k >= lits.n or not differ:
                 return lits.reaches_goal(before[-1] ^ differ)
-            state = before[k - t - 1] ^ differ
-            applicable, clear, made = lits.result(k, state, memo=False)
+            i = k - t - 1
+            state = before[i] ^ differ
+            applicable, clear, made = self._greedy_result(i, k, differ, state)
             if applicable:
                 state = (state & ~clear) | made
-            differ = state ^ before[k - t]
+            differ = state ^ before[i + 1]
             j = k + 1
+
+    def _greedy_result(self, i: int, k: int, differ: int, state: int) -> tuple[bool, int, int]:
+        """lits.result(k, state), for `state`, which differs from the greedy run from s_t
+        before step k in the atoms of `differ`: as in that run (memoised there) when the
+        step's applicability cannot differ (its precondition is monotone in the literals: it
+        holds with those added, and with one removed that is not critical; it fails with
+        those taken away, and with one added that is not enabling, as for the relaxed run)
+        and no condition of its effects reads an atom of `differ`."""
+        lits = self.lits
+        base = self.greedy_before[i]
+        action = lits.actions[k]
+        reads = action.reads
+        known = lits.result(k, base)
+        if known[0]:
+            taken = base & differ & reads
+            if not taken or self._greedy_keeps(i, k, taken):
+                return lits.applied(k, state) if differ & action.conditions else known
+        else:
+            given = differ & ~base & reads
+            if not given or self._greedy_bars(i, k, given):
+                return known
+        return lits.result(k, state, memo=False)
+
+    def _greedy_keeps(self, i: int, k: int, taken: int) -> bool:
+        """_keeps for the greedy run from s_t before step k."""
+        return _stays(self._greedy_keep_sets, self.lits, i, k, self.greedy_before[i], taken,
+                      True)
+
+    def _greedy_bars(self, i: int, k: int, given: int) -> bool:
+        """_bars for the greedy run from s_t before step k."""
+        return _stays(self._greedy_bar_sets, self.lits, i, k, self.greedy_before[i], given,
+                      False)
+
+
+def _stays(sets: dict[tuple[int, bool], int], lits: AdlRuns, i: int, k: int, base: int,
+           changed: int, holds: bool) -> bool:
+    """Whether step k's precondition, which holds (`holds`) or fails over `base`, still does
+    with the literals `changed` taken away (holds) or added (fails), read from sets worked
+    out once per step k of a run and kept in `sets`: one literal changed, exactly (critical,
+    enabling: the literals whose removal alone fails it, whose addition alone makes it hold);
+    more, soundly (support: it holds over any set with those literals; AdlRuns.needs: it
+    fails over base and any set of literals none of which is needed)."""
+    one = not changed & (changed - 1)
+    known = sets.get((i, one))
+    if known is None:
+        if holds:
+            known = lits.critical(k, base) if one else lits.support(k, base)
+        else:
+            known = lits.enabling(k, base) if one else lits.needs(k, -1, base)
+            assert known is not None, "the precondition fails over base"
+        sets[(i, one)] = known
+    return not changed & known
+
+
+def _first_from(j: int, literals: int, masks: Sequence[int], steps_of: Sequence[list[int]],
+                keys: Iterable[int]) -> int:
+    """The first step from j on whose mask meets `literals` (len(masks): none): a scan of the
+    masks when many literals are asked, else the earliest of each key's sorted steps."""
+    n = len(masks)
+    if literals.bit_count() > _FEW:
+        while j < n and not masks[j] & literals:
+            j += 1
+        return j
+    first = n
+    for key in keys:
+        steps = steps_of[key]
+        i = bisect_left(steps, j)
+        if i < len(steps) and steps[i] < first:
+            first = steps[i]
+    return first

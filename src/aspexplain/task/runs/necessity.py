@@ -1,4 +1,4 @@
-"""Necessity: steps that are in every valid subsequence of a STRIPS plan, so never superfluous.
+"""Necessity: steps that are in every valid subsequence of a plan, so never superfluous.
 
 A step is in every valid subsequence if it is the only step that can give a literal to a
 consumer that is itself in every valid subsequence (the goal, or such a step): the only
@@ -39,8 +39,9 @@ def necessary_steps(lits: _Strips, passed: Callable[[], bool]) -> set[int]:
     step added is necessary whatever is added later, so a deadline may stop the fixpoint
     early (when `passed()` says so) and leave a smaller, still sound, set.
 
-    For STRIPS tasks only (strips.StripsRuns.necessary_steps): adl.AdlRuns takes no step as
-    necessary.
+    For STRIPS tasks (strips.StripsRuns.necessary_steps), and for ADL ones as adl._Necessity
+    reads them: `pre` what a step surely needs, `eff` what it surely makes, `achievers` every
+    step that may make a literal.
     """
     achievers = lits.achievers
     # the readers of each literal: its consumers, and the goal (at n) for a goal literal

@@ -48,6 +48,10 @@ class Numbered:
         self.pre: list[tuple[int, ...]] = []
         self.eff: list[tuple[int, ...]] = []
 
+    # a witness may be tried on the questions of steps this many before its own (reuse.py
+    # bounds it further); a semantics whose runs differ by step says less
+    reuse_reach = 1 << 30
+
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
         """(t, s_t, s_t as bits) for t = n-1 down to 0; the set is reused, so copy what you
         keep."""

@@ -68,13 +68,19 @@ class Runs(Protocol):
         goal."""
         ...
 
-    def greedy_over(self, steps: Sequence[int]) -> GreedyRuns:
-        """The greedy runs over `steps`, from many starts at once (GreedyRuns)."""
+    # how many steps after a witness's step its kept steps may be tried as a witness of
+    # another step's questions (reuse.py); 0: only the questions of its own step
+    reuse_reach: int
+
+    def greedy_over(self, steps: Sequence[int], after: int = -1) -> GreedyRuns:
+        """The greedy runs over `steps` (all after step `after`, the witness's), from many
+        starts at once (GreedyRuns)."""
         ...
 
-    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
-        """Whether the greedy run over `steps` from `start` reaches the goal, and the start
-        literals it read before anything overwrote them."""
+    def greedy_reads(self, start: int, steps: Iterable[int], after: int = -1
+                     ) -> tuple[bool, int]:
+        """Whether the greedy run over `steps` (all after step `after`) from `start` reaches
+        the goal, and the start literals it read before anything overwrote them."""
         ...
 
     def necessary_steps(self, passed: Callable[[], bool]) -> set[int]:

@@ -258,11 +258,12 @@ class StripsRuns(Numbered):
         first = min(read, self.n)
         return first, (trace.before(first) & ~(1 << fact)) | 1 << negation
 
-    def greedy_over(self, steps: Sequence[int]) -> GreedyRuns:
+    def greedy_over(self, steps: Sequence[int], after: int = -1) -> GreedyRuns:
         """The greedy runs over `steps`, many at once (traces.greedy_over)."""
         return greedy_over(self, steps)
 
-    def greedy_reads(self, start: int, steps: Iterable[int]) -> tuple[bool, int]:
+    def greedy_reads(self, start: int, steps: Iterable[int], after: int = -1
+                     ) -> tuple[bool, int]:
         """Whether the greedy run over `steps` from `start` reaches the goal, and the start
         literals (as bits) it read before anything overwrote them. From a start that agrees
         with `start` on those, the steps it ran are applicable in turn and do the same."""

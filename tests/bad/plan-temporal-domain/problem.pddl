@@ -1,0 +1,5 @@
+(define (problem door-temporal-1)
+  (:domain door-temporal)
+  (:objects office lab - location)
+  (:init (at office) (protected) (connected office lab))
+  (:goal (and (at lab) (protected))))

@@ -1,0 +1,5 @@
+(define (problem serve-coke)
+  (:domain coke)
+  (:objects coke - drink)
+  (:init)
+  (:goal (served coke)))

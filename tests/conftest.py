@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import os
+import signal
 import subprocess
 import sys
 from collections.abc import Callable, Iterator
@@ -88,6 +89,16 @@ def no_clingo_messages(caplog: pytest.LogCaptureFixture) -> Iterator[None]:
     yield
     messages = [r.getMessage() for r in caplog.records if r.name == "aspexplain.clingo"]
     assert not messages, f"clingo reported: {messages}"
+
+
+@pytest.fixture(autouse=True)
+def sigint_left_as_it_was() -> Iterator[None]:
+    """A test (or the code it calls in this process) that left SIGINT ignored would make a
+    later test's children start with Ctrl-C ignored (test_signals.py): fail the test that
+    did it, not the one that finds it."""
+    handler = signal.getsignal(signal.SIGINT)
+    yield
+    assert signal.getsignal(signal.SIGINT) == handler, "SIGINT's handler was left changed"
 
 
 T = TypeVar("T")

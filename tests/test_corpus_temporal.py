@@ -18,6 +18,10 @@ from reference import assert_agrees_temporal
 
 TRIPLES = temporal_triples()
 BRUTE_FORCE_MAX_STEPS = 9  # the reference tries every subset of the later steps (10: 45 s)
+# the domains whose short plans are checked against the reference, 10 s each: overlapping
+# actions and invariants (match-cellar), a duration from a static function (driverlog-time),
+# concurrent rovers; the other domains' agreement is the differential test's and witnesses'
+BRUTE_FORCE_DOMAINS = ("match-cellar", "driverlog-time", "rovers-time-simple")
 needs_corpus_temporal = pytest.mark.skipif(
     not TRIPLES, reason=f"no temporal corpus at {CORPUS_TEMPORAL}")
 
@@ -41,7 +45,8 @@ def test_temporal_plan_validates_and_is_explained_completely(triple: Triple) -> 
 
 
 @needs_corpus_temporal
-@pytest.mark.parametrize("triple", [t for t in TRIPLES if t.length <= BRUTE_FORCE_MAX_STEPS],
+@pytest.mark.parametrize("triple", [t for t in TRIPLES if t.length <= BRUTE_FORCE_MAX_STEPS
+                                    and t.name.split("/")[0] in BRUTE_FORCE_DOMAINS],
                          ids=lambda t: t.name)
 def test_short_temporal_plans_equal_brute_force(triple: Triple) -> None:
     loaded = load(triple.domain, triple.problem, triple.plan)

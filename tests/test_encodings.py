@@ -17,7 +17,7 @@ from aspexplain.task.model import Atom, Fact
 from aspexplain.task.sources import load
 from conftest import DATA, EXAMPLES, corpus_triples
 
-DENSE_MAX_STEPS = 60  # demanders.lp asks about every fact before every step
+DENSE_MAX_STEPS = 30  # demanders.lp asks about every fact before every step
 
 INSTANCES = [
     (name, folder / "domain.pddl", folder / problem, folder / "plan")

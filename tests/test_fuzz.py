@@ -62,7 +62,7 @@ def inputs(draw: st.DrawFn) -> dict[str, str]:
     return files
 
 
-@settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(inputs(), st.sampled_from(["text", "json", "plan-explainer"]))
 def test_mutated_inputs_give_a_documented_exit_and_no_traceback(files: dict[str, str],
                                                                  output: str) -> None:

@@ -11,7 +11,10 @@ from aspexplain.task.sources import load
 from aspexplain.task.validate import validate
 from conftest import CORPUS_LARGE, Triple, corpus_triples
 
-TRIPLES = corpus_triples(CORPUS_LARGE)
+# each domain's first and last (longest) plan: the ones between repeat the same check at a
+# size in between (all of them: `python benchmarks/run.py --only large`)
+TRIPLES = [t for t in corpus_triples(CORPUS_LARGE)
+           if t.name.endswith("/p01") or t.name in ("hanoi/p03", "visitall/p04")]
 TIME_LIMIT = 5.0  # seconds of search per triple; what is left is listed as undecided
 
 

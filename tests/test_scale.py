@@ -17,7 +17,7 @@ from reference import Reference
 sys.path.insert(0, str(REPO / "benchmarks"))
 from families import doors, paper_demanders, random_3cnf, sat_reduction, satisfiable
 
-EXACTNESS_MAX_STEPS = 60
+EXACTNESS_MAX_STEPS = 30  # longer: the benchmark's exactness part
 TRIPLES = corpus_triples()
 
 
@@ -29,13 +29,8 @@ def test_fast_path_equals_plain_asp_search(triple: Triple) -> None:
     assert explain_task(task) == explain_task(task, shortcuts=False)
 
 
-@needs_corpus()
-@pytest.mark.parametrize("triple", [t for t in TRIPLES if t.length > EXACTNESS_MAX_STEPS],
-                         ids=lambda t: t.name)
-def test_long_corpus_plans_are_explained_completely(triple: Triple) -> None:
-    explanation = explain_task(load(triple.domain, triple.problem, triple.plan).task)
-    assert explanation.complete
-    assert len(explanation.explanations) >= triple.length
+# that the long corpus plans are explained completely, test_witness.py's corpus test asserts
+# as it explains each of them (explaining them twice was a tenth of the suite)
 
 
 @pytest.mark.parametrize("seed", range(12))

@@ -23,7 +23,7 @@ PUBLISHED_DOOR = DATA / "door-as-published"
 WHY_RUNS = {run: (EXAMPLES / folder, problem, expected)
             for run, (folder, problem, expected) in RUNS.items()}
 WHY_RUNS["door-as-published"] = (PUBLISHED_DOOR, "problem.pddl", "expected")
-MINIMIZE_MAX_STEPS = 60  # the corpus plans minimized by the tests
+MINIMIZE_MAX_STEPS = 30  # the corpus plans minimized by the tests (longer: the benchmark's)
 
 
 def inputs(run: str) -> list[str]:

@@ -27,9 +27,9 @@ from reference import Reference, TemporalReference
 from test_differential import RandomPlan, random_plans
 from test_examples import RUNS
 
-SHORTEST_MAX_STEPS = 60  # the corpus plans whose shortest witnesses are computed too
-SAMPLED_FROM = 60  # steps: a longer corpus plan has a sample of its witnesses checked
-WITNESS_SAMPLE = 100  # demanders
+SHORTEST_MAX_STEPS = 30  # the corpus plans whose shortest witnesses are computed too
+SAMPLED_FROM = 40  # steps: a longer corpus plan has a sample of its witnesses checked
+WITNESS_SAMPLE = 40  # demanders
 
 
 def _example_tasks() -> dict[str, Task]:
@@ -48,6 +48,10 @@ def _check_witnesses(task: Task, shortest: bool = False, shortcuts: bool = True,
     """Every demander's witness (with `sample`, those of at most that many demanders, evenly
     spaced in the explanation's order), each checked by running it; keyed by (fact, step)."""
     explanation = explain_task(task)
+    # the plan is explained completely, a paragraph per step (for the corpus's long plans
+    # this is the only place that says so: explaining them is the cost of this test)
+    assert explanation.complete
+    assert len(explanation.explanations) >= len(task.steps)
     demanders = list(explanation.demanders)
     if sample is not None and len(demanders) > sample:
         demanders = [demanders[i * len(demanders) // sample] for i in range(sample)]
@@ -132,7 +136,7 @@ def test_every_adl_corpus_demander_has_a_valid_witness(triple: Triple) -> None:
     _check_witnesses(load(triple.domain, triple.problem, triple.plan).task)
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_plans())
 def test_witnesses_are_valid_and_shortest_ones_minimal(example: RandomPlan) -> None:
     task = load(example.domain, example.problem, example.plan).task

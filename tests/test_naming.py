@@ -57,6 +57,9 @@ def test_the_issues_examples() -> None:
     assert action_template("drive-truck", 3) == "driving truck {0} {1} {2}"
     assert action_template("pick-up", 1) == "picking up {0}"
     assert action_template("up", 2) == "going up {0} {1}"  # miconic
+    assert action_template("takeoff", 3) == "taking off {0} {1} {2}"  # airport, once "takeoffing"
+    assert action_template("ClosePassby", 0) == "passing by closely"  # proxemics
+    assert action_template("base-left", 1) == "moving base left {0}"  # tidybot
     assert predicate_template("served", 1) == "{0} being served"
     assert predicate_template("served", 1, positive=False) == "{0} not being served"
     assert predicate_template("clear", 1) == "{0} being clear"
@@ -65,29 +68,39 @@ def test_the_issues_examples() -> None:
     assert words("COKE") == ["coke"]
     assert words("INFRIDGE") == ["in", "fridge"]
     assert words("ontable") == ["on", "table"]
+    assert words("instrument") == ["instrument"]  # once "in strument"
+    assert words("includes") == ["includes"]
     assert words("attached") == ["attached"]
 
 
 @pytest.mark.parametrize(("name", "arity", "true", "false"), [
-    ("holding", 1, "holding {0}", "not holding {0}"),
-    ("handempty", 0, "handempty", "not handempty"),
+    ("holding", 1, "{0} being held", "{0} not being held"),  # blocks: a subject, as a state
+    ("handempty", 0, "the hand being empty", "the hand not being empty"),
     ("package", 1, "{0} being a package", "{0} not being a package"),
     ("airport", 1, "{0} being an airport", "{0} not being an airport"),
     ("in-city", 2, "{0} being in city {1}", "{0} not being in city {1}"),
     ("at-robby", 1, "robby being at {0}", "robby not being at {0}"),
-    ("carry", 2, "carrying {0} {1}", "not carrying {0} {1}"),
-    ("have_image", 3, "{0} having image {1} {2}", "{0} not having image {1} {2}"),
-    ("can_traverse", 3, "{0} being able to traverse {1} {2}",
-     "{0} not being able to traverse {1} {2}"),
-    ("supports", 2, "{0} supports {1}", "{0} does not support {1}"),
+    ("carry", 2, "{0} being carried by {1}", "{0} not being carried by {1}"),  # gripper
+    ("lifting", 2, "{0} lifting {1}", "{0} not lifting {1}"),  # depot: hoist0 lifting crate1
+    ("have_image", 3, "{0} having an image of {1} with {2}",
+     "{0} not having an image of {1} with {2}"),
+    ("can_traverse", 3, "{0} being able to traverse from {1} to {2}",
+     "{0} not being able to traverse from {1} to {2}"),
+    ("supports", 2, "{0} supporting {1}", "{0} not supporting {1}"),  # as the other gerunds
+    ("calibrated", 2, "{0} being calibrated for {1}", "{0} not being calibrated for {1}"),
     ("at_lander", 2, "{0} being at {1}", "{0} not being at {1}"),
     ("calibration_target", 2, "the calibration target of {0} being {1}",
      "the calibration target of {0} not being {1}"),
-    ("at", 1, "being at {0}", "not being at {0}"),  # termes
+    ("at", 1, "the agent being at {0}", "the agent not being at {0}"),  # termes
     ("IS-DEPOT", 1, "{0} being a depot", "{0} not being a depot"),
+    ("instrument", 1, "{0} being an instrument", "{0} not being an instrument"),  # satellite
+    ("violation", 0, "there being a violation", "there being no violation"),  # proxemics
+    ("objscheduled", 0, "the object being scheduled", "the object not being scheduled"),
     # miconic's names
     ("origin", 2, "the origin of {0} being {1}", "the origin of {0} not being {1}"),
-    ("lift-at", 1, "lift being at {0}", "lift not being at {0}"),
+    ("destin", 2, "the destination of {0} being {1}", "the destination of {0} not being {1}"),
+    ("no-access", 2, "{0} having no access to {1}", "{0} having access to {1}"),
+    ("lift-at", 1, "the lift being at {0}", "the lift not being at {0}"),
     ("going_up", 1, "{0} going up", "{0} not going up"),
     ("boarded", 1, "{0} being boarded", "{0} not being boarded"),
 ])
@@ -208,11 +221,12 @@ def test_every_default_phrase_holds_each_argument_once(name: str, arity: int,
         assert template.strip() == template and "  " not in template
 
 
-def test_a_verb_in_the_third_person_negates_by_its_base_form() -> None:
+def test_a_verb_in_the_third_person_reads_as_its_gerund() -> None:
+    """`owns` was "{0} does not own {1}": a finite verb among the "-ing" phrases of a list."""
     from aspexplain.words.naming import predicate_template
 
-    assert predicate_template("owns", 2, False) == "{0} does not own {1}"
-    assert predicate_template("has", 2, False) == "{0} does not have {1}"
+    assert predicate_template("owns", 2, False) == "{0} not owning {1}"
+    assert predicate_template("has", 2, False) == "{0} not having {1}"
     assert predicate_template("S", 2, False) == "the s of {0} not being {1}"
 
 
@@ -229,7 +243,7 @@ def test_a_name_of_separators_only_is_its_own_word() -> None:
     assert words("_") == ["_"] and words("-_") == ["-_"]
     assert action_template("_", 1) == "_ {0}"
     assert predicate_template("__", 1) == "{0} being __"
-    assert predicate_template("__", 0, False) == "not __"
+    assert predicate_template("__", 0, False) == "it not being __"
 
 
 def test_an_action_and_a_predicate_named_by_separators_are_explained(tmp_path: Path) -> None:

@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -19,6 +21,7 @@ from hypothesis import strategies as st
 from aspexplain.words.lexicon import check_phrase
 from aspexplain.words.naming import action_template, gerund, predicate_template, words
 from conftest import CORPUS, DATA, EXAMPLES, REPO, run_cli
+from names_table import SOURCES, domain_rows, read_table
 from test_examples import RUNS
 
 DEFAULT_WORDING = DATA / "default-wording"
@@ -263,3 +266,51 @@ def test_an_action_and_a_predicate_named_by_separators_are_explained(tmp_path: P
     again = run_cli("explain", str(tmp_path))
     assert again.returncode == 0, again.stderr
     assert again.stdout == explained.stdout
+
+
+def test_names_table_gives_each_name_its_phrase() -> None:
+    """tests/data/default-wording/names.tsv: every predicate and action name of the corpus,
+    corpus-adl and example domains with its phrase, recomputed from the table alone (so it
+    runs without ../shared). Rewrite it with `python tests/names_table.py` and read the diff."""
+    rows = read_table()
+    assert len(rows) > 300
+    changed = [(row.domain, row.name, held, row.phrases()) for row, held in rows
+               if row.phrases() != held]
+    assert not changed, changed[:10]
+
+
+@pytest.mark.parametrize("source", sorted(SOURCES))
+def test_names_table_holds_every_name_of_its_domains(source: str) -> None:
+    folder = SOURCES[source]
+    if not any(folder.glob("*/domain.pddl")):
+        pytest.skip(f"no {source} at {folder}")
+    held = [row for row, _ in read_table() if row.source == source]
+    assert held == domain_rows(source, folder)
+
+
+def test_names_table_phrases_have_a_subject() -> None:
+    """The issue's faults stay gone: no fact phrase starts with "not" or a bare gerund (no
+    subject), none says "being no" or "not .. not", and none is its action's phrase."""
+    for row, (true, false) in read_table():
+        if row.kind != "predicate":
+            continue
+        for phrase in (true, false):
+            first = phrase.split()[0]
+            assert first not in ("not", "being", "having") and not first.endswith("ing"), row
+            assert "being no " not in phrase and phrase.count("not ") < 2, row
+    actions = {(row.domain, row.phrases()[0].split()[0]) for row, _ in read_table()
+               if row.kind == "action"}
+    assert not [row for row, (true, _) in read_table()
+                if row.kind == "predicate" and (row.domain, true.split()[0]) in actions]
+
+
+def test_a_glued_name_loads_the_segmenter_only_when_needed() -> None:
+    """Names the tables know never import wordninja (it takes 0.7 s); an unknown glued one
+    does, in a fresh interpreter."""
+    code = ("import sys\nfrom aspexplain.words.naming import predicate_template as p\n"
+            "p('handempty', 0); p('instrument', 1); p('communicated_soil_data', 1)\n"
+            "before = 'wordninja' in sys.modules\n"
+            "print(before, p('objscheduled', 0), p('truckloaded', 1), 'wordninja' in sys.modules)")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
+    assert result.stdout == "False the object being scheduled {0} being truck loaded True\n"

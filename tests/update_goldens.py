@@ -1,6 +1,9 @@
 """Regenerate the golden outputs: run deliberately, then review the diff like code.
 
     python tests/update_goldens.py
+
+It also rewrites tests/data/default-wording/names.tsv, the table of every corpus and example
+name with its default phrase (tests/names_table.py; read its diff too).
 """
 
 from __future__ import annotations
@@ -10,6 +13,7 @@ import tempfile
 from pathlib import Path
 
 from conftest import EXAMPLES, REPO, run_cli
+from names_table import write_table
 from test_examples import RUNS, golden_args, summary_golden
 from test_focus import FOCUS, FOCUS_RUNS
 from test_naming import (
@@ -100,7 +104,9 @@ def _plans() -> bool:
 
 
 def _default_wording() -> int:
-    """The examples without their lexicons, corpus paragraphs, starter lexicons."""
+    """The examples without their lexicons, corpus paragraphs, starter lexicons, the table
+    of names."""
+    print(f"wrote {write_table().relative_to(REPO)}")
     for run in RUNS:
         with tempfile.TemporaryDirectory() as folder:
             if not _write(without_lexicon(run, Path(folder)), DEFAULT_WORDING / f"{run}.txt"):

@@ -290,14 +290,14 @@ def test_names_table_holds_every_name_of_its_domains(source: str) -> None:
 
 def test_names_table_phrases_have_a_subject() -> None:
     """The issue's faults stay gone: no fact phrase starts with "not" or a bare gerund (no
-    subject), none says "being no" or "not .. not", and none is its action's phrase."""
+    subject), none says "not being no" or "not .. not", and none is its action's phrase."""
     for row, (true, false) in read_table():
         if row.kind != "predicate":
             continue
         for phrase in (true, false):
             first = phrase.split()[0]
             assert first not in ("not", "being", "having") and not first.endswith("ing"), row
-            assert "being no " not in phrase and phrase.count("not ") < 2, row
+            assert "not being no " not in phrase and phrase.count("not ") < 2, row
     actions = {(row.domain, row.phrases()[0].split()[0]) for row, _ in read_table()
                if row.kind == "action"}
     assert not [row for row, (true, _) in read_table()

@@ -94,7 +94,7 @@ def test_the_issues_examples() -> None:
     ("at_lander", 2, "{0} being at {1}", "{0} not being at {1}"),
     ("calibration_target", 2, "the calibration target of {0} being {1}",
      "the calibration target of {0} not being {1}"),
-    ("at", 1, "the agent being at {0}", "the agent not being at {0}"),  # termes
+    ("at", 1, "the robot being at {0}", "the robot not being at {0}"),  # termes
     ("IS-DEPOT", 1, "{0} being a depot", "{0} not being a depot"),
     ("instrument", 1, "{0} being an instrument", "{0} not being an instrument"),  # satellite
     ("violation", 0, "there being a violation", "there being no violation"),  # proxemics

@@ -32,9 +32,9 @@ not "camera0 supports high_res"). The rules, in order (each a phrase template wi
     being no violation`); a noun then a state has the noun as subject (`handempty` -> `the
     hand being empty`, `chairInOffice` -> `the chair being in the office`, `objscheduled` ->
     `the object being scheduled`); a participle then a noun, the noun (`servedDrink` -> `the
-    drink having been served`); a place, a verb or "has" the agent (`inLab` -> `the agent
-    being in the lab`, `moving` -> `the agent moving`, `has-block` -> `the agent having a
-    block`); a lone state reads with "it" (`open` -> `it being open`, `on` -> `it being on`);
+    drink having been served`); a place, a verb or "has" the robot's, as in counterfactual.py
+    (`inLab` -> `the robot being in the lab`, `moving` -> `the robot moving`, `has-block` ->
+    `the robot having a block`); a lone state reads with "it" (`open` -> `it being open`);
   - "have .."/"has ..": `{0} having a .. of {1}` (`r1 having a rock analysis of w1`), but a
     value noun takes its value directly (`has-type` -> `{0} having type {1}`); "can ..":
     `{0} being able to ..`, with a move from `{1}` to `{2}` (`can_traverse`);
@@ -49,7 +49,7 @@ not "camera0 supports high_res"). The rules, in order (each a phrase template wi
   - a participle: `{0} being calibrated for {1}` (its preposition from PARTICIPLE_PREPOSITIONS,
     else "by"); a participle then nouns names a property (`communicated_soil_data` -> `the
     soil data of {0} being communicated`);
-  - prepositions: `at p1` -> `the agent being at p1` (one argument: whoever acts is there);
+  - prepositions: `at p1` -> `the robot being at p1` (one argument: whoever acts is there);
     `{0} being on {1}`; "at X": `{0} being at {1}` (`at_lander ?x ?y`: X names the first
     argument's type) or, with one argument, X is there (`at-robby rooma` -> `robby being at
     rooma`, `lift-at f1` -> `the lift being at f1`); "X of": `{0} being the door of {1}`;
@@ -377,18 +377,18 @@ def _being(positive: bool) -> str:
 
 def _nullary(parts: list[str], positive: bool) -> str:
     """A fact without arguments: `violation` -> `there being a violation`, `inLab` -> `the
-    agent being in the lab`, `servedDrink` -> `the drink having been served`, `chairInOffice`
+    robot being in the lab`, `servedDrink` -> `the drink having been served`, `chairInOffice`
     -> `the chair being in the office`, `labOpen` -> `the lab being open`."""
     being = _being(positive)
     first, last = parts[0], parts[-1]
     if first in ("have", "has") and len(parts) > 1:
-        return f"the agent {'having' if positive else 'not having'} {_a(parts[1:])}"
+        return f"the robot {'having' if positive else 'not having'} {_a(parts[1:])}"
     if all(_is_noun(part) for part in parts):
         return f"there being {_a(parts) if positive else 'no ' + _escape(' '.join(parts))}"
     if first in PREPOSITIONS and len(parts) > 1:
-        return f"the agent {being} {first} {_place(parts[1:])}"
+        return f"the robot {being} {first} {_place(parts[1:])}"
     if is_gerund(first):
-        return f"the agent {_not(positive)}{_escape(' '.join(parts))}"
+        return f"the robot {_not(positive)}{_escape(' '.join(parts))}"
     if _is_participle(first) and len(parts) > 1 and all(_is_noun(p) for p in parts[1:]):
         having = "having" if positive else "not having"
         return f"{_the(parts[1:])} {having} been {first}"
@@ -497,7 +497,7 @@ def _fact(parts: list[str], arity: int, positive: bool, said_is: bool) -> str:
     if _is_participle(first):
         return _participle(parts, arity, positive)
     if arity == 1 and text in PREPOSITIONS:  # `at ?p`: whoever acts is at {0}
-        return f"the agent {being} {text} {{0}}"
+        return f"the robot {being} {text} {{0}}"
     if first == "at" and rest and arity <= 2:
         if arity == 1:
             return f"{_the(rest)} {being} at {{0}}"

@@ -90,7 +90,7 @@ def test_init_alone_fulfilling_the_goal_gets_a_closing_paragraph() -> None:
     problem = "(define (problem x) (:domain d) (:init (p)) (:goal (and (p) (q))))"
     entries = aspexplain.explain(domain, problem, "(a)").explanations
     assert [(e.step, e.action) for e in entries] == [(0, "(a)"), (1, "goal")]
-    assert entries[1].text == "P holds initially and fulfills the goal."
+    assert entries[1].text == "There being a p holds initially and fulfills the goal."
 
 
 def test_default_words_from_names() -> None:
@@ -153,7 +153,7 @@ def test_lexicon_beside_the_domain_is_found_and_can_be_overridden(tmp_path: Path
                                EXAMPLES / "coke" / "problem.pddl", EXAMPLES / "coke" / "plan",
                                lexicon=lexicon)
     assert given.explanations[1].text.startswith("Handing over coke results in coke not being in "
-                                                      "fridge")
+                                                      "the fridge")  # inFridge by default
 
 
 def _door_past_its_deadline(monkeypatch: pytest.MonkeyPatch) -> aspexplain.Explanation:

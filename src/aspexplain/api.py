@@ -6,7 +6,7 @@ from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from decimal import Decimal
 from pathlib import Path
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from aspexplain.deadline import (
     SECONDS_PER_DEMANDER,
@@ -30,7 +30,6 @@ from aspexplain.explanation import (
     Scheduled,
     StepSpan,
 )
-from aspexplain.planning.planner import Planned
 from aspexplain.solve import solver
 from aspexplain.solve.instance import instance_facts
 from aspexplain.solve.plan_uses import temporal_support_facts
@@ -41,7 +40,11 @@ from aspexplain.task.timeline import Timeline, shown_time
 from aspexplain.task.validate import validate
 from aspexplain.words.lexicon import LEXICON_NAME, Lexicon, load_lexicon
 from aspexplain.words.paragraphs import step_causal_explanations, step_explanations
-from aspexplain.words.whynot import WhyNot
+
+if TYPE_CHECKING:  # planning and whynot's words are imported by the calls that use them:
+    # an explain of a small plan starts without them (issue 24's start-up figure)
+    from aspexplain.planning.planner import Planned
+    from aspexplain.words.whynot import WhyNot
 
 
 def _producer(raw: int) -> Producer:

@@ -174,12 +174,14 @@ def refuse_temporal(arguments: argparse.Namespace, loaded: Loaded) -> None:
     """plan and whynot plan sequentially only: a temporal domain is refused in one line (exit
     2) before anything else, its plan not even checked; explain, report and why without a plan
     are refused by planned_loaded."""
+    if arguments.command not in ("plan", "whynot"):
+        return  # and the planning stage is not imported: explain's start-up stays as it was
     from aspexplain.planning.reachable import WHYNOT_SEQUENTIAL
     from aspexplain.planning.reachable import refuse_temporal as refuse
 
     if arguments.command == "plan":
         refuse(loaded.domain)
-    elif arguments.command == "whynot":
+    else:
         refuse(loaded.domain, WHYNOT_SEQUENTIAL)
 
 

@@ -294,7 +294,7 @@ def test_report_has_a_goal_section_when_init_alone_fulfills_part_of_the_goal() -
     problem = "(define (problem g1) (:domain g) (:init (a))\n  (:goal (and (a) (b))))"
     html = _report(domain, problem, "(make-b)")
     section = html.split('<section class="step" id="step-goal" data-node="goal">', 1)[1]
-    assert '<p class="text">A holds initially and fulfills the goal.</p>' in section
+    assert '<p class="text">There being an a holds initially and fulfills the goal.</p>' in section
     assert [node["data-node"] for node in _parse(html).nodes] == ["init", "0", "goal"]
 
 

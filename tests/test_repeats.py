@@ -46,12 +46,13 @@ def test_every_producer_is_a_link_but_one_sentence_per_fact_and_consumer() -> No
     assert 4 in explanation.superfluous_steps
     assert explanation.explanations[4].text == (
         "Toggling is not needed: the plan reaches the goal without it. Toggling (steps 0–5) "
-        "results in on, which enables finishing.")
+        "results in it being on, which enables finishing.")
     task = load(DOMAIN, PROBLEM, toggles(6)).task
     full = explanations(explanation, task, Lexicon(), detail="full")
-    assert full[4].text == ("Not done holds initially and requires toggling. Toggling (steps "
-                            "0–3) results in on, which requires toggling (step 4). Toggling "
-                            "(steps 0–5) results in on, which enables finishing.")
+    assert full[4].text == ("It not being done holds initially and requires toggling. Toggling "
+                            "(steps 0–3) results in it being on, which requires toggling (step "
+                            "4). Toggling (steps 0–5) results in it being on, which enables "
+                            "finishing.")
 
 
 def test_no_sentence_repeats_within_a_paragraph() -> None:

@@ -153,8 +153,21 @@ def paths_taken(request: pytest.FixtureRequest) -> PathsTaken:
     return PathsTaken(request.node.name)
 
 
+def pytest_sessionfinish(session: pytest.Session) -> None:
+    """Under pytest-xdist (the README's `-n auto`), a worker hands its reports to the
+    controller, which prints them: without this they were lost with the worker."""
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:
+        workeroutput["paths_taken"] = list(PathsTaken.reports)
+
+
+@pytest.hookimpl(optionalhook=True)  # an xdist hook: unknown when xdist is not installed
+def pytest_testnodedown(node: object, error: object) -> None:
+    PathsTaken.reports.extend(getattr(node, "workeroutput", {}).get("paths_taken", []))
+
+
 def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter) -> None:
     if PathsTaken.reports:
         terminalreporter.section("paths taken by the random cases")
-        for line in PathsTaken.reports:
+        for line in sorted(PathsTaken.reports):
             terminalreporter.write_line(line)

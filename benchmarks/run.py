@@ -605,7 +605,9 @@ def report(folder: Path) -> None:
               f"report {report_s:.2f} s ({report_mb} MB, exit {report_code}); ratio "
               f"{report_s / text_s:.2f}; report {size / 2**20:.2f} MiB", flush=True)
         if report_code == 0:
-            report_in_browser(page)
+            door = Path(scratch) / "door.html"
+            run_cli("report", str(REPO / "examples" / "door"), "-o", str(door))
+            report_in_browser(page, door)
 
 
 # the milliseconds from an event dispatched in the page to the frame after the one it paints
@@ -633,13 +635,26 @@ REPORT_CLICKS = (100, 400, 700, 900, 1100)
 REPORT_LOADS = 3  # fresh browsers that load the page; ready is their median
 
 
-def report_in_browser(page_file: Path) -> None:
+def _mouse_clicks(page: Any, steps: list[int]) -> list[float]:
+    """Milliseconds of playwright's click on each step's box, to the frame after it."""
+    times = []
+    for step in steps:
+        started = time.perf_counter()
+        page.click(f'#timeline .node[data-node="{step}"]')
+        page.evaluate(_FRAMES)
+        times.append(1000 * (time.perf_counter() - started))
+    return times
+
+
+def report_in_browser(page_file: Path, floor_file: Path | None = None) -> None:
     """Visitall p06's report in headless Chromium: the milliseconds from navigation to the
     first frame after the load event (ready, the median of REPORT_LOADS fresh browsers), and
     from a click on a step's box (an event in the page; and by playwright's mouse, which
     scrolls the box into view and moves there first, 50 steps earlier), an arrow key and a
     search (a step number, an action's text) to the frame that shows it; each the median (and
-    maximum) of the steps of REPORT_CLICKS."""
+    maximum) of the steps of REPORT_CLICKS. With `floor_file` (the door's report: three
+    steps), the mouse click there too, the same number of times: what playwright's own
+    checks, scrolling and round trips cost where the page has almost nothing to do."""
     sys.path.insert(0, str(REPO / "tests"))
     from browser import browser_page, why_no_browser
 
@@ -664,10 +679,8 @@ def report_in_browser(page_file: Path) -> None:
         for step in REPORT_CLICKS:
             box = f'#timeline .node[data-node="{step}"] rect'
             timed["click"].append(page.evaluate(_REPAINT, [box, "click", ""]))
-            started = time.perf_counter()  # as a user clicks: the mouse moves there first
-            page.click(f'#timeline .node[data-node="{step - 50}"]')
-            page.evaluate(_FRAMES)
-            timed["mouse click"].append(1000 * (time.perf_counter() - started))
+            # as a user clicks: the mouse moves there first
+            timed["mouse click"] += _mouse_clicks(page, [step - 50])
             timed["arrow key"].append(page.evaluate(_REPAINT, ["document", "key", "ArrowRight"]))
             action = actions[step + 1].split(" ", 1)[1].removesuffix(" (superfluous)")
             for name, query in (("search (number)", str(step)), ("search (text)", action)):
@@ -680,6 +693,13 @@ def report_in_browser(page_file: Path) -> None:
             said.append(f"{name} median {statistics.median(values):.0f} ms "
                         f"(max {max(values):.0f})")
     print("visitall p06 report in headless Chromium: " + "; ".join(said), flush=True)
+    if floor_file is not None and floor_file.is_file():
+        with browser_page() as page:
+            page.goto(floor_file.as_uri(), wait_until="load")
+            page.evaluate(_READY)
+            floor = _mouse_clicks(page, [i % 3 for i in range(len(REPORT_CLICKS))])
+        print(f"the same mouse click on the door's report (3 steps), playwright's floor: median "
+              f"{statistics.median(floor):.0f} ms (max {max(floor):.0f})", flush=True)
 
 
 def exactness(folder: Path, limit: float) -> None:

@@ -191,13 +191,23 @@
   const unplaced = document.getElementById("all-steps");
   const unplacedSections = unplaced ? JSON.parse(unplaced.textContent) : [];
   let placed = 0;
-  function placeSome() {
-    const until = Math.min(unplacedSections.length, placed + 60);
-    steps.insertAdjacentHTML("beforeend", unplacedSections.slice(placed, until).join(""));
-    placed = until;
+  // while the page is idle, a few sections at a time: a click, a hover or a key that comes
+  // meanwhile never waits behind a batch of sections (with setTimeout, batches of 60 made
+  // the first interactions after the load wait 200-400 ms on a 1,130-step plan)
+  const PLACED_AT_ONCE = 10;
+  function placeSome(deadline) {
+    do {
+      const until = Math.min(unplacedSections.length, placed + PLACED_AT_ONCE);
+      steps.insertAdjacentHTML("beforeend", unplacedSections.slice(placed, until).join(""));
+      placed = until;
+    } while (placed < unplacedSections.length && deadline.timeRemaining() > 4);
     const section = selected === null ? null : document.getElementById("step-" + selected);
     section?.classList.add("selected");
-    if (placed < unplacedSections.length) setTimeout(placeSome, 0);
+    if (placed < unplacedSections.length) placeLater();
+  }
+  function placeLater() {
+    if (window.requestIdleCallback) requestIdleCallback(placeSome, { timeout: 500 });
+    else setTimeout(() => placeSome({ timeRemaining: () => 0 }), 0);
   }
   // a step's section, made from its markup when it is not in the page yet
   const sectionHolder = document.createElement("div");
@@ -468,7 +478,7 @@
   })();
   draw();
   overview.paint();
-  if (unplacedSections.length) setTimeout(placeSome, 0);
+  if (unplacedSections.length) placeLater();
   const asked = decodeURIComponent(location.hash.replace(/^#step-/, ""));
   if (boxOf.has(asked)) select(asked, true);
 })();

@@ -395,6 +395,8 @@ def _nullary(parts: list[str], positive: bool) -> str:
     inner = [i for i, part in enumerate(parts) if i and part in PREPOSITIONS]
     if inner and all(_is_noun(part) for part in parts[:inner[0]]):
         split = inner[0]
+        if split == len(parts) - 1:  # `lightOn`, `aIn`: the preposition says where it is
+            return f"{_the(parts[:split])} {being} {parts[split]}"
         return f"{_the(parts[:split])} {being} {parts[split]} {_place(parts[split + 1:])}"
     if len(parts) > 1 and _is_state(last) and all(_is_noun(part) for part in parts[:-1]):
         return f"{_the(parts[:-1])} {being} {last}"

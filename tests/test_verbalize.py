@@ -29,9 +29,11 @@ def test_blocks_without_lexicon_matches_golden() -> None:
     assert result.stdout == BLOCKS_GOLDEN.read_text()
 
 
-# --detail brief, one sentence per step (issue 23): the door, coke and a gripper plan
+# --detail brief, one sentence per step (issue 23): the door, coke, a gripper plan, and the
+# temporal door (brief names facts, not snaps, so it reads the same for durative actions)
 BRIEF = DATA / "brief"
 BRIEF_RUNS = {"door": [str(DOOR)], "coke": [str(EXAMPLES / "coke")],
+              "door-temporal": [str(EXAMPLES / "door-temporal")],
               "gripper-p01": [str(CORPUS / "gripper" / name)
                               for name in ("domain.pddl", "p01.pddl", "p01.plan")]}
 

@@ -161,13 +161,12 @@ def starter(arguments: argparse.Namespace, stdin: TextIO | None) -> tuple[str, l
 def ordered(arguments: argparse.Namespace, explanation: Explanation, loaded: Loaded,
             lexicon: Lexicon) -> Explanation:
     """The explanation with its paragraphs in --order, --detail and --static (before --why
-    adds to them); a temporal plan is worded in full, so other details are refused."""
+    adds to them); a temporal plan's paragraphs say every fact, so --static is refused."""
     if arguments.links == "causal":
         return explanation
-    if loaded.task.temporal and (arguments.detail == "brief" or arguments.static):
-        option = "--static" if arguments.static else f"--detail {arguments.detail}"
-        arguments.command_parser.error(f"{option}: a temporal plan is worded in full, with "
-                                       "every fact (drop the option)")
+    if loaded.task.temporal and arguments.static:
+        arguments.command_parser.error("--static: a temporal plan's paragraphs say every fact "
+                                       "(drop the option)")
     if arguments.order == "d-first" and arguments.detail == "normal" and not arguments.static:
         return explanation
     from aspexplain.words.paragraphs import step_explanations

@@ -16,15 +16,16 @@ def step_explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
                       static: bool = False) -> list[StepExplanation]:
     """One paragraph per step (and one for the goal when Init alone fulfills part of it), D-
     links first or, with `order` "e-first", E-links first; `detail` and `static` as
-    verbalize.explanations has them. A temporal plan is worded in full, with every fact
-    (the command line refuses other details and `static` for one)."""
+    verbalize.explanations has them. `detail` brief is one sentence a step for any plan: it
+    names facts and goal facts, never snaps. Otherwise a temporal plan is worded in full,
+    with every fact (the command line refuses `static` for one)."""
+    if detail == "brief":
+        return brief_explanations(explanation, task, lexicon, static)
     if task.temporal:
         # imported here, as below: a sequential plan's start-up does not load them
         from aspexplain.words.temporal import temporal_explanations
 
         return temporal_explanations(explanation, task, lexicon, order)
-    if detail == "brief":
-        return brief_explanations(explanation, task, lexicon, static)
     return explanations(explanation, task, lexicon, order, detail, static)
 
 

@@ -142,9 +142,19 @@ def explain_task(
             CausalLink(_producer(raw.producer), str(raw.fact), _consumer(raw.consumer, task))
             for raw in windows.causal
         ]
+    computed = _assembled(task, decided, groups, causal, causal_only)
+    with phase("words"):
+        return _worded(computed, task, lexicon or Lexicon(), causal_words)
+
+
+def _assembled(task: Task, decided: Decisions, groups: list[LinkGroup],
+               causal: list[CausalLink], causal_only: bool,
+               schedule: tuple[Scheduled, ...] = ()) -> Explanation:
+    """The explanation of the decisions and the links found, each part sorted, not worded
+    yet: the same for every semantics (a temporal plan adds its schedule)."""
     demanders = [Demander(str(fact), step) for fact, step in decided.demanders]
     undecided = [Demander(str(fact), step) for fact, step in decided.undecided]
-    computed = Explanation(
+    return Explanation(
         plan=tuple(str(step) for step in task.steps),
         link_groups=tuple(sorted(groups, key=LinkGroup.sort_key)),
         causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
@@ -154,14 +164,18 @@ def explain_task(
         undecided_steps=tuple(sorted(decided.undecided_steps)),
         unexamined_steps=tuple(sorted(decided.unexamined_steps)),
         causal_only=causal_only,
+        schedule=schedule,
     )
-    words = lexicon or Lexicon()
-    with phase("words"):
-        return computed._replace(
-            explanations=tuple(step_explanations(computed, task, words)),
-            causal_explanations=tuple(step_causal_explanations(computed, task, words))
-            if causal_words else (),
-        )
+
+
+def _worded(computed: Explanation, task: Task, words: Lexicon,
+            causal_words: bool) -> Explanation:
+    """`computed` with its paragraphs (and, with `causal_words`, the causal ones)."""
+    return computed._replace(
+        explanations=tuple(step_explanations(computed, task, words)),
+        causal_explanations=(tuple(step_causal_explanations(computed, task, words))
+                             if causal_words else ()),
+    )
 
 
 _CONSUMER_SNAPS: dict[str, str | None] = {"start": "start", "end": "end", "all": "over all",
@@ -216,27 +230,10 @@ def _temporal_explanation(task: Task, instance: str, decided: Decisions, causal_
         groups.append(LinkGroup("E" if kind == "E" else "D", fact, consumer, key in inits,
                                 tuple(p[0] for p in producers), consumer_snap,
                                 tuple(p[1] for p in producers), fact in static))
-    demanders = [Demander(str(fact), step) for fact, step in decided.demanders]
-    undecided = [Demander(str(fact), step) for fact, step in decided.undecided]
     schedule = tuple(Scheduled(step.index, shown_time(step.time or Decimal(0)),
                                shown_time(step.finish or Decimal(0))) for step in task.steps)
-    computed = Explanation(
-        plan=tuple(str(step) for step in task.steps),
-        link_groups=tuple(sorted(groups, key=LinkGroup.sort_key)),
-        causal_links=tuple(sorted(causal, key=CausalLink.sort_key)),
-        demanders=tuple(sorted(demanders, key=Demander.sort_key)),
-        superfluous_steps=tuple(sorted(decided.superfluous_steps)),
-        undecided=tuple(sorted(undecided, key=Demander.sort_key)),
-        undecided_steps=tuple(sorted(decided.undecided_steps)),
-        unexamined_steps=tuple(sorted(decided.unexamined_steps)),
-        causal_only=causal_only,
-        schedule=schedule,
-    )
-    return computed._replace(
-        explanations=tuple(step_explanations(computed, task, words)),
-        causal_explanations=(tuple(step_causal_explanations(computed, task, words))
-                             if causal_words else ()),
-    )
+    return _worded(_assembled(task, decided, groups, causal, causal_only, schedule), task, words,
+                   causal_words)
 
 
 def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:

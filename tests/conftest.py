@@ -72,6 +72,21 @@ def temporal_triples(corpus: Path = CORPUS_TEMPORAL) -> list[Triple]:
     return triples
 
 
+def process_group(pgid: int) -> list[int]:
+    """The live processes of a process group (Linux: /proc), for the tests that stop a run
+    with Ctrl-C and check that no worker is left."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[2]) == pgid and fields[0] != "Z":
+                found.append(int(entry.name))
+    return found
+
+
 def needs_corpus() -> pytest.MarkDecorator:
     return pytest.mark.skipif(not corpus_triples(), reason=f"no IPC corpus at {CORPUS}")
 

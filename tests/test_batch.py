@@ -14,7 +14,15 @@ from pathlib import Path
 import pytest
 
 from aspexplain.cli.batch import COLUMNS
-from conftest import CORPUS, CORPUS_TEMPORAL, EXAMPLES, corpus_triples, run_cli, temporal_triples
+from conftest import (
+    CORPUS,
+    CORPUS_TEMPORAL,
+    EXAMPLES,
+    corpus_triples,
+    process_group,
+    run_cli,
+    temporal_triples,
+)
 
 
 def _inputs(tmp_path: Path) -> Path:
@@ -154,20 +162,6 @@ def test_a_corpus_domain_is_explained_as_explain_does(tmp_path: Path) -> None:
     assert (out / f"{first.name}.json").read_text(encoding="utf-8") == alone.stdout
 
 
-def _group(pgid: int) -> list[int]:
-    """The live processes of a process group (Linux: /proc)."""
-    found = []
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[2]) == pgid and fields[0] != "Z":
-                found.append(int(entry.name))
-    return found
-
-
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
 @pytest.mark.skipif(not corpus_triples(), reason=f"no IPC corpus at {CORPUS}")
 def test_ctrl_c_stops_the_batch_and_its_children_exit_130(tmp_path: Path) -> None:
@@ -182,13 +176,13 @@ def test_ctrl_c_stops_the_batch_and_its_children_exit_130(tmp_path: Path) -> Non
                               "--out", str(out), "--jobs", "2"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True, start_new_session=True)
     for _ in range(600):  # until both triples' processes run: waits, does not time
-        if len(_group(child.pid)) >= 3 or child.poll() is not None:
+        if len(process_group(child.pid)) >= 3 or child.poll() is not None:
             break
         time.sleep(0.1)
     os.killpg(child.pid, signal.SIGINT)  # as a terminal does: the whole group
     stdout, stderr = child.communicate(timeout=120)
     assert (child.returncode, stdout, stderr) == (130, "", "aspexplain: interrupted\n")
-    assert _group(child.pid) == []
+    assert process_group(child.pid) == []
     rows = _rows(out) if (out / "summary.jsonl").exists() else []
     assert all(row["error"] is None for row in rows)  # no row for a triple cut short
 

@@ -29,6 +29,7 @@ from conftest import (
     EXAMPLES,
     REPO,
     corpus_triples,
+    process_group,
     run_cli,
     temporal_triples,
 )
@@ -159,20 +160,6 @@ def test_timeout_holds_across_workers() -> None:
     assert "time limit of 3 s" in done.stderr
 
 
-def _group(pgid: int) -> list[int]:
-    """The processes of a process group (Linux: /proc)."""
-    found = []
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[2]) == pgid and fields[0] != "Z":
-                found.append(int(entry.name))
-    return found
-
-
 def _start_with_workers() -> subprocess.Popen[str]:
     """aspexplain on hanoi p01 with 2 jobs, in a process group of its own, once its worker
     runs (the group holds more than the one process)."""
@@ -181,7 +168,7 @@ def _start_with_workers() -> subprocess.Popen[str]:
                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                              cwd=REPO, start_new_session=True)
     for _ in range(600):  # polls until the worker is there: the test waits, it does not time
-        if len(_group(child.pid)) > 1:
+        if len(process_group(child.pid)) > 1:
             return child
         if child.poll() is not None:
             break
@@ -201,7 +188,7 @@ def test_ctrl_c_ends_the_run_and_its_workers_exit_130() -> None:
     os.killpg(child.pid, signal.SIGINT)  # as a terminal does: the whole group
     _, err = child.communicate(timeout=120)
     assert (child.returncode, err) == (130, "aspexplain: interrupted\n")
-    assert _group(child.pid) == []
+    assert process_group(child.pid) == []
 
 
 @linux_only
@@ -211,10 +198,10 @@ def test_a_worker_whose_parent_is_killed_ends() -> None:
     child.kill()
     child.communicate(timeout=120)
     for _ in range(600):
-        if not _group(child.pid):
+        if not process_group(child.pid):
             break
         time.sleep(0.1)
-    assert _group(child.pid) == []
+    assert process_group(child.pid) == []
 
 
 # the largest plans of ../shared/corpus-temporal (51, 47 and 40 steps): under MIN_STEPS, so the

@@ -42,7 +42,7 @@ from typing import NamedTuple
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Junction, Snap, Task
 from aspexplain.task.runs.formulas import Node, Tree, compile_tree
-from aspexplain.task.runs.numbering import Numbered, bits_of
+from aspexplain.task.runs.numbering import Numbered, bits_of, ones
 from aspexplain.task.runs.protocol import GreedyRuns
 from aspexplain.task.timeline import Timeline
 
@@ -103,7 +103,7 @@ class TemporalRuns(Numbered):
             reads = 0
             for k in range(low, firsts[t] + 1):
                 reads |= read_at[k]
-            self.pre.append(tuple(_ones(reads)))
+            self.pre.append(tuple(ones(reads)))
         tail = 0
         for k in range((firsts[self.n - 1] + 1) if self.n else 0, self.m + 1):
             tail |= read_at[k]
@@ -111,14 +111,14 @@ class TemporalRuns(Numbered):
         self.goal_condition = _Condition(
             bits_of(self.literal_of[f] for f in task.goal),
             tuple(self._node(f) for f in task.goal_formulas), bits_of(goal_literals))
-        self.goal = tuple(dict.fromkeys([*goal_literals, *_ones(tail)]))
+        self.goal = tuple(dict.fromkeys([*goal_literals, *ones(tail)]))
         # the plan's states at each start (states_backwards)
         self._states = self._plan_states()
         # per literal, the last happening that makes it (-1: none): a goal literal that no
         # happening after h_k makes cannot come back once negated there (TemporalStep)
         self.last_maker = [-1] * (2 * len(self.atoms))
         for k, snap in enumerate(self.snaps):
-            for literal in _ones(snap.made):
+            for literal in ones(snap.made):
                 self.last_maker[literal] = k
         # per happening p, the invariants that hold in s_p: (step, condition)
         self.checked_at: list[list[tuple[int, _Condition]]] = [[] for _ in range(self.m + 1)]
@@ -170,7 +170,7 @@ class TemporalRuns(Numbered):
     def states_backwards(self) -> Iterable[tuple[int, set[int], int]]:
         for t in reversed(range(self.n)):
             bits = self._states[t]
-            yield t, set(_ones(bits)), bits
+            yield t, set(ones(bits)), bits
 
     def step(self, bits: int, t: int) -> TemporalStep:
         return TemporalStep(self, bits, t)
@@ -288,10 +288,10 @@ class TemporalRuns(Numbered):
     def necessary_steps(self, passed: Callable[[], bool]) -> set[int]:
         makers: dict[int, set[int]] = {}
         for snap in self.snaps:
-            for literal in _ones(snap.made):
+            for literal in ones(snap.made):
                 makers.setdefault(literal, set()).add(snap.step)
         init = bits_of(self.init)
-        needed: list[int] = list(_ones(self.goal_condition.mask))
+        needed: list[int] = list(ones(self.goal_condition.mask))
         necessary: set[int] = set()
         seen: set[int] = set()
         while needed and not passed():
@@ -307,24 +307,15 @@ class TemporalRuns(Numbered):
                 continue
             necessary.add(step)
             for k in (self.start_at[step], self.end_at[step]):
-                needed += _ones(self.snaps[k].condition.mask)
+                needed += ones(self.snaps[k].condition.mask)
             if step in self.invariants:
-                needed += _ones(self.invariants[step].mask)
+                needed += ones(self.invariants[step].mask)
         return necessary
 
     def starts_leaving_out(self) -> Iterator[tuple[int, int, int]]:
         start = bits_of(self.init)
         for _ in range(self.n):
             yield start, start, 0
-
-
-def _ones(bits: int) -> list[int]:
-    literals = []
-    while bits:
-        low = bits & -bits
-        literals.append(low.bit_length() - 1)
-        bits ^= low
-    return literals
 
 
 class TemporalStep:

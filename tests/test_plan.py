@@ -9,7 +9,11 @@ answers to "why not B instead?", a gripper plan and a domain with costs have gol
 from __future__ import annotations
 
 import json
+import os
 import re
+import shutil
+import subprocess
+import sys
 from collections import Counter
 from decimal import Decimal
 from pathlib import Path
@@ -327,6 +331,23 @@ def test_planner_and_whynot_agree_with_breadth_first_search() -> None:
     assert set(verdicts) == {NOT_APPLICABLE, NO_PLAN, PLAN}, verdicts
 
 
+def _readme_planning_block(index: int, folder: Path) -> tuple[str, list[str]]:
+    """Run the commands of asp/README.md's `index`-th sh block under "Planning with clingo"
+    in `folder` (given a copy of asp/ here), as a user types them: that part of the README,
+    and the commands' outputs."""
+    text = (REPO / "asp" / "README.md").read_text().split("## Planning with clingo", 1)[1]
+    commands = re.findall(r"```sh\n(.*?)```", text, re.DOTALL)[index].strip().splitlines()
+    shutil.copytree(REPO / "asp", folder / "asp")
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    outputs = []
+    for command in commands:
+        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=folder,
+                                env=env, capture_output=True, text=True, check=False)
+        assert result.returncode == 0, (command, result.stderr)
+        outputs.append(result.stdout)
+    return text, outputs
+
+
 def _agrees(case: RandomPlan, step_seed: int, action_seed: int, bound: int) -> str:
     """Check one case against BFS; the whynot verdict it reached."""
     actions = _all_actions(case.domain, case.problem)
@@ -357,23 +378,8 @@ def _agrees(case: RandomPlan, step_seed: int, action_seed: int, bound: int) -> s
 def test_asp_readme_planning_commands_give_the_front_ends_plan(tmp_path: Path) -> None:
     """asp/README.md's planning commands, run by hand, find the plan `aspexplain plan` finds
     (as action numbers of the instance), and refute 2 steps."""
-    import os
-    import re
-    import shutil
-    import subprocess
-    import sys
-
-    text = (REPO / "asp" / "README.md").read_text().split("## Planning with clingo", 1)[1]
-    commands = re.findall(r"```sh\n(.*?)```", text, re.DOTALL)[0].strip().splitlines()
-    shutil.copytree(REPO / "asp", tmp_path / "asp")
     shutil.copytree(EXAMPLES, tmp_path / "examples")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in commands:
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
+    text, outputs = _readme_planning_block(0, tmp_path)
     labels = re.findall(r'^step\((\d+),"(.*)"\)\.$', (tmp_path / "door-plan.lp").read_text(),
                         re.MULTILINE)
     action = {int(number): label for number, label in labels}
@@ -627,22 +633,8 @@ def test_the_reader_gives_each_ground_step_its_cost() -> None:
 def test_asp_readme_costs_commands_find_the_cheapest_plan(tmp_path: Path) -> None:
     """asp/README.md's planning commands with costs, run by hand: the last model is the
     front-end's cheapest plan."""
-    import os
-    import shutil
-    import subprocess
-    import sys
-
-    text = (REPO / "asp" / "README.md").read_text().split("## Planning with clingo", 1)[1]
-    commands = re.findall(r"```sh\n(.*?)```", text, re.DOTALL)[1].strip().splitlines()
-    shutil.copytree(REPO / "asp", tmp_path / "asp")
     shutil.copytree(COSTS, tmp_path / "tests" / "data" / "plan-costs")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in commands:
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=tmp_path,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
+    text, outputs = _readme_planning_block(1, tmp_path)
     labels = re.findall(r'^step\((\d+),"(.*)"\)\.$', (tmp_path / "roads-plan.lp").read_text(),
                         re.MULTILINE)
     action = {int(number): label for number, label in labels}

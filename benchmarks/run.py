@@ -646,11 +646,30 @@ def _mouse_clicks(page: Any, steps: list[int]) -> list[float]:
     return times
 
 
+def _input_clicks(page: Any, steps: list[int]) -> list[float]:
+    """Milliseconds of a mouse click on each step's box, already in view, as the browser gets
+    it from a mouse (input events at the box's centre, without playwright's checks), to the
+    frame after it."""
+    times = []
+    for step in steps:
+        box = page.locator(f'#timeline .node[data-node="{step}"] rect')
+        box.scroll_into_view_if_needed()
+        page.evaluate(_FRAMES)
+        where = box.bounding_box()
+        x, y = where["x"] + where["width"] / 2, where["y"] + where["height"] / 2
+        started = time.perf_counter()
+        page.mouse.click(x, y)
+        page.evaluate(_FRAMES)
+        times.append(1000 * (time.perf_counter() - started))
+    return times
+
+
 def report_in_browser(page_file: Path, floor_file: Path | None = None) -> None:
     """Visitall p06's report in headless Chromium: the milliseconds from navigation to the
     first frame after the load event (ready, the median of REPORT_LOADS fresh browsers), and
     from a click on a step's box (an event in the page; and by playwright's mouse, which
-    scrolls the box into view and moves there first, 50 steps earlier), an arrow key and a
+    scrolls the box into view and moves there first, 50 steps earlier; and by mouse input
+    events on a box already in view, 25 steps earlier), an arrow key and a
     search (a step number, an action's text) to the frame that shows it; each the median (and
     maximum) of the steps of REPORT_CLICKS. With `floor_file` (the door's report: three
     steps), the mouse click there too, the same number of times: what playwright's own
@@ -672,7 +691,8 @@ def report_in_browser(page_file: Path, floor_file: Path | None = None) -> None:
         page.goto(page_file.as_uri(), wait_until="load")
         readies.append(page.evaluate(_READY))
         ready = statistics.median(readies)
-        timed: dict[str, list[float]] = {"click": [], "mouse click": [], "arrow key": [],
+        timed: dict[str, list[float]] = {"click": [], "mouse click": [],
+                                         "mouse click (box in view)": [], "arrow key": [],
                                          "search (number)": [], "search (text)": []}
         actions = page.eval_on_selector_all(
             "#timeline .node", "nodes => nodes.map(n => n.querySelector('title').textContent)")
@@ -681,6 +701,7 @@ def report_in_browser(page_file: Path, floor_file: Path | None = None) -> None:
             timed["click"].append(page.evaluate(_REPAINT, [box, "click", ""]))
             # as a user clicks: the mouse moves there first
             timed["mouse click"] += _mouse_clicks(page, [step - 50])
+            timed["mouse click (box in view)"] += _input_clicks(page, [step - 25])
             timed["arrow key"].append(page.evaluate(_REPAINT, ["document", "key", "ArrowRight"]))
             action = actions[step + 1].split(" ", 1)[1].removesuffix(" (superfluous)")
             for name, query in (("search (number)", str(step)), ("search (text)", action)):
@@ -698,8 +719,11 @@ def report_in_browser(page_file: Path, floor_file: Path | None = None) -> None:
             page.goto(floor_file.as_uri(), wait_until="load")
             page.evaluate(_READY)
             floor = _mouse_clicks(page, [i % 3 for i in range(len(REPORT_CLICKS))])
-        print(f"the same mouse click on the door's report (3 steps), playwright's floor: median "
-              f"{statistics.median(floor):.0f} ms (max {max(floor):.0f})", flush=True)
+            floor_in_view = _input_clicks(page, [i % 3 for i in range(len(REPORT_CLICKS))])
+        print(f"the same mouse clicks on the door's report (3 steps), the floor: playwright's "
+              f"click median {statistics.median(floor):.0f} ms (max {max(floor):.0f}); box in "
+              f"view median {statistics.median(floor_in_view):.0f} ms "
+              f"(max {max(floor_in_view):.0f})", flush=True)
 
 
 def exactness(folder: Path, limit: float) -> None:

@@ -179,6 +179,18 @@ def test_visitall_report_stays_usable(tmp_path: Path) -> None:
         page.mouse.click(canvas["x"] + canvas["width"] * 0.9, canvas["y"] + 10)
         assert timeline.evaluate("t => t.scrollLeft") > left
 
+        # steps 186-189 are superfluous, and each is demanded by some 2,000 facts of Init:
+        # their stubs have one picture, drawn once while the step is only in view, and every
+        # one of them when it is picked
+        from_init = sum(1 for link in data["links"]
+                        if str(link["consumer"]) == "187" and link["producer"] == "init")
+        assert from_init > 1000
+        page.locator('#timeline .node[data-node="187"]').scroll_into_view_if_needed()
+        page.mouse.move(1, 1)
+        assert page.locator("#timeline .link").count() < from_init
+        page.click('#timeline .node[data-node="187"]')
+        assert _highlighted(page) == _links_of(data, "187")
+
         page.click('#timeline .node[data-node="init"]')  # 9,644 links out of Init:
         assert page.locator("#timeline .link").count() < every / 10  # those in view drawn,
         assert page.locator("#detail li.more").inner_text().startswith("and ")  # 200 listed

@@ -20,6 +20,7 @@ E, D, C (causal). Coordinates are integers, so the same plan gives the same byte
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Mapping, Sequence
 from html import escape
 from typing import NamedTuple
@@ -244,7 +245,8 @@ def drawing(classes: str, width: int, height: int, label: str, head: list[str],
     With `lazy_links`, the links and counts are not in it but data after it, for the report's
     script to draw from, into an empty layer of their own under the boxes:
     `<script type="application/json" id="all-links">` holds
-    `{"links": [[kind, from, to, markup], ...], "counts": [[node, markup], ...]}`.
+    `{"links": [[kind, from, to, markup, shape], ...], "counts": [[node, markup], ...]}`,
+    where links of the same `shape` number draw the same pixels (`_picture`).
     """
     size = f'width="{width}" height="{height}" viewBox="0 0 {width} {height}"'
     drawn = [] if lazy_links else [*(markup for _, markup in links),
@@ -255,11 +257,23 @@ def drawing(classes: str, width: int, height: int, label: str, head: list[str],
     if lazy_links:
         layer = classes.replace("arcs", "link-layer")
         parts.append(f'<svg class="{layer}" {size} aria-hidden="true"><g class="links"></g></svg>')
-        data = {"links": [[arc.kind, node_name(arc.producer), node_name(arc.consumer), markup]
+        shapes: dict[str, int] = {}
+        data = {"links": [[arc.kind, node_name(arc.producer), node_name(arc.consumer), markup,
+                           shapes.setdefault(_picture(markup), len(shapes))]
                           for arc, markup in links],
                 "counts": [list(count) for count in counts]}
         parts.append(data_script("all-links", data))
     return "\n".join(parts)
+
+
+def _picture(markup: str) -> str:
+    """What a link's markup draws: the markup without its tooltip and its fact, which are all
+    that tell apart the stubs of one kind into one box (or out of it)."""
+    return _FACT.sub("", _TITLE.sub("", markup))
+
+
+_TITLE = re.compile(r"<title>.*?</title>", re.DOTALL)
+_FACT = re.compile(r' data-fact="[^"]*"')
 
 
 def data_script(name: str, data: object) -> str:

@@ -22,8 +22,8 @@
   const countsOf = new Map(order.map((node) => [node, []]));
   if (lazy) {
     const data = JSON.parse(store.textContent);
-    for (const [kind, from, to, markup] of data.links) {
-      const link = { kind, from, to, markup, element: null };
+    for (const [kind, from, to, markup, shape] of data.links) {
+      const link = { kind, from, to, markup, shape, element: null };
       linksOf.get(from).push(link);
       linksOf.get(to).push(link);
     }
@@ -33,7 +33,7 @@
   } else {
     for (const element of svg.querySelectorAll(".link")) {
       const { kind, from, to } = element.dataset;
-      const link = { kind, from, to, markup: null, element };
+      const link = { kind, from, to, markup: null, shape: null, element };
       linksOf.get(from).push(link);
       linksOf.get(to).push(link);
     }
@@ -89,12 +89,6 @@
     if (!lazy) return;
     const nodes = inView();
     const next = new Set();
-    // Init's and the goal's links are drawn at their other ends, when those are in view
-    for (const node of nodes) {
-      if (node === "init" || node === "goal") continue;
-      for (const link of linksOf.get(node)) next.add(link);
-      for (const count of countsOf.get(node)) next.add(count);
-    }
     // all of the selected (and the hovered) step's links; of Init's and the goal's, thousands
     // in a long plan, those whose other end is in view
     const shown = new Set(nodes);
@@ -104,6 +98,21 @@
       for (const link of linksOf.get(node)) {
         if (!ends || shown.has(link.from === node ? link.to : link.from)) next.add(link);
       }
+    }
+    // Init's and the goal's links are drawn at their other ends, when those are in view; of
+    // the links with the same picture (the stubs of one kind into one box: 2,000 D-links from
+    // Init into a superfluous step of visitall p06, its count beside them), one
+    const pictured = new Set();
+    for (const item of next) pictured.add(item.shape);
+    for (const node of nodes) {
+      if (node === "init" || node === "goal") continue;
+      for (const link of linksOf.get(node)) {
+        if (!pictured.has(link.shape)) {
+          pictured.add(link.shape);
+          next.add(link);
+        }
+      }
+      for (const count of countsOf.get(node)) next.add(count);
     }
     for (const item of drawn) if (!next.has(item)) item.element.remove();
     const added = [];
@@ -119,9 +128,9 @@
     return item.kind === "count" ? 2 : item.kind === "D" ? 1 : 0;
   }
 
-  // highlight the links of `node` (null: none) and dim the others
+  // highlight the links of `node` (null: none) and dim the others; whether it drew
   function light(node) {
-    if (node === litNode) return;
+    if (node === litNode) return false;
     litNode = node;
     for (const link of lit) link.element?.classList.remove("hl");
     lit = node === null ? [] : linksOf.get(node);
@@ -129,6 +138,7 @@
     draw();  // which highlights the lit links it draws
     for (const link of lit) if (!lazy || drawn.has(link)) link.element.classList.add("hl");
     timeline.classList.toggle("focus", node !== null);
+    return true;
   }
 
   const KINDS = { E: "E-link", D: "D-link", C: "causal link" };
@@ -237,8 +247,7 @@
     box.classList.add("selected");
     document.getElementById("step-" + node)?.classList.add("selected");
     if (show) reveal(node);
-    light(node);
-    draw();
+    if (!light(node)) draw();  // light draws, with the new selection, when the lit step changes
     describe(node);
     overview.paint();
   }

@@ -417,7 +417,7 @@ class AdlRuns(Numbered):
     def next_producer(self, literals: int, j: int) -> int:
         """The first step from j on with a literal of `literals` among its effects (n: none
         has)."""
-        return _first_from(j, literals, self.makes, self.producers, ones(literals))
+        return _first_from(j, literals, self.makes, self.producers, ones)
 
     def support(self, j: int, literals: int) -> int:
         """Literals of `literals`, over which step j's precondition holds, over every set
@@ -459,7 +459,7 @@ class AdlRuns(Numbered):
 
     def next_reader(self, literals: int, j: int) -> int:
         """The first step from j on that reads an atom of `literals` (n: none does)."""
-        return _first_from(j, literals, self.read_atoms, self.readers, _atoms_of(literals))
+        return _first_from(j, literals, self.read_atoms, self.readers, _atoms_of)
 
 
 def _needs(tree: Tree, literals: int) -> int | None:
@@ -908,16 +908,18 @@ def _stays(sets: dict[tuple[int, bool], int], lits: AdlRuns, i: int, k: int, bas
 
 
 def _first_from(j: int, literals: int, masks: Sequence[int], steps_of: Sequence[list[int]],
-                keys: Iterable[int]) -> int:
+                keys: Callable[[int], Iterable[int]]) -> int:
     """The first step from j on whose mask meets `literals` (len(masks): none): a scan of the
-    masks when many literals are asked, else the earliest of each key's sorted steps."""
+    masks when many literals are asked, else the earliest of each key's sorted steps (the
+    keys of `literals`, which are not made for a scan: thousands of literals on miconic
+    p05, 48 microseconds a call)."""
     n = len(masks)
     if literals.bit_count() > _FEW:
         while j < n and not masks[j] & literals:
             j += 1
         return j
     first = n
-    for key in keys:
+    for key in keys(literals):
         steps = steps_of[key]
         i = bisect_left(steps, j)
         if i < len(steps) and steps[i] < first:

@@ -286,8 +286,23 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
     # sorted as text: comparing Facts field by field took 1.4 s for 54k demanders
     demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
     control = _control([], encoding("link_windows.lp"),
-                       instance + demander_facts + _plan_uses(task, instance))
+                       (_links_read(instance) if task.adl else instance) + demander_facts +
+                       _plan_uses(task, instance))
     return read_windows(task, map(str, _single_model(control)))
+
+
+# what asp/link_windows.lp does not read of an ADL instance: the formulas and the conditions,
+# for which it reads the plan's run instead (fired/2 and uses/2, _plan_uses). On miconic p05
+# they are 90,000 of the instance's 100,000 facts, and clingo parsed and grounded them there
+# for nothing: 1.5 s of its 20.
+_NOT_READ_BY_LINKS = ("formula(", "part(", "pre_formula(", "goal_formula(", "cond(",
+                      "cond_pre(", "cond_formula(")
+
+
+def _links_read(instance: str) -> str:
+    """An ADL instance without the facts asp/link_windows.lp does not read."""
+    return "".join(line for line in instance.splitlines(keepends=True)
+                   if not line.startswith(_NOT_READ_BY_LINKS))
 
 
 def temporal_links(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Task
-from aspexplain.task.runs.adl import AdlRuns
 from aspexplain.task.runs.numbering import bits_of, ones
 from aspexplain.task.runs.protocol import GreedyRuns, Runs, StepTests
 from aspexplain.task.runs.strips import StripsRuns
@@ -31,4 +30,9 @@ def runs_for(task: Task, deadline: Deadline | None = None) -> Runs:
         from aspexplain.task.runs.temporal import TemporalRuns
 
         return TemporalRuns(task, deadline)
-    return AdlRuns(task, deadline) if task.adl else StripsRuns(task)
+    if task.adl:
+        # imported here too: a STRIPS plan's start-up does not load the formulas' compiler
+        from aspexplain.task.runs.adl import AdlRuns
+
+        return AdlRuns(task, deadline)
+    return StripsRuns(task)

@@ -14,6 +14,7 @@ a large problem, by `pddl_facts.py`.
 from __future__ import annotations
 
 from decimal import Decimal
+from types import ModuleType
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.adl import check_condition, check_effect
@@ -50,7 +51,6 @@ from aspexplain.pddl.model import (
 from aspexplain.pddl.problem import parse_problem
 from aspexplain.pddl.requirements import FeatureUses, read_requirements, refuse_section
 from aspexplain.pddl.sexpr import SList, Token
-from aspexplain.pddl.temporal import read_duration, read_durative_condition, read_durative_effect
 
 __all__ = [
     "ROOT_TYPE",
@@ -288,11 +288,11 @@ def _action(
         elif key == ":effect" and not durative:
             add, delete, effects = read_effect(value, uses, costs=costs)
         elif key == ":effect":
-            timed_effects = read_durative_effect(value, uses)
+            timed_effects = _temporal().read_durative_effect(value, uses)
         elif key == ":condition" and durative:
-            timed_conditions = read_durative_condition(value, uses)
+            timed_conditions = _temporal().read_durative_condition(value, uses)
         elif key == ":duration" and durative:
-            duration = read_duration(value, name.text)
+            duration = _temporal().read_duration(value, name.text)
         elif key in (":duration", ":condition"):
             raise PDDLSyntaxError(f"action '{name.text}': '{key}' belongs to a "
                                   ":durative-action, not an :action", key_node.location)
@@ -430,3 +430,11 @@ def _check_atom(
                 raise PDDLSemanticError(f"{where}: undefined variable '{term}'", atom.location)
         elif term not in constants:
             undeclared.setdefault(term, written)
+
+
+def _temporal() -> ModuleType:
+    """pddl/temporal.py, the reader of durative actions, imported when a domain has one: a
+    sequential plan's start-up does not load it."""
+    from aspexplain.pddl import temporal as module
+
+    return module

@@ -26,7 +26,6 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
-import threading
 import time
 from collections.abc import Iterator
 from types import TracebackType
@@ -84,12 +83,20 @@ class Progress:
         self.total: int | None = None
         self.bar: Any = None
         self.drawn = 0.0  # when the line was last drawn
-        self.lock = threading.Lock()
-        self.stop = threading.Event()
-        self.ticker: threading.Thread | None = None
+        # off a terminal nothing is drawn and no ticker runs: threading is not even imported
+        # (a few milliseconds of every short run's start-up)
+        self.lock: contextlib.AbstractContextManager[Any] = contextlib.nullcontext()
+        self.stop: Any = None
+        self.ticker: Any = None
+        if self.enabled:
+            import threading
+
+            self.lock, self.stop = threading.Lock(), threading.Event()
 
     def __enter__(self) -> Progress:
         if self.enabled:
+            import threading
+
             _ACTIVE.append(self)
             self.ticker = threading.Thread(target=self._tick, name="aspexplain-progress",
                                            daemon=True)

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 from aspexplain.explanation import Explanation, StepExplanation
 from aspexplain.task.model import Task
-from aspexplain.words.brief import brief_explanations
 from aspexplain.words.lexicon import Lexicon
 from aspexplain.words.verbalize import causal_explanations, explanations
 
@@ -20,6 +19,9 @@ def step_explanations(explanation: Explanation, task: Task, lexicon: Lexicon,
     names facts and goal facts, never snaps. Otherwise a temporal plan is worded in full,
     with every fact (the command line refuses `static` for one)."""
     if detail == "brief":
+        # imported here, as below: the default detail's start-up does not load it
+        from aspexplain.words.brief import brief_explanations
+
         return brief_explanations(explanation, task, lexicon, static)
     if task.temporal:
         # imported here, as below: a sequential plan's start-up does not load them

@@ -346,6 +346,7 @@ def decide_on_cluster(task: Task, instance: str, scheduler: str, jobs: int | Non
         raise UsageError("--scheduler needs the dask extra: pip install 'aspexplain[dask]'"
                          ) from None
     try:
+        _refuse_refused(scheduler)
         client = distributed.Client(scheduler, timeout=10)
     except (OSError, TimeoutError, ValueError, TypeError) as error:
         raise OSError(f"cannot reach the Dask scheduler at {scheduler}: {error}") from None
@@ -366,6 +367,27 @@ def decide_on_cluster(task: Task, instance: str, scheduler: str, jobs: int | Non
     finally:
         client.close()
     return decisions
+
+
+def _refuse_refused(scheduler: str) -> None:
+    """ConnectionRefusedError when nothing listens at a tcp:// or tls:// scheduler's port:
+    distributed.Client tries again and again until its timeout (10 s) before it says so,
+    where the machine has answered at once. Any other outcome is left to the client (a host
+    that does not answer, a name it resolves otherwise)."""
+    import socket
+
+    from distributed.comm import parse_address, parse_host_port
+
+    protocol, where = parse_address(scheduler)
+    if protocol not in ("tcp", "tls"):
+        return
+    host, port = parse_host_port(where, default_port=8786)
+    try:
+        socket.create_connection((host, port), timeout=1.0).close()
+    except ConnectionRefusedError:
+        raise
+    except OSError:
+        return
 
 
 def _decide_remote(task: Task, instance: str, shortcuts: bool, left: float | None,

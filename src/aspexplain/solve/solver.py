@@ -294,7 +294,7 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
 # what asp/link_windows.lp does not read of an ADL instance: the formulas and the conditions,
 # for which it reads the plan's run instead (fired/2 and uses/2, _plan_uses). On miconic p05
 # they are 90,000 of the instance's 100,000 facts, and clingo parsed and grounded them there
-# for nothing: 1.5 s of its 20.
+# for nothing: 0.5 s of its 20.
 _NOT_READ_BY_LINKS = ("formula(", "part(", "pre_formula(", "goal_formula(", "cond(",
                       "cond_pre(", "cond_formula(")
 

@@ -138,24 +138,11 @@ def _pair(inputs: list[str]) -> tuple[str, str]:
     """DOMAIN and PROBLEM, or those of a FOLDER (its plan, if any, is not read)."""
     from pathlib import Path
 
-    from aspexplain.errors import InputError, Location
+    from aspexplain.task.sources import folder_pair
 
     if len(inputs) == 2:
         return inputs[0], inputs[1]
-    folder = Path(inputs[0])
-    if not folder.is_dir():
-        raise InputError("is not a folder; give DOMAIN PROBLEM or a FOLDER", Location(str(folder)))
-    domain = folder / "domain.pddl"
-    if not domain.is_file():
-        raise InputError("holds no domain.pddl", Location(str(folder)))
-    problem = folder / "problem.pddl"
-    if not problem.is_file():
-        others = sorted(p.name for p in folder.glob("*.pddl") if p.name != "domain.pddl")
-        if len(others) != 1:
-            raise InputError(f"needs one problem file besides domain.pddl (found: "
-                             f"{', '.join(others) or 'none'}); give DOMAIN PROBLEM instead",
-                             Location(str(folder)))
-        problem = folder / others[0]
+    domain, problem = folder_pair(Path(inputs[0]))
     return str(domain), str(problem)
 
 

@@ -236,10 +236,18 @@ def folder_triple(folder: Path) -> tuple[Path, Path, Path]:
         raise _unreadable(error, str(error.filename or folder)) from None
 
 
-def _folder_triple(folder: Path) -> tuple[Path, Path, Path]:
+def folder_pair(folder: Path, give: str = "DOMAIN PROBLEM") -> tuple[Path, Path]:
+    """domain.pddl and the one problem inside a folder; `give` is what the command takes
+    instead of the folder, for the messages."""
+    try:
+        return _folder_pair(folder, give)
+    except OSError as error:
+        raise _unreadable(error, str(error.filename or folder)) from None
+
+
+def _folder_pair(folder: Path, give: str) -> tuple[Path, Path]:
     if not folder.is_dir():
-        raise InputError("is not a folder; give DOMAIN PROBLEM PLAN or a FOLDER",
-                         Location(str(folder)))
+        raise InputError(f"is not a folder; give {give} or a FOLDER", Location(str(folder)))
     domain = folder / "domain.pddl"
     if not domain.is_file():
         raise InputError("holds no domain.pddl", Location(str(folder)))
@@ -250,10 +258,15 @@ def _folder_triple(folder: Path) -> tuple[Path, Path, Path]:
             found = ", ".join(others) if others else "none"
             raise InputError(
                 f"needs one problem file besides domain.pddl (found: {found}); "
-                "give DOMAIN PROBLEM PLAN instead",
+                f"give {give} instead",
                 Location(str(folder)),
             )
         problem = folder / others[0]
+    return domain, problem
+
+
+def _folder_triple(folder: Path) -> tuple[Path, Path, Path]:
+    domain, problem = _folder_pair(folder, "DOMAIN PROBLEM PLAN")
     plans = [folder / name for name in PLAN_NAMES if (folder / name).is_file()]
     plans += sorted(p for p in folder.glob("sas_plan.*")
                     if _NUMBERED_PLAN.fullmatch(p.name) and p.is_file())

@@ -381,12 +381,20 @@ def read_cost(node: SExpr) -> Decimal | FunctionTerm:
         raise UnsupportedError("(total-cost) as an action cost: a cost is a number or a static "
                                "function (one that no effect changes), and actions change "
                                "total-cost", node.location)
+    return function_term(node)
+
+
+def function_term(node: SList) -> FunctionTerm:
+    """`(f a ?x)`, its head a name (the caller has checked): a function term, whose
+    arguments are names."""
+    head = node.items[0]
+    assert isinstance(head, Token)
     terms = []
     for item in node.items[1:]:
         if not isinstance(item, Token):
             raise PDDLSyntaxError("expected names as a function's arguments", item.location)
         terms.append(item.lower)
-    return FunctionTerm(node.items[0].lower, tuple(terms), node.location)
+    return FunctionTerm(head.lower, tuple(terms), node.location)
 
 
 def read_number(token: Token, what: str) -> Decimal:

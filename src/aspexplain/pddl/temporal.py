@@ -15,6 +15,7 @@ from aspexplain.errors import PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.forms import (
     conjuncts,
     expect_list,
+    function_term,
     read_condition,
     read_effect,
     read_number,
@@ -26,7 +27,6 @@ from aspexplain.pddl.model import (
     DurationBound,
     DurationTerm,
     EffectTemplate,
-    FunctionTerm,
     Snap,
 )
 from aspexplain.pddl.requirements import FeatureUses
@@ -77,12 +77,7 @@ def _term(node: SExpr) -> DurationTerm:
     if not node.items or not isinstance(node.items[0], Token):
         raise PDDLSyntaxError("expected a number or a function term (f ?x ...) in a duration",
                               node.location)
-    terms = []
-    for item in node.items[1:]:
-        if not isinstance(item, Token):
-            raise PDDLSyntaxError("expected names as a function's arguments", item.location)
-        terms.append(item.lower)
-    return FunctionTerm(node.items[0].lower, tuple(terms), node.location)
+    return function_term(node)
 
 
 def _timed(node: SList, where: str, allowed: tuple[str, ...]) -> tuple[str, SExpr]:

@@ -186,3 +186,16 @@ def pytest_terminal_summary(terminalreporter: pytest.TerminalReporter) -> None:
         terminalreporter.section("paths taken by the random cases")
         for line in sorted(PathsTaken.reports):
             terminalreporter.write_line(line)
+
+
+def run_commands_in(folder: Path, commands: list[str]) -> list[str]:
+    """Run each shell command in `folder` as a reader of the docs would (this Python's
+    aspexplain and clingo on the PATH); each must succeed. Their outputs, in order."""
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+    outputs = []
+    for command in commands:
+        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=folder,
+                                env=env, capture_output=True, text=True, check=False)
+        assert result.returncode == 0, (command, result.stderr)
+        outputs.append(result.stdout)
+    return outputs

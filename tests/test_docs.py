@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 import aspexplain
-from conftest import EXAMPLES, REPO, run_cli
+from conftest import EXAMPLES, REPO, run_cli, run_commands_in
 
 # the README and every page of docs/, by their paths from the repository's top folder
 PAGES = {path.relative_to(REPO).as_posix(): path.read_text()
@@ -102,19 +102,6 @@ def test_readme_main_job_runs() -> None:
     assert "(RefillFridge coke)" in result.stdout
 
 
-def _run_in(folder: Path, commands: list[str]) -> list[str]:
-    """Run each shell command in `folder` as a reader of asp/README.md would (this Python's
-    clingo on the PATH); each must succeed. Their outputs, in order."""
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in commands:
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=folder,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
-    return outputs
-
-
 def _clingo_commands(folder: str) -> list[str]:
     commands = _blocks(ASP_README, "sh")[0].strip().splitlines()
     return [command.replace("examples/coke", f"examples/{folder}") for command in commands]
@@ -124,7 +111,7 @@ def _clingo_commands(folder: str) -> list[str]:
 def test_asp_readme_clingo_commands_give_the_python_links(folder: str, tmp_path: Path) -> None:
     shutil.copytree(REPO / "asp", tmp_path / "asp")
     shutil.copytree(EXAMPLES, tmp_path / "examples")
-    outputs = _run_in(tmp_path, _clingo_commands(folder))
+    outputs = run_commands_in(tmp_path, _clingo_commands(folder))
     expected = aspexplain.explain(*(EXAMPLES / folder / n for n in ("domain.pddl", "problem.pddl",
                                                                      "plan")))
     goal_time = len(expected.plan)
@@ -342,7 +329,7 @@ def test_asp_readme_witness_commands_give_the_python_answers(example: str,
     shutil.copytree(REPO / "asp", tmp_path / "asp")
     source = EXAMPLES / "door" if example == "door" else DATA / example
     shutil.copytree(source, tmp_path / "examples" / "door")
-    outputs = _run_in(tmp_path, _witness_commands(tmp_path))
+    outputs = run_commands_in(tmp_path, _witness_commands(tmp_path))
     task = load(*(source / name for name in ("domain.pddl", "problem.pddl", "plan"))).task
     reference = Reference(task)
     facts = fact_index(task)

@@ -9,11 +9,8 @@ answers to "why not B instead?", a gripper plan and a domain with costs have gol
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
-import subprocess
-import sys
 from collections import Counter
 from decimal import Decimal
 from pathlib import Path
@@ -26,7 +23,7 @@ import aspexplain
 from aspexplain.planning.contrast import NO_PLAN, NOT_APPLICABLE, PLAN
 from aspexplain.task.model import Step, Task
 from aspexplain.task.sources import load
-from conftest import CORPUS, EXAMPLES, REPO, run_cli
+from conftest import CORPUS, EXAMPLES, REPO, run_cli, run_commands_in
 from reference import cheapest_plan_cost, shortest_plan_length, step_cost
 from test_differential import RandomPlan, random_plans
 
@@ -338,14 +335,7 @@ def _readme_planning_block(index: int, folder: Path) -> tuple[str, list[str]]:
     text = (REPO / "asp" / "README.md").read_text().split("## Planning with clingo", 1)[1]
     commands = re.findall(r"```sh\n(.*?)```", text, re.DOTALL)[index].strip().splitlines()
     shutil.copytree(REPO / "asp", folder / "asp")
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
-    outputs = []
-    for command in commands:
-        result = subprocess.run(["bash", "-c", f"set -o pipefail; {command}"], cwd=folder,
-                                env=env, capture_output=True, text=True, check=False)
-        assert result.returncode == 0, (command, result.stderr)
-        outputs.append(result.stdout)
-    return text, outputs
+    return text, run_commands_in(folder, commands)
 
 
 def _agrees(case: RandomPlan, step_seed: int, action_seed: int, bound: int) -> str:

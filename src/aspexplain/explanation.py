@@ -27,7 +27,9 @@ def _consumer_key(consumer: Consumer) -> tuple[int, int]:
 SNAP_ORDER = {None: 0, "start": 1, "over all": 2, "end": 3}
 
 
-def _snaps_json(producer_snap: str | None, consumer_snap: str | None) -> dict[str, str]:
+def snaps_json(producer_snap: str | None, consumer_snap: str | None) -> dict[str, str]:
+    """A temporal plan's snaps of a link, as its JSON (and words/why.py's) keys
+    (design-temporal.md 6): none for a sequential plan's."""
     shown = {}
     if producer_snap is not None:
         shown["producer_snap"] = producer_snap
@@ -61,7 +63,7 @@ class Link(NamedTuple):
 
     def to_json(self) -> dict[str, Any]:
         return {"type": self.kind, "producer": self.producer, "fact": self.fact,
-                "consumer": self.consumer, **_snaps_json(self.producer_snap, self.consumer_snap),
+                "consumer": self.consumer, **snaps_json(self.producer_snap, self.consumer_snap),
                 **({"static": True} if self.static else {})}
 
 
@@ -163,7 +165,7 @@ class CausalLink(NamedTuple):
 
     def to_json(self) -> dict[str, Any]:
         return {"producer": self.producer, "fact": self.fact, "consumer": self.consumer,
-                **_snaps_json(self.producer_snap, self.consumer_snap)}
+                **snaps_json(self.producer_snap, self.consumer_snap)}
 
 
 class Demander(NamedTuple):
@@ -223,7 +225,7 @@ class Sentence(NamedTuple):
             else:
                 yield {"fact": entry.fact, "consumer": entry.consumer,
                        "producers": iter((entry.producer,)),
-                       **_snaps_json(entry.producer_snap, entry.consumer_snap)}
+                       **snaps_json(entry.producer_snap, entry.consumer_snap)}
 
 
 class StepExplanation(NamedTuple):

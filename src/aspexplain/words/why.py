@@ -25,6 +25,7 @@ from aspexplain.explanation import (
     LinkGroup,
     Producer,
     Sentence,
+    snaps_json,
 )
 from aspexplain.solve import solver
 from aspexplain.solve.instance import instance_facts
@@ -180,7 +181,7 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
                                                          (None,) * len(group.steps))
         d_links += [{"producer": producer, "fact": group.fact,
                      "witness": None if kept is None else list(kept),
-                     "counterfactual": sentence, **_snapped(snap, None)}
+                     "counterfactual": sentence, **snaps_json(snap, None)}
                     for producer, snap in zip(group.producers, snaps, strict=True)]
     e_in: list[dict[str, Any]] = []
     e_out: list[dict[str, Any]] = []
@@ -188,10 +189,10 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
         if link.kind == "E":               # plan spelled out can take gigabytes
             if link.consumer == step:
                 e_in.append({"producer": link.producer, "fact": link.fact,
-                             **_snapped(link.producer_snap, link.consumer_snap)})
+                             **snaps_json(link.producer_snap, link.consumer_snap)})
             if link.producer == step:
                 e_out.append({"fact": link.fact, "consumer": link.consumer,
-                              **_snapped(link.producer_snap, link.consumer_snap)})
+                              **snaps_json(link.producer_snap, link.consumer_snap)})
     superfluous = step in explanation.superfluous_steps
     plan_without = None
     if superfluous:
@@ -201,16 +202,6 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
     return Answer(step, str(task.steps[step]), entry.text, tuple(d_links), tuple(e_in),
                   tuple(e_out), superfluous, plan_without, _without(task, step),
                   tuple(sorted(goal_facts_served(explanation)[step])), entry.when)
-
-
-def _snapped(producer: str | None, consumer: str | None) -> dict[str, str]:
-    """A temporal plan's snaps of a link, for the JSON and the text (design-temporal.md 6)."""
-    found = {}
-    if producer is not None:
-        found["producer_snap"] = producer
-    if consumer is not None:
-        found["consumer_snap"] = consumer
-    return found
 
 
 def _link_text(producer: Producer, fact: str, consumer: Consumer, plan: tuple[str, ...],

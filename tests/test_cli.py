@@ -247,6 +247,22 @@ def test_the_version_is_the_installed_packages() -> None:
     assert run_cli("--version").stdout == f"aspexplain {version('aspexplain')}\n"
 
 
+def test_explaining_a_small_strips_plan_imports_none_of_the_other_semantics() -> None:
+    # issue 24's start-up figure: decimal (numbers: costs and times), the timeline and the
+    # runs of temporal and ADL plans, threading (time limits, progress), the planner and
+    # why-not's words are imported by the calls that use them, not by explaining the coke
+    check = ("import sys\nfrom aspexplain.cli.run import main\n"
+             f"assert main(['explain', {str(EXAMPLES / 'coke')!r}]) == 0\n"
+             "later = {'decimal', 'threading', 'aspexplain.task.timeline',\n"
+             "         'aspexplain.task.runs.temporal', 'aspexplain.task.runs.adl',\n"
+             "         'aspexplain.pddl.temporal', 'aspexplain.planning.planner',\n"
+             "         'aspexplain.words.whynot', 'aspexplain.words.brief'}\n"
+             "print(sorted(later & set(sys.modules)), file=sys.stderr)\n")
+    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
+                            check=True)
+    assert result.stderr.splitlines()[-1] == "[]"
+
+
 def test_version_and_help_import_neither_the_reader_nor_clingo() -> None:
     # start-up time: the reader's model and clingo cost most of it, importlib.metadata 50 ms
     check = ("import sys\nfrom aspexplain.cli.run import main\n"
@@ -258,3 +274,4 @@ def test_version_and_help_import_neither_the_reader_nor_clingo() -> None:
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
                             check=True)
     assert result.stdout.splitlines()[-1] == "[]"
+

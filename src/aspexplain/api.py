@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
-from decimal import Decimal
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
@@ -36,13 +35,15 @@ from aspexplain.solve.plan_uses import temporal_support_facts
 from aspexplain.solve.windows import INIT_PRODUCER, Windows
 from aspexplain.task.model import Fact, Task
 from aspexplain.task.sources import Loaded, Source, load
-from aspexplain.task.timeline import Timeline, shown_time
 from aspexplain.task.validate import validate
 from aspexplain.words.lexicon import LEXICON_NAME, Lexicon, load_lexicon
 from aspexplain.words.paragraphs import step_causal_explanations, step_explanations
 
 if TYPE_CHECKING:  # planning and whynot's words are imported by the calls that use them:
-    # an explain of a small plan starts without them (issue 24's start-up figure)
+    # an explain of a small plan starts without them (issue 24's start-up figure); so are
+    # decimal and the timeline, for temporal plans
+    from decimal import Decimal
+
     from aspexplain.planning.planner import Planned
     from aspexplain.words.whynot import WhyNot
 
@@ -186,6 +187,10 @@ def _temporal_explanation(task: Task, instance: str, decided: Decisions, causal_
                           words: Lexicon, causal_words: bool) -> Explanation:
     """explain_task for a temporal plan: the links of asp/temporal_links.lp between snaps, as
     groups of one fact and one consumer snap, and the schedule (design-temporal.md 4, 6)."""
+    from decimal import Decimal
+
+    from aspexplain.task.timeline import Timeline, shown_time
+
     timeline = Timeline(task)
     raw = solver.temporal_links(task, instance, () if causal_only else decided.demanders,
                                 temporal_support_facts(task))
@@ -252,8 +257,10 @@ def find_lexicon(loaded: Loaded, lexicon: Source | None = None) -> Lexicon:
 def _epsilon(epsilon: float | str | Decimal | None) -> Decimal:
     """How far apart interfering snaps must be: a finite number of 0 or more, read exactly
     (a float by its shortest repr: 0.001 is 0.001)."""
+    from decimal import Decimal
+
     from aspexplain.errors import UsageError
-    from aspexplain.task.validate import EPSILON
+    from aspexplain.task.timeline import EPSILON
 
     if epsilon is None:
         return EPSILON

@@ -13,8 +13,8 @@ a large problem, by `pddl_facts.py`.
 
 from __future__ import annotations
 
-from decimal import Decimal
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.adl import check_condition, check_effect
@@ -51,6 +51,9 @@ from aspexplain.pddl.model import (
 from aspexplain.pddl.problem import parse_problem
 from aspexplain.pddl.requirements import FeatureUses, read_requirements, refuse_section
 from aspexplain.pddl.sexpr import SList, Token
+
+if TYPE_CHECKING:  # decimal is imported where a number is read or summed
+    from decimal import Decimal
 
 __all__ = [
     "ROOT_TYPE",

@@ -9,13 +9,16 @@ messages and their places are those of the general reader.
 
 from __future__ import annotations
 
-from decimal import Decimal
+from typing import TYPE_CHECKING
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.forms import describe, expect_list, read_atom, read_number
 from aspexplain.pddl.model import AtomTemplate, Domain, GroundLiteral, Name, TypedName
 from aspexplain.pddl.requirements import UNSUPPORTED_CONSTRUCTS, refuse_construct
 from aspexplain.pddl.sexpr import SList, Source, Token, flat_items, source_of
+
+if TYPE_CHECKING:  # decimal is imported where a number is read or summed
+    from decimal import Decimal
 
 # heads that the general path must see: equality, negation and the refused constructs
 _SPECIAL_HEADS = frozenset({"=", "not", *UNSUPPORTED_CONSTRUCTS})

@@ -5,7 +5,7 @@ lists, atoms, conditions and effects.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from decimal import Decimal, InvalidOperation
+from typing import TYPE_CHECKING
 
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError, UnsupportedError
 from aspexplain.pddl.model import (
@@ -22,6 +22,9 @@ from aspexplain.pddl.model import (
 )
 from aspexplain.pddl.requirements import UNSUPPORTED_CONSTRUCTS, FeatureUses, refuse_construct
 from aspexplain.pddl.sexpr import SExpr, SList, Token, parse
+
+if TYPE_CHECKING:  # decimal is imported where a number is read or summed
+    from decimal import Decimal
 
 
 def describe(node: SExpr) -> str:
@@ -399,6 +402,8 @@ def function_term(node: SList) -> FunctionTerm:
 
 def read_number(token: Token, what: str) -> Decimal:
     """A number as an exact decimal: `5`, `2.01`, `1e-3`."""
+    from decimal import Decimal, InvalidOperation
+
     try:
         value = Decimal(token.text)
     except InvalidOperation:

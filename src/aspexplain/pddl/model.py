@@ -5,10 +5,13 @@ Kept apart from the reader so that grounding, lexicons and the reader's modules 
 
 from __future__ import annotations
 
-from decimal import Decimal
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple, TypeAlias
 
 from aspexplain.errors import Location
+
+if TYPE_CHECKING:  # decimal is imported where numbers are read (forms.read_number): a
+    # STRIPS task without costs is read without it (issue 24's start-up figure)
+    from decimal import Decimal
 
 ROOT_TYPE = "object"
 TOTAL_COST = "total-cost"
@@ -106,7 +109,7 @@ class Arithmetic(NamedTuple):
     location: Location
 
 
-DurationTerm = Decimal | FunctionTerm | Arithmetic
+DurationTerm: TypeAlias = "Decimal | FunctionTerm | Arithmetic"
 
 
 class DurationBound(NamedTuple):

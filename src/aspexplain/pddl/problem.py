@@ -3,7 +3,7 @@ objects, init, goal, and the names the files use without declaring them."""
 
 from __future__ import annotations
 
-from decimal import Decimal
+from typing import TYPE_CHECKING
 
 from aspexplain.deadline import Deadline
 from aspexplain.errors import Location, PDDLSemanticError, PDDLSyntaxError
@@ -29,6 +29,9 @@ from aspexplain.pddl.model import (
 )
 from aspexplain.pddl.requirements import FeatureUses, read_requirements, refuse_section
 from aspexplain.pddl.sexpr import SExpr, SList, Token
+
+if TYPE_CHECKING:  # decimal is imported where a number is read or summed
+    from decimal import Decimal
 
 
 def parse_problem(text: str, file: str, domain: Domain,

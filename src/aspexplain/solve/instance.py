@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Atom, Fact, Formula, Junction, Step, Task
-from aspexplain.task.timeline import Timeline, shown_time
 
 _WRITING = "writing the plan's ASP instance"
 # the first line of a temporal plan's instance: the encodings for it are temporal_*.lp
@@ -125,6 +124,9 @@ def instance_facts(task: Task, deadline: Deadline | None = None, costs: bool = F
 def _temporal_facts(task: Task, deadline: Deadline) -> str:
     """A temporal plan's instance (asp/lib/temporal_input.lp): the happenings take the place
     of the steps as the points of time, and each step says which happenings are its snaps."""
+    # the timeline (and decimal) is imported for a temporal plan only: issue 24's start-up
+    from aspexplain.task.timeline import Timeline, shown_time
+
     timeline = Timeline(task)
     lines = [
         f"{TEMPORAL_HEADER} as ASP instance facts: length/1 (the "

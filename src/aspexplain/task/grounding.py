@@ -7,8 +7,7 @@ and with a deadline (`--timeout`, counted from the start of the command) groundi
 
 from __future__ import annotations
 
-from decimal import Decimal, InvalidOperation
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 from aspexplain.deadline import Deadline
 from aspexplain.errors import InvalidPlanError, PlanError
@@ -25,6 +24,10 @@ from aspexplain.pddl.model import (
 from aspexplain.pddl.plan import PlanStep
 from aspexplain.task.grounding_adl import FormulaGrounder, ground_effects, split
 from aspexplain.task.model import Atom, Conditional, Fact, Junction, Snap, Step, Task
+
+if TYPE_CHECKING:  # decimal is imported by the functions that read or sum numbers: costs
+    # and durations (a STRIPS plan without costs is grounded without it, issue 24's start-up)
+    from decimal import Decimal
 
 
 class _Names:
@@ -125,6 +128,8 @@ def _cost(action: Action, binding: dict[str, str], names: _Names, label: str) ->
     """What a step costs under a cost metric: the sum of its `(increase (total-cost) X)`
     amounts, 0 without any (as Fast Downward counts). Both are at least 0: the reader refuses
     a negative number, and a static function's negative values."""
+    from decimal import Decimal
+
     total = Decimal(0)
     for term in action.cost:
         if isinstance(term, FunctionTerm):
@@ -187,10 +192,12 @@ def _snap(part: _Part) -> Snap:
 
 
 # planners print three decimals: a duration is compared with its constraint this closely
-DURATION_TOLERANCE = Decimal("0.001")
+DURATION_TOLERANCE = "0.001"
 
 
 def _number(text: str, written: PlanStep, what: str) -> Decimal:
+    from decimal import Decimal, InvalidOperation
+
     try:
         value = Decimal(text.strip())
     except InvalidOperation:
@@ -210,6 +217,9 @@ def _time(written: PlanStep, label: str, index: int) -> Decimal:
 def _ground_durative(index: int, written: PlanStep, label: str, action: Action,
                      binding: dict[str, str], names: _Names) -> Step:
     """A durative step: its start snap as the step's fields, its invariant and end beside."""
+    from decimal import Decimal
+
+    tolerance = Decimal(DURATION_TOLERANCE)
     timing = action.durative
     assert timing is not None
     names.formulas.doing = f"grounding step {index} {label}"
@@ -224,9 +234,9 @@ def _ground_durative(index: int, written: PlanStep, label: str, action: Action,
                         "not above 0 (PDDL 2.1 durations are positive)", written.location)
     for bound in timing.duration:
         value = _evaluate(bound.term, binding, names, index, label, written)
-        fits = {"=": abs(duration - value) <= DURATION_TOLERANCE,
-                "<=": duration <= value + DURATION_TOLERANCE,
-                ">=": duration >= value - DURATION_TOLERANCE}[bound.relation]
+        fits = {"=": abs(duration - value) <= tolerance,
+                "<=": duration <= value + tolerance,
+                ">=": duration >= value - tolerance}[bound.relation]
         if not fits:
             raise InvalidPlanError(
                 f"step {index} {label} [{_shown_decimal(time)}\N{EN DASH}"
@@ -262,6 +272,8 @@ def _ground_durative(index: int, written: PlanStep, label: str, action: Action,
 def _evaluate(term: DurationTerm, binding: dict[str, str], names: _Names, index: int,
               label: str, written: PlanStep) -> Decimal:
     """A duration term's value, exactly: functions from :init, + - * /."""
+    from decimal import Decimal
+
     if isinstance(term, Decimal):
         return term
     if isinstance(term, FunctionTerm):
@@ -291,6 +303,8 @@ def _evaluate(term: DurationTerm, binding: dict[str, str], names: _Names, index:
 
 
 def _shown_term(term: DurationTerm, binding: dict[str, str], names: _Names) -> str:
+    from decimal import Decimal
+
     if isinstance(term, Decimal):
         return _shown_decimal(term)
     if isinstance(term, FunctionTerm):

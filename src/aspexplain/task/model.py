@@ -8,9 +8,11 @@ negation normal form) and conditional effects, and the goal may have formulas.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from decimal import Decimal
 from functools import cached_property
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
+
+if TYPE_CHECKING:  # decimal is imported where a number is read or summed
+    from decimal import Decimal
 
 
 class Atom(NamedTuple):
@@ -89,6 +91,21 @@ class Junction(NamedTuple):
 
 Formula = Fact | Junction
 FALSE = Junction("or", ())  # only ever a whole precondition, a step that can never run
+
+
+def why_false(formula: Formula, state: frozenset[Atom] | set[Atom]) -> list[str]:
+    """The parts of a false formula that fail, as VAL names them: each false fact of an
+    `and`, the first false instance of a `forall`, and a whole `or` (every disjunct false)."""
+    if isinstance(formula, Fact):
+        return [] if formula.holds_in(state) else [str(formula)]
+    if formula.holds_in(state):
+        return []
+    if formula.kind == "or":
+        return [str(formula)]
+    failing = [part for part in formula.parts if not part.holds_in(state)]
+    if formula.quantified:
+        failing = failing[:1]
+    return [text for part in failing for text in why_false(part, state)]
 
 
 def _support(formulas: Iterable[Formula], state: frozenset[Atom] | set[Atom]) -> Iterable[Fact]:
@@ -255,6 +272,8 @@ class Step(NamedTuple):
 
 def plan_cost(steps: Iterable[Step]) -> Decimal:
     """What the steps cost in all: their costs under a cost metric, else 1 each."""
+    from decimal import Decimal
+
     return sum((Decimal(1) if s.cost is None else s.cost for s in steps), Decimal(0))
 
 

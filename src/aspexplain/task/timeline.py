@@ -19,7 +19,7 @@ from functools import cached_property
 from typing import Literal, NamedTuple
 
 from aspexplain.errors import InvalidPlanError, Location
-from aspexplain.task.model import Atom, Fact, Formula, Snap, Step, Task
+from aspexplain.task.model import Atom, Fact, Snap, Step, Task, why_false
 
 SnapKind = Literal["start", "end", "at"]
 EPSILON = Decimal("0.001")  # VAL's -t 0.001, the separation POPF and OPTIC print
@@ -110,21 +110,6 @@ class Timeline:
     def read_point(self, i: int) -> int:
         """The state a durative step's invariant is read in for links: its interval's first."""
         return self.interval[i][0]
-
-
-def why_false(formula: Formula, state: frozenset[Atom] | set[Atom]) -> list[str]:
-    """The parts of a false formula that fail, as VAL names them: each false fact of an
-    `and`, the first false instance of a `forall`, and a whole `or` (every disjunct false)."""
-    if isinstance(formula, Fact):
-        return [] if formula.holds_in(state) else [str(formula)]
-    if formula.holds_in(state):
-        return []
-    if formula.kind == "or":
-        return [str(formula)]
-    failing = [part for part in formula.parts if not part.holds_in(state)]
-    if formula.quantified:
-        failing = failing[:1]
-    return [text for part in failing for text in why_false(part, state)]
 
 
 def unsatisfied(snap: Snap, state: frozenset[Atom]) -> list[str]:

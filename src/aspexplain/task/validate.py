@@ -2,25 +2,30 @@
 
 from __future__ import annotations
 
-from decimal import Decimal
+from typing import TYPE_CHECKING
 
 from aspexplain.errors import InvalidPlanError, Location
-from aspexplain.task.model import Atom, Task
-from aspexplain.task.timeline import EPSILON, validate_temporal, why_false
+from aspexplain.task.model import Atom, Task, why_false
 
-__all__ = ["EPSILON", "validate", "why_false"]
+if TYPE_CHECKING:
+    from decimal import Decimal
+
+__all__ = ["validate", "why_false"]
 
 
-def validate(task: Task, plan_file: str, epsilon: Decimal = EPSILON) -> frozenset[Atom]:
+def validate(task: Task, plan_file: str, epsilon: Decimal | None = None) -> frozenset[Atom]:
     """Return the final state of a valid plan, or raise `InvalidPlanError` like VAL would.
     A temporal plan is checked over its happenings (timeline.validate_temporal), interfering
-    snaps at least `epsilon` apart.
+    snaps at least `epsilon` apart (timeline.EPSILON by default, VAL's).
 
     One state is kept and changed in place by each step's effects: a plan of 5,000 steps over
     16,000 atoms (visitall) would need gigabytes to keep every state.
     """
     if task.temporal:
-        return validate_temporal(task, plan_file, epsilon)
+        # the timeline (and decimal) is imported for a temporal plan only: issue 24's start-up
+        from aspexplain.task.timeline import EPSILON, validate_temporal
+
+        return validate_temporal(task, plan_file, EPSILON if epsilon is None else epsilon)
     state = set(task.init)
     for step in task.steps:
         unsatisfied = list(step.failed_equalities)

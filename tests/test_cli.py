@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
+
+import pytest
 
 from conftest import EXAMPLES, run_cli
 from test_bad_input import documented_exit_codes
@@ -275,3 +280,33 @@ def test_version_and_help_import_neither_the_reader_nor_clingo() -> None:
                             check=True)
     assert result.stdout.splitlines()[-1] == "[]"
 
+
+@pytest.mark.parametrize("argv", [
+    ["explain", "d", "p", "plan", "--why", "--jobs", "2", "--summary", "--no-lexicon"],
+    ["report", "d", "p", "plan", "-o", "r.html", "--timeout", "5"],
+    ["why", "d", "p", "plan", "3", "--format", "json", "--scheduler", "tcp://h:1"],
+    ["minimize", "d", "p", "plan", "--timeout", "2"],
+    ["plan", "d", "p", "--planner", "asp", "--max-steps", "9"],
+    ["whynot", "d", "p", "plan", "--skip", "1", "--lexicon", "l.toml"],
+    ["batch", "corpus", "--out", "o", "--resume", "--report"],
+    ["validate", "d", "p", "plan", "--epsilon", "0.01"],
+    ["facts", "d", "p", "plan"],
+    ["lexicon", "d", "--max-input-mb", "3"],
+])
+def test_the_parser_of_one_command_is_that_command_of_the_whole_parser(argv: list[str]) -> None:
+    # build_parser builds only the command it is given (start-up time): it must parse and
+    # write help exactly as the parser of every command does
+    from aspexplain.cli.parser import build_parser
+
+    def parsed(parser: Any) -> dict[str, object]:
+        return {k: v for k, v in vars(parser.parse_args(argv)).items()
+                if k != "command_parser"}
+
+    def helped(parser: Any) -> str:
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out), pytest.raises(SystemExit):
+            parser.parse_args([argv[0], "--help"])
+        return out.getvalue()
+
+    assert parsed(build_parser(argv)) == parsed(build_parser())
+    assert helped(build_parser(argv)) == helped(build_parser())

@@ -65,6 +65,8 @@ _BATCH_INPUTS_HELP = (
     "one), or lists of triples (a text file: DOMAIN PROBLEM PLAN or one FOLDER a line)"
 )
 
+LEXICON = "lexicon"  # the command cli/words.py adds: it takes no plan, and no --epsilon
+
 _COMMANDS = {
     "explain": (
         "explain each step of a valid plan",
@@ -182,7 +184,11 @@ def _epilog(examples: Sequence[str], done: str, codes: Sequence[int],
     return "\n".join(lines)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The command line's parser. Given the arguments to parse, it builds only the command
+    they run when they start with one (`explain ...`): building all ten commands' options
+    took 7.6 ms of a 150 ms start-up, and explain's alone takes 2.5 (issue 24's start-up
+    figure). Otherwise (`--help`, a mistyped command, None) it builds them all."""
     import argparse
     import textwrap
 
@@ -223,9 +229,13 @@ def build_parser() -> argparse.ArgumentParser:
     # with a formatter, and writing help imports shutil (see _lazy_width)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                      parser_class=Parser, prog="aspexplain")
-    subparsers = {}
+    subparsers: dict[str, argparse.ArgumentParser] = {}
     raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
+    run = argv[0] if argv else None
+    built = {run} if run in (*_COMMANDS, LEXICON) else {*_COMMANDS, LEXICON}
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():
+        if name not in built:
+            continue
         sub = commands.add_parser(name, help=summary, description=textwrap.fill(description, 78),
                                   epilog=_epilog(examples, done, codes,
                                                  _COMMAND_MEANINGS.get(name)),
@@ -248,7 +258,45 @@ def build_parser() -> argparse.ArgumentParser:
                              "POPF and OPTIC print; 0: only snaps at the same time)")
         sub.set_defaults(command_parser=sub)
         subparsers[name] = sub
-    explain = subparsers["explain"]
+    if "explain" in subparsers:
+        _add_explain_options(subparsers["explain"])
+    from aspexplain.cli import why as cli_why
+
+    cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
+    from aspexplain.cli import plan as cli_plan
+
+    cli_plan.add_options(subparsers, _limit)
+    if "report" in subparsers:
+        _add_report_options(subparsers["report"])
+    for name in ("explain", "report", "why"):
+        if name in subparsers:
+            subparsers[name].add_argument(
+                "--jobs", type=_jobs, metavar="N",
+                help="decide the demanders in N worker processes (default: the CPUs this "
+                "process may use; a small plan is decided in one); the output is the same for "
+                "every N")
+    for name in ("explain", "report", "why", "batch"):
+        if name in subparsers:
+            subparsers[name].add_argument(
+                "--scheduler", metavar="ADDRESS",
+                help="decide on the workers of a Dask cluster, such as tcp://HOST:8786 (needs "
+                "pip install 'aspexplain[dask]'); the output is the same")
+    if "batch" in subparsers:
+        _add_batch_options(subparsers["batch"])
+    from aspexplain.cli import words as cli_words
+
+    if "explain" in subparsers:
+        cli_words.add_word_options(subparsers["explain"], _step_number)
+    if LEXICON in built:
+        cli_words.add_lexicon_command(
+            commands,
+            _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
+            _limit("--max-input-mb", "MB"), raw)
+    return parser
+
+
+def _add_explain_options(explain: argparse.ArgumentParser) -> None:
+    """explain's own options; those it shares are added by build_parser and its helpers."""
     explain.add_argument("--format", choices=("text", "json", "plan-explainer", "dot"),
                          default="text",
                          help="text (default), json, the JSON of the paper's plan-explainer "
@@ -274,15 +322,13 @@ def build_parser() -> argparse.ArgumentParser:
                          help="TOML lexicon for the wording (default: lexicon.toml beside the "
                          "domain, if there is one; --no-lexicon: none)")
     from aspexplain.cli import usage as cli_usage
-    from aspexplain.cli import why as cli_why
 
     cli_usage.add_no_lexicon(explain)
 
-    cli_why.add_options(subparsers, _limit, EXIT_TIMEOUT)
-    from aspexplain.cli import plan as cli_plan
 
-    cli_plan.add_options(subparsers, _limit)
-    report = subparsers["report"]
+def _add_report_options(report: argparse.ArgumentParser) -> None:
+    from aspexplain.cli import usage as cli_usage
+
     report.add_argument("-o", "--output", default=STDIN, metavar="FILE",
                         help="the HTML file to write (default: '-', standard output); not one "
                         "of the inputs, which it would replace")
@@ -295,17 +341,8 @@ def build_parser() -> argparse.ArgumentParser:
                         "held (the counterfactual sentences of explain --why; on long plans "
                         "the witnesses cost more than the rest of the report)")
 
-    for name in ("explain", "report", "why"):
-        subparsers[name].add_argument(
-            "--jobs", type=_jobs, metavar="N",
-            help="decide the demanders in N worker processes (default: the CPUs this process "
-            "may use; a small plan is decided in one); the output is the same for every N")
-    for name in ("explain", "report", "why", "batch"):
-        subparsers[name].add_argument(
-            "--scheduler", metavar="ADDRESS",
-            help="decide on the workers of a Dask cluster, such as tcp://HOST:8786 (needs "
-            "pip install 'aspexplain[dask]'); the output is the same")
-    batch = subparsers["batch"]
+
+def _add_batch_options(batch: argparse.ArgumentParser) -> None:
     batch.add_argument("--out", metavar="DIR",
                        help="the folder for each triple's JSON (and report) and the summary "
                        "(required)")
@@ -318,14 +355,6 @@ def build_parser() -> argparse.ArgumentParser:
                        help="each triple's time limit, as explain --timeout")
     batch.add_argument("--report", action="store_true",
                        help="also write each triple's HTML report, DIR/NAME.html")
-
-    from aspexplain.cli import words as cli_words
-
-    cli_words.add_word_options(explain, _step_number)
-    cli_words.add_lexicon_command(
-        commands, _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),
-        _limit("--max-input-mb", "MB"), raw)
-    return parser
 
 
 def _lazy_width(base: type[argparse.HelpFormatter]) -> type[argparse.HelpFormatter]:

@@ -35,36 +35,40 @@ def add_options(subparsers: Mapping[str, argparse.ArgumentParser],
     """The options of plan and whynot."""
     from aspexplain.cli import usage as cli_usage
 
-    plan = subparsers["plan"]
-    plan.add_argument("--format", choices=("text", "json", "facts"), default="text",
-                      help="the IPC plan file (default), json (the plan, whether it is "
-                      "proven shortest or, with action costs, cheapest, the bound), or facts: "
-                      "the planning instance that asp/plan.lp reads (the reachable ground "
-                      "actions, with their costs)")
-    plan.add_argument("--planner", choices=("asp", "fast-downward"), default="asp",
-                      help="asp (default): asp/plan.lp; fast-downward: Fast Downward's optimal "
-                      "search (seq-opt-lmcut), for problems too large for the ASP planner, from "
-                      "the aspexplain[planners] extra (up-fast-downward)")
-    whynot = subparsers["whynot"]
-    whynot.add_argument("--format", choices=("text", "json"), default="text",
-                        help="text (default) or json")
-    question = whynot.add_mutually_exclusive_group(required=True)
-    question.add_argument("--instead", metavar="'(B ARGS)'",
-                          help="keep the steps before STEP, do B there, and plan the rest")
-    question.add_argument("--without", metavar="'(B ARGS)'",
-                          help="the shortest plan (with action costs, the cheapest) that "
-                          "never does B")
-    question.add_argument("--skip", metavar="STEP",
-                          help="the plan without step STEP (a number, or the step's text)")
-    for command in (plan, whynot):
+    if "plan" in subparsers:  # build_parser builds only the command run, when it can
+        plan = subparsers["plan"]
+        plan.add_argument("--format", choices=("text", "json", "facts"), default="text",
+                          help="the IPC plan file (default), json (the plan, whether it is "
+                          "proven shortest or, with action costs, cheapest, the bound), or facts: "
+                          "the planning instance that asp/plan.lp reads (the reachable ground "
+                          "actions, with their costs)")
+        plan.add_argument("--planner", choices=("asp", "fast-downward"), default="asp",
+                          help="asp (default): asp/plan.lp; fast-downward: Fast Downward's "
+                          "optimal search (seq-opt-lmcut), for problems too large for the ASP "
+                          "planner, from the aspexplain[planners] extra (up-fast-downward)")
+    if "whynot" in subparsers:
+        whynot = subparsers["whynot"]
+        whynot.add_argument("--format", choices=("text", "json"), default="text",
+                            help="text (default) or json")
+        question = whynot.add_mutually_exclusive_group(required=True)
+        question.add_argument("--instead", metavar="'(B ARGS)'",
+                              help="keep the steps before STEP, do B there, and plan the rest")
+        question.add_argument("--without", metavar="'(B ARGS)'",
+                              help="the shortest plan (with action costs, the cheapest) that "
+                              "never does B")
+        question.add_argument("--skip", metavar="STEP",
+                              help="the plan without step STEP (a number, or the step's text)")
+    for command in (subparsers[name] for name in ("plan", "whynot") if name in subparsers):
         command.add_argument("--max-steps", type=_max_steps,
                              metavar="N", help="plans have at most N steps in all (default: "
                              f"{DEFAULT_MAX_STEPS}); none found within: exit 1, the bound said")
         command.add_argument("--timeout", type=limit("--timeout", "seconds"),
                              metavar="SECONDS", help="stop planning after this long, counted "
                              "from the start (exit 3)")
-    whynot.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
-    cli_usage.add_no_lexicon(whynot)
+    if "whynot" in subparsers:
+        whynot = subparsers["whynot"]
+        whynot.add_argument("--lexicon", metavar="FILE", help="TOML lexicon, as explain --lexicon")
+        cli_usage.add_no_lexicon(whynot)
 
 
 def check_usage(arguments: argparse.Namespace) -> bool:

@@ -328,7 +328,8 @@ def _commands(argv: Sequence[str] | None) -> int:
         try:
             if sys.stdout is None:  # every command writes to stdout: say so before any work
                 write("")
-            arguments = build_parser().parse_args(argv)
+            argv = sys.argv[1:] if argv is None else list(argv)
+            arguments = build_parser(argv).parse_args(argv)
             _check_usage(arguments)
         except SystemExit as stop:  # --help, --version, or a usage error already printed
             write("")  # --help's text is still buffered: flush it here

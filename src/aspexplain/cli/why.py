@@ -23,31 +23,34 @@ if TYPE_CHECKING:
 def add_options(subparsers: Mapping[str, argparse.ArgumentParser],
                 limit: Callable[[str, str], Callable[[str], float]], timeout_exit: int) -> None:
     """--why and --shortest-witness for explain; the options of why and minimize."""
-    explain = subparsers["explain"]
-    explain.add_argument("--why", action="store_true",
-                         help="give each demander a witness (in JSON: \"witness\" in each "
-                         "demander and D-link) and say what would have happened otherwise")
-    explain.add_argument("--shortest-witness", action="store_true",
-                         help="as --why, with witnesses of the fewest steps (an ASP "
-                         "optimisation per demander)")
-    why = subparsers["why"]
-    why.add_argument("--format", choices=("text", "json"), default="text",
-                     help="text (default) or json")
-    why.add_argument("--lexicon", metavar="FILE",
-                     help="TOML lexicon for the wording (default: lexicon.toml beside the "
-                     "domain, if there is one; --no-lexicon: none)")
-    from aspexplain.cli import usage as cli_usage
+    if "explain" in subparsers:  # build_parser builds only the command run, when it can
+        explain = subparsers["explain"]
+        explain.add_argument("--why", action="store_true",
+                             help="give each demander a witness (in JSON: \"witness\" in each "
+                             "demander and D-link) and say what would have happened otherwise")
+        explain.add_argument("--shortest-witness", action="store_true",
+                             help="as --why, with witnesses of the fewest steps (an ASP "
+                             "optimisation per demander)")
+    if "why" in subparsers:
+        why = subparsers["why"]
+        why.add_argument("--format", choices=("text", "json"), default="text",
+                         help="text (default) or json")
+        why.add_argument("--lexicon", metavar="FILE",
+                         help="TOML lexicon for the wording (default: lexicon.toml beside the "
+                         "domain, if there is one; --no-lexicon: none)")
+        from aspexplain.cli import usage as cli_usage
 
-    cli_usage.add_no_lexicon(why)
-    why.add_argument("--shortest-witness", action="store_true",
-                     help="witnesses of the fewest steps (an ASP optimisation per demander)")
-    minimize = subparsers["minimize"]
-    minimize.add_argument("--format", choices=("text", "json"), default="text",
-                          help="the IPC plan file (default), or json: the plan, the minimized "
-                          "plan, the kept and removed steps, and whether it is proven shortest")
-    minimize.add_argument("--timeout", type=limit("--timeout", "seconds"), metavar="SECONDS",
-                          help="stop the optimisation after this long and print the shortest "
-                          f"found so far; the exit code is then {timeout_exit}")
+        cli_usage.add_no_lexicon(why)
+        why.add_argument("--shortest-witness", action="store_true",
+                         help="witnesses of the fewest steps (an ASP optimisation per demander)")
+    if "minimize" in subparsers:
+        minimize = subparsers["minimize"]
+        minimize.add_argument("--format", choices=("text", "json"), default="text",
+                              help="the IPC plan file (default), or json: the plan, the minimized "
+                              "plan, the kept and removed steps, and whether it is proven shortest")
+        minimize.add_argument("--timeout", type=limit("--timeout", "seconds"), metavar="SECONDS",
+                              help="stop the optimisation after this long and print the shortest "
+                              f"found so far; the exit code is then {timeout_exit}")
 
 
 def take_step(arguments: argparse.Namespace) -> None:

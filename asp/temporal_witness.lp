@@ -3,7 +3,6 @@ steps that, run from the state step J's start reads with F negated, together wit
 the steps running then, reach the goal.
 Run:  clingo asp/temporal_witness.lp INSTANCE QUESTIONS --project
 Shows: negate(F,J), kept(I).
-With --heuristic=Domain, as witness.lp: keeping a step is tried first.
 *%
 #include "lib/input.lp".
 #include "lib/temporal_input.lp".
@@ -19,5 +18,3 @@ With --heuristic=Domain, as witness.lp: keeping a step is tried first.
 #show.
 #show negate/2.
 #show kept/1.
-#heuristic kept(I). [1,true]
-#heuristic negate(F,J). [1,true]

@@ -3,11 +3,6 @@ piped in by hand): the kept steps that, run from s_T with F negated, reach the g
 Run:  clingo asp/witness.lp INSTANCE QUESTIONS --project
       (one answer set per question that is a demander, `negate(F,T)` with its `kept(J)`s)
 Shows: negate(F,T), kept(J).
-With --heuristic=Domain (as the front-end's search runs it) clasp tries keeping a step, and
-negating a candidate, before the opposite: a witness that keeps the plan's steps is found
-with fewer conflicts (termes p04 explained in 12 % less CPU time, the median ratio of 5 runs
-of each). It changes only the order of the search, never its answer sets: without the
-option (--why's witnesses, the commands above) it is not read.
 *%
 #include "lib/input.lp".
 #include "lib/basics.lp".
@@ -21,5 +16,3 @@ option (--why's witnesses, the commands above) it is not read.
 #show.
 #show negate/2.
 #show kept/1.
-#heuristic kept(J). [1,true]
-#heuristic negate(F,T). [1,true]

@@ -24,8 +24,7 @@ before and during the search, a witness K found for one question q is tried on o
 
 A question that no tried witness settles goes to the search as before, so a no is still only
 ever said by the search (or by the sound refutations before it). On termes p04 the search
-finds 310 models for its 1,701 yes answers (`benchmarks/run.py`, the models column; 630
-before the search tried keeping each step first, asp/witness.lp's #heuristic), where it
+finds 624 models for its 1,701 yes answers (`benchmarks/run.py`, the models column), where it
 found one per yes answer before. In trials on termes p04, trying the 8 latest witnesses
 instead of 4 saved about 40 models but cost more Python time than they did (before the runs
 were made together); same reads found 85% of what the greedy run found among one step's

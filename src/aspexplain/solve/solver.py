@@ -183,9 +183,7 @@ def _decide_chunk(instance: str, chunk: list[tuple[int, list[Question]]], deadli
             return _step_brave(control, step, asked, deadline)
     else:
         pool = reuse
-        # the Domain heuristic reads witness.lp's #heuristic: keep a step first (see there)
-        control = _control(["--models=0", "--heuristic=Domain"], _root(instance, "witness.lp"),
-                           instance + facts)
+        control = _control(["--models=0"], _root(instance, "witness.lp"), instance + facts)
         steps = _kept_steps(control)
 
         def solve_step(step: int, asked: list[Question]) -> tuple[set[Question], bool]:

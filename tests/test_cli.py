@@ -252,33 +252,34 @@ def test_the_version_is_the_installed_packages() -> None:
     assert run_cli("--version").stdout == f"aspexplain {version('aspexplain')}\n"
 
 
+def _imported(runs: list[list[str]], watched: set[str]) -> list[str]:
+    """Which of the watched modules a fresh interpreter has imported after running main on
+    each of `runs` (each must exit 0)."""
+    check = ("import json, sys\nfrom aspexplain.cli.run import main\n"
+             f"for argv in {runs!r}:\n"
+             "    assert main(argv) == 0\n"
+             f"print(json.dumps(sorted(set({sorted(watched)!r}) & set(sys.modules))), "
+             "file=sys.stderr)\n")
+    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
+                            check=True)
+    return json.loads(result.stderr.splitlines()[-1])
+
+
 def test_explaining_a_small_strips_plan_imports_none_of_the_other_semantics() -> None:
     # issue 24's start-up figure: decimal (numbers: costs and times), the timeline and the
     # runs of temporal and ADL plans, threading (time limits, progress), the planner and
     # why-not's words are imported by the calls that use them, not by explaining the coke
-    check = ("import sys\nfrom aspexplain.cli.run import main\n"
-             f"assert main(['explain', {str(EXAMPLES / 'coke')!r}]) == 0\n"
-             "later = {'decimal', 'threading', 'aspexplain.task.timeline',\n"
-             "         'aspexplain.task.runs.temporal', 'aspexplain.task.runs.adl',\n"
-             "         'aspexplain.pddl.temporal', 'aspexplain.planning.planner',\n"
-             "         'aspexplain.words.whynot', 'aspexplain.words.brief'}\n"
-             "print(sorted(later & set(sys.modules)), file=sys.stderr)\n")
-    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
-                            check=True)
-    assert result.stderr.splitlines()[-1] == "[]"
+    assert _imported([["explain", str(EXAMPLES / "coke")]], {
+        "decimal", "threading", "aspexplain.task.timeline", "aspexplain.task.runs.temporal",
+        "aspexplain.task.runs.adl", "aspexplain.pddl.temporal", "aspexplain.planning.planner",
+        "aspexplain.words.whynot", "aspexplain.words.brief"}) == []
 
 
 def test_version_and_help_import_neither_the_reader_nor_clingo() -> None:
     # start-up time: the reader's model and clingo cost most of it, importlib.metadata 50 ms
-    check = ("import sys\nfrom aspexplain.cli.run import main\n"
-             "for argv in (['--version'], ['--help'], ['explain', '--help']):\n"
-             "    assert main(argv) == 0\n"
-             "heavy = {'aspexplain.task.sources', 'aspexplain.pddl.domain', 'aspexplain.task.model', 'clingo',\n"
-             "         'importlib.metadata'}\n"
-             "print(sorted(heavy & set(sys.modules)))\n")
-    result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True,
-                            check=True)
-    assert result.stdout.splitlines()[-1] == "[]"
+    assert _imported([["--version"], ["--help"], ["explain", "--help"]], {
+        "aspexplain.task.sources", "aspexplain.pddl.domain", "aspexplain.task.model", "clingo",
+        "importlib.metadata"}) == []
 
 
 @pytest.mark.parametrize("argv", [

@@ -251,7 +251,7 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
                              help=f"temporal plans only, and {name} plans sequentially (a "
                              "domain with durative actions is refused), so it is refused: its "
                              "plans have no snaps to keep apart")
-        elif name != "lexicon":
+        else:
             sub.add_argument("--epsilon", type=_epsilon, default=None, metavar="TIME",
                              help="temporal plans: interfering snaps must be at least this "
                              "far apart (default 0.001, as VAL's -t 0.001 and the separation "

@@ -65,8 +65,6 @@ _BATCH_INPUTS_HELP = (
     "one), or lists of triples (a text file: DOMAIN PROBLEM PLAN or one FOLDER a line)"
 )
 
-LEXICON = "lexicon"  # the command cli/words.py adds: it takes no plan, and no --epsilon
-
 _COMMANDS = {
     "explain": (
         "explain each step of a valid plan",
@@ -231,8 +229,11 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
                                      parser_class=Parser, prog="aspexplain")
     subparsers: dict[str, argparse.ArgumentParser] = {}
     raw = _lazy_width(argparse.RawDescriptionHelpFormatter)
+    from aspexplain.cli import words as cli_words
+
     run = argv[0] if argv else None
-    built = {run} if run in (*_COMMANDS, LEXICON) else {*_COMMANDS, LEXICON}
+    every = (*_COMMANDS, cli_words.COMMAND)
+    built = {run} if run in every else set(every)
     for name, (summary, description, examples, done, codes) in _COMMANDS.items():
         if name not in built:
             continue
@@ -283,11 +284,9 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
                 "pip install 'aspexplain[dask]'); the output is the same")
     if "batch" in subparsers:
         _add_batch_options(subparsers["batch"])
-    from aspexplain.cli import words as cli_words
-
     if "explain" in subparsers:
         cli_words.add_word_options(subparsers["explain"], _step_number)
-    if LEXICON in built:
+    if cli_words.COMMAND in built:
         cli_words.add_lexicon_command(
             commands,
             _epilog(cli_words.LEXICON_EXAMPLES, "the lexicon is written", (EXIT_BAD_INPUT,)),

@@ -99,7 +99,7 @@ def _run_command(arguments: argparse.Namespace, progress: Progress) -> int:
     # --timeout counts from here, before any input is read: grounding polls it too
     deadline = Deadline(getattr(arguments, "timeout", None))
     command = arguments.command_parser
-    if arguments.command == "lexicon":
+    if arguments.command == cli_words.COMMAND:
         lexicon, warnings = cli_words.starter(arguments, sys.stdin)
         for warning in warnings:
             _say(f"warning: {warning}")

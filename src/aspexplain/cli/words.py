@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from aspexplain.task.sources import Loaded
     from aspexplain.words.lexicon import Lexicon
 
+COMMAND = "lexicon"  # the command this module adds: it takes no plan, and no --epsilon
 
 
 def add_word_options(explain: argparse.ArgumentParser,
@@ -73,7 +74,7 @@ def add_lexicon_command(commands: argparse._SubParsersAction[Any],
     from aspexplain.pddl.limits import DEFAULT_MAX_INPUT_MB
 
     sub = commands.add_parser(
-        "lexicon", help="print a starter lexicon.toml of the default wording",
+        COMMAND, help="print a starter lexicon.toml of the default wording",
         description=textwrap.fill(
             "Print a starter lexicon.toml: the default phrase for every predicate (true and "
             "false) and action of DOMAIN and, with PROBLEM, every object, commented. Loaded "
@@ -96,7 +97,7 @@ def check_usage(arguments: argparse.Namespace) -> bool:
     """Refuse what these options cannot mean together; True when the command is `lexicon`
     (whose inputs are checked here, not as DOMAIN PROBLEM PLAN)."""
     command = arguments.command_parser
-    if arguments.command == "lexicon":
+    if arguments.command == COMMAND:
         if len(arguments.inputs) > 2:
             command.error(f"expected DOMAIN or DOMAIN PROBLEM, given {len(arguments.inputs)} "
                           "inputs")

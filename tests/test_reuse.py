@@ -91,7 +91,8 @@ def test_reused_witnesses_settle_termes_questions_as_the_search_alone_does(monke
         reusing = decide_all(task, instance)
         monkeypatch.undo()
         monkeypatch.setattr(decisions.solver, "decide",
-                            lambda i, q, d, p=lambda: None, reuse=None: search_alone(i, q, d, p))
+                            lambda i, q, d, p=lambda: None, reuse=None, specialise=None:
+                            search_alone(i, q, d, p, specialise=specialise))
         searching = decide_all(task, instance)
         monkeypatch.undo()
         assert reusing == searching

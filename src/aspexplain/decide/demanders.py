@@ -52,8 +52,9 @@ from aspexplain.decide.decided import Decisions
 from aspexplain.decide.reuse import WitnessPool
 from aspexplain.decide.superfluous import decide_superfluous
 from aspexplain.solve import solver
+from aspexplain.solve.instance import instance_facts
 from aspexplain.solve.questions import Question
-from aspexplain.task.model import Task
+from aspexplain.task.model import Atom, Task
 from aspexplain.task.runs import Runs, StepTests, runs_for
 
 
@@ -127,7 +128,14 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         finished += 1
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
-    answers = solver.decide(instance, open_questions, deadline, solved, pool)
+    def instance_for(flips: frozenset[Atom]) -> str:
+        """The instance of a program whose runs negate at most `flips` (instance_facts): a
+        temporal plan's is written whole, and past the deadline the program is not grounded."""
+        if task.temporal or deadline.passed():
+            return instance
+        return instance_facts(task, flips=flips)
+
+    answers = solver.decide(instance, open_questions, deadline, solved, pool, instance_for)
     answered = len(answers)  # the answers are those of the questions asked
     later: list[Question] = []
     for question in open_questions:
@@ -146,7 +154,7 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.undecided.add((fact, t))
         elif answer:
             decisions.demanders.add((fact, t))
-    answers = solver.decide(instance, later, deadline, reuse=pool)
+    answers = solver.decide(instance, later, deadline, reuse=pool, specialise=instance_for)
     _count_search(paths, pool, answered + len(answers))
     for question in later:
         fact, t = question
@@ -156,7 +164,8 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
             decisions.undecided.add((fact, t))
         elif answer:
             decisions.demanders.add((fact, t))
-    decide_superfluous(lits, instance, shortcuts, droppable, decisions, deadline, steps)
+    decide_superfluous(lits, lambda: instance_for(frozenset()), shortcuts, droppable, decisions,
+                       deadline, steps)
     return decisions
 
 

@@ -9,7 +9,7 @@ goal, is superfluous; the relaxed run without it refutes; the rest go to the ASP
 
 from __future__ import annotations
 
-from collections.abc import Container
+from collections.abc import Callable, Container
 
 from aspexplain.deadline import Deadline
 from aspexplain.decide.decided import Decisions
@@ -17,12 +17,13 @@ from aspexplain.solve import solver
 from aspexplain.task.runs import Runs
 
 
-def decide_superfluous(lits: Runs, instance: str, shortcuts: bool, droppable: dict[int, bool],
-                       decisions: Decisions, deadline: Deadline,
+def decide_superfluous(lits: Runs, instance: Callable[[], str], shortcuts: bool,
+                       droppable: dict[int, bool], decisions: Decisions, deadline: Deadline,
                        steps: Container[int] | None = None) -> None:
     """Steps some valid subsequence of the whole plan leaves out, into `decisions`; the runs
     that leave out step t start where the runs say (Runs.starts_leaving_out). With `steps`,
-    only whether those steps are superfluous."""
+    only whether those steps are superfluous. `instance` writes the instance the search
+    grounds, when there are steps left for it: its runs negate nothing."""
     open_steps: list[int] = []
     paths = decisions.paths
     necessary = lits.necessary_steps(deadline.passed) if shortcuts else set()
@@ -46,7 +47,7 @@ def decide_superfluous(lits: Runs, instance: str, shortcuts: bool, droppable: di
             decisions.superfluous_steps.add(t)
         else:
             open_steps.append(t)
-    answers = solver.omittable(instance, open_steps, deadline)
+    answers = solver.omittable(instance(), open_steps, deadline) if open_steps else {}
     paths["search"] += len(answers)
     for t in open_steps:
         if t not in answers:

@@ -19,7 +19,7 @@ from aspexplain.solve.instance import fact_term, is_temporal
 from aspexplain.solve.plan_uses import plan_uses_facts
 from aspexplain.solve.questions import Question, Reuse
 from aspexplain.solve.windows import TemporalLinks, Windows, read_temporal_links, read_windows
-from aspexplain.task.model import Fact, Task
+from aspexplain.task.model import Atom, Fact, Task
 
 
 def _on_message(code: clingo.MessageCode, message: str) -> None:
@@ -119,7 +119,9 @@ WITNESS_CHUNK = 250
 
 def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
            progress: Callable[[], None] = lambda: None,
-           reuse: Reuse | None = None) -> dict[Question, bool]:
+           reuse: Reuse | None = None,
+           specialise: Callable[[frozenset[Atom]], str] | None = None
+           ) -> dict[Question, bool]:
     """Answer the questions, one solve per step, the steps in the order first asked.
 
     Without `reuse` (the plain search): under the assumption start(T), the brave consequences
@@ -139,12 +141,20 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     than that saves there: explaining it took 4.3-4.5 s with one chunk, 3.3-3.8 s with chunks
     of 1,000 candidates, 3.1-3.8 s of 2,000 and 3.2-3.3 s of 3,000 (three runs each, by hand).
 
+    `specialise`, given the atoms a chunk's questions negate, writes the instance for the runs
+    of that chunk alone (instance.instance_facts with `flips`), grounded in place of
+    `instance`.
+
     When the deadline passes, a question already witnessed is yes; the others of that step are
     missing from the result, as are those of the steps after it.
     """
     answers: dict[Question, bool] = {}
     for chunk in _chunks(questions):
-        if not _decide_chunk(instance, chunk, deadline, progress, reuse, answers):
+        text = instance
+        if specialise is not None:
+            text = specialise(frozenset(fact.atom for _, asked in chunk for fact, _ in asked
+                                        if fact is not None))
+        if not _decide_chunk(text, chunk, deadline, progress, reuse, answers):
             break
     return answers
 

@@ -59,7 +59,7 @@ class Minimized(NamedTuple):
 
 def minimize_task(task: Task, timeout: float | None = None) -> Minimized:
     """A shortest valid subsequence of the task's (valid) plan."""
-    kept, optimal = solver.shortest_subsequence(instance_facts(task), len(task.steps),
+    kept, optimal = solver.shortest_subsequence(instance_facts(task, flips=()), len(task.steps),
                                                 Deadline(timeout))
     timed = tuple(f"{shown_time(step.time)}: {step}"
                   + ("" if step.duration is None else f" [{shown_time(step.duration)}]")

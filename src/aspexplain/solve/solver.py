@@ -389,21 +389,27 @@ def _last_model(control: clingo.Control, assumptions: list[tuple[clingo.Symbol, 
 
 
 def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
-                  deadline: Deadline) -> dict[Question, tuple[int, ...]]:
+                  deadline: Deadline,
+                  specialise: Callable[[frozenset[Atom]], str] | None = None
+                  ) -> dict[Question, tuple[int, ...]]:
     """For each question that is a demander, the kept steps of one answer set of the
     counterfactual search (asp/witness.lp); with `shortest`, of one with the fewest kept steps
     (asp/shortest_witness.lp), proven so. One solve per question, assuming its negate/2, in
     programs grounded for a chunk of questions each, as `decide` does (and for its reason).
-    A question is missing from the result when it has no witness or the deadline passed."""
+    A question is missing from the result when it has no witness or the deadline passed.
+    `specialise` writes a chunk's instance, as for `decide`."""
     root = _root(instance, "shortest_witness.lp" if shortest else "witness.lp")
     arguments = ["--opt-mode=opt"] if shortest else ["--models=1"]
     found: dict[Question, tuple[int, ...]] = {}
     for chunk in _chunks(questions, WITNESS_CHUNK):
         asked = [question for _, of_step in chunk for question in of_step]
         facts = "".join(f"candidate({_question_term(q)}).\n" for q in asked)
-        if not deadline.affords(grounding_estimate(instance + facts)):
+        text = instance
+        if specialise is not None:
+            text = specialise(frozenset(fact.atom for fact, _ in asked if fact is not None))
+        if not deadline.affords(grounding_estimate(text + facts)):
             break
-        control = _control(arguments, root, instance + facts)
+        control = _control(arguments, root, text + facts)
         steps = _kept_steps(control)
         for question in asked:
             negate = clingo.parse_term(f"negate({_question_term(question)})")

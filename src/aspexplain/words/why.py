@@ -196,7 +196,7 @@ def answer(explanation: Explanation, task: Task, lexicon: Lexicon, step: int,
     superfluous = step in explanation.superfluous_steps
     plan_without = None
     if superfluous:
-        kept_steps = solver.subsequence_without(instance_facts(task), step)
+        kept_steps = solver.subsequence_without(instance_facts(task, flips=()), step)
         plan_without = tuple(str(task.steps[j]) for j in kept_steps)
     entry = next(e for e in explanation.explanations if e.step == step and e.action != "goal")
     return Answer(step, str(task.steps[step]), entry.text, tuple(d_links), tuple(e_in),

@@ -12,7 +12,7 @@ from aspexplain.deadline import Deadline
 from aspexplain.decide import demanders
 from aspexplain.decide.demanders import decide_all
 from aspexplain.solve import solver
-from aspexplain.solve.instance import fixed_values, instance_facts
+from aspexplain.solve.instance import fixed_values, instance_facts, specialised
 from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Fact, Task
 from aspexplain.task.sources import load
@@ -54,8 +54,7 @@ def _same_answers(task: Task, monkeypatch: pytest.MonkeyPatch) -> None:
     assert (solver.omittable(specialise(frozenset()), steps, deadline)
             == solver.omittable(whole, steps, deadline))
     specialised = decide_all(task, whole)
-    monkeypatch.setattr(demanders, "instance_facts",
-                        lambda task, deadline=None, costs=False, flips=None: whole)
+    monkeypatch.setattr(demanders, "specialised", lambda task, whole, flips: whole)
     assert decide_all(task, whole) == specialised
 
 
@@ -90,3 +89,13 @@ def test_the_specialised_instance_keeps_only_what_a_run_can_change() -> None:
     kept = instance_facts(task, flips=frozenset({atom}))
     assert f'"{atom}"' in kept.replace(f'atom("{atom}")', "").replace(f'init("{atom}")', "")
     assert f'"{atom}"' not in none.replace(f'atom("{atom}")', "").replace(f'init("{atom}")', "")
+
+
+def test_a_temporal_plans_instance_is_written_whole() -> None:
+    """The temporal encodings read the happenings' conditions: their instance is not
+    specialised, and every caller is handed the instance as written."""
+    folder = EXAMPLES / "door-temporal"
+    task = load(folder / "domain.pddl", folder / "problem.pddl", folder / "plan").task
+    whole = instance_facts(task)
+    assert instance_facts(task, flips=frozenset()) == whole
+    assert specialised(task, whole, frozenset()) is whole

@@ -52,7 +52,7 @@ from aspexplain.decide.decided import Decisions
 from aspexplain.decide.reuse import WitnessPool
 from aspexplain.decide.superfluous import decide_superfluous
 from aspexplain.solve import solver
-from aspexplain.solve.instance import instance_facts
+from aspexplain.solve.instance import specialised
 from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Task
 from aspexplain.task.runs import Runs, StepTests, runs_for
@@ -129,11 +129,8 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
     def instance_for(flips: frozenset[Atom]) -> str:
-        """The instance of a program whose runs negate at most `flips` (instance_facts): a
-        temporal plan's is written whole, and past the deadline the program is not grounded."""
-        if task.temporal or deadline.passed():
-            return instance
-        return instance_facts(task, flips=flips)
+        # past the deadline the program is not grounded: its instance need not be written
+        return instance if deadline.passed() else specialised(task, instance, flips)
 
     answers = solver.decide(instance, open_questions, deadline, solved, pool, instance_for)
     answered = len(answers)  # the answers are those of the questions asked

@@ -34,11 +34,12 @@ from __future__ import annotations
 
 from bisect import bisect_left
 from collections.abc import Iterable
+from functools import partial
 
 from aspexplain.deadline import Deadline
 from aspexplain.solve import solver
-from aspexplain.solve.instance import instance_facts
-from aspexplain.task.model import Atom, Fact, Task
+from aspexplain.solve.instance import specialised
+from aspexplain.task.model import Fact, Task
 from aspexplain.task.runs.strips import StripsRuns
 from aspexplain.task.runs.traces import GreedyTrace
 
@@ -62,13 +63,9 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     if lits is not None and shortcuts:
         found = _greedy_witnesses(lits, starts, wanted)
     rest = [(fact, t) for fact, t in wanted if (fact, t) not in found]
-
-    def instance_for(flips: frozenset[Atom]) -> str:
-        # as decide_all's: a temporal plan's instance is written whole
-        return instance if task.temporal else instance_facts(task, flips=flips)
-
+    chunk_instance = partial(specialised, task, instance)
     for (fact, t), kept in solver.witness_steps(instance, rest, shortest, deadline,
-                                                instance_for).items():
+                                                chunk_instance).items():
         assert fact is not None
         found[fact, t] = kept
     if lits is not None:

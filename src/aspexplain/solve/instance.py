@@ -201,6 +201,13 @@ def instance_facts(task: Task, deadline: Deadline | None = None, costs: bool = F
     return "\n".join(lines) + "\n"
 
 
+def specialised(task: Task, whole: str, flips: Collection[Atom]) -> str:
+    """The instance of a program whose runs negate at most the atoms in `flips`
+    (instance_facts with `flips`); `whole` (the task's instance as written) for a temporal
+    plan, whose instance is always written whole."""
+    return whole if task.temporal else instance_facts(task, flips=flips)
+
+
 def _conjunction(lines: list[str], nodes: _Nodes, conjuncts: list[Formula] | None,
                  fact: str, formula: str) -> None:
     """The facts of a conjunction (None: False, a formula that never holds) by the patterns

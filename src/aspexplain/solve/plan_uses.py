@@ -49,7 +49,11 @@ def plan_uses_facts(task: Task) -> str:
     """plan_uses() as ASP facts, one a line, sorted; nothing for a STRIPS task."""
     if not task.adl:
         return ""
-    fired, uses = plan_uses(task)
+    return uses_facts(*plan_uses(task))
+
+
+def uses_facts(fired: set[tuple[int, int]], uses: set[tuple[Fact, int]]) -> str:
+    """What plan_uses gives, as ASP facts, one a line, sorted."""
     lines = [f"fired({e},{t})." for e, t in fired]
     lines += [f"uses({fact_term(f)},{t})." for f, t in uses]
     return "".join(line + "\n" for line in sorted(lines))

@@ -16,7 +16,7 @@ import clingo
 from aspexplain.deadline import Deadline, grounding_estimate
 from aspexplain.solve.encodings import encoding
 from aspexplain.solve.instance import fact_term, is_temporal
-from aspexplain.solve.plan_uses import plan_uses_facts
+from aspexplain.solve.plan_uses import plan_uses, uses_facts
 from aspexplain.solve.questions import Question, Reuse
 from aspexplain.solve.windows import TemporalLinks, Windows, read_temporal_links, read_windows
 from aspexplain.task.model import Atom, Fact, Task
@@ -295,24 +295,37 @@ def link_windows(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]
     """E-links, D-links (as producer windows) and causal links, given the demanders."""
     # sorted as text: comparing Facts field by field took 1.4 s for 54k demanders
     demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
-    control = _control([], encoding("link_windows.lp"),
-                       (_links_read(instance) if task.adl else instance) + demander_facts +
-                       _plan_uses(task, instance))
+    if task.adl:
+        fired, uses = plan_uses(task)
+        instance = _links_read(instance, fired) + uses_facts(fired, uses)
+    control = _control([], encoding("link_windows.lp"), instance + demander_facts)
     return read_windows(task, map(str, _single_model(control)))
 
 
 # what asp/link_windows.lp does not read of an ADL instance: the formulas and the conditions,
-# for which it reads the plan's run instead (fired/2 and uses/2, _plan_uses). On miconic p05
+# for which it reads the plan's run instead (fired/2 and uses/2, plan_uses.py). On miconic p05
 # they are 90,000 of the instance's 100,000 facts, and clingo parsed and grounded them there
 # for nothing: 0.5 s of its 20.
 _NOT_READ_BY_LINKS = ("formula(", "part(", "pre_formula(", "goal_formula(", "cond(",
                       "cond_pre(", "cond_formula(")
+_EFFECTS = ("cond_add(", "cond_del(")
 
 
-def _links_read(instance: str) -> str:
-    """An ADL instance without the facts asp/link_windows.lp does not read."""
-    return "".join(line for line in instance.splitlines(keepends=True)
-                   if not line.startswith(_NOT_READ_BY_LINKS))
+def _links_read(instance: str, fired: set[tuple[int, int]]) -> str:
+    """An ADL instance without the facts asp/link_windows.lp does not read: it reads an
+    effect's cond_add/3 and cond_del/3 only where fired/2 says it fired in the plan's run
+    (lib/basics.lp), and airport p05's steps fire 234 of their 7,653 effects."""
+    kept = []
+    for line in instance.splitlines(keepends=True):
+        if line.startswith(_NOT_READ_BY_LINKS):
+            continue
+        if line.startswith(_EFFECTS):
+            # cond_add(E,"atom",T).: E before the first comma, T after the last
+            effect = int(line[9:line.index(",")]), int(line[line.rindex(",") + 1:-3])
+            if effect not in fired:
+                continue
+        kept.append(line)
+    return "".join(kept)
 
 
 def temporal_links(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
@@ -322,13 +335,6 @@ def temporal_links(task: Task, instance: str, demanders: Iterable[tuple[Fact, in
     demander_facts = "".join(sorted(f"demander({fact_term(f)},{t}).\n" for f, t in demanders))
     control = _control([], encoding("temporal_links.lp"), instance + demander_facts + support)
     return read_temporal_links(task, map(str, _single_model(control)))
-
-
-def _plan_uses(task: Task, instance: str) -> str:
-    """Beyond STRIPS: the conditional effects that fire in the plan's run and the facts its
-    formulas use, as facts for link_windows.lp; nothing for a STRIPS task. Computed in Python
-    (plan_uses.py); plan_uses_asp() is the same by asp/plan_uses.lp."""
-    return plan_uses_facts(task)
 
 
 def plan_uses_asp(instance: str) -> str:

@@ -93,7 +93,7 @@ class AdlRuns(Numbered):
         self._tree_size = 0
         self._compiled: dict[Junction, tuple[Node, Tree]] = {}
         self.actions = [self._action(s) for s in task.steps]
-        self.pre = [self._unbits(a.reads) for a in self.actions]
+        self.pre = [tuple(ones(a.reads)) for a in self.actions]
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
         self.goal = tuple(goal_literals)
         self.goal_set = frozenset(goal_literals)
@@ -237,10 +237,6 @@ class AdlRuns(Numbered):
         start = bits_of(self.init)
         for _ in range(self.n):
             yield start, start, 0
-
-    @staticmethod
-    def _unbits(bits: int) -> tuple[int, ...]:
-        return tuple(i for i in range(bits.bit_length()) if bits >> i & 1)
 
 
     def _node(self, formula: Junction) -> Node:

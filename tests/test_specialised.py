@@ -12,7 +12,7 @@ from aspexplain.deadline import Deadline
 from aspexplain.decide import demanders
 from aspexplain.decide.demanders import decide_all
 from aspexplain.solve import solver
-from aspexplain.solve.instance import fixed_values, instance_facts, specialised
+from aspexplain.solve.instance import Specialised, fixed_values, instance_facts
 from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Fact, Task
 from aspexplain.task.sources import load
@@ -54,7 +54,7 @@ def _same_answers(task: Task, monkeypatch: pytest.MonkeyPatch) -> None:
     assert (solver.omittable(specialise(frozenset()), steps, deadline)
             == solver.omittable(whole, steps, deadline))
     specialised = decide_all(task, whole)
-    monkeypatch.setattr(demanders, "specialised", lambda task, whole, flips: whole)
+    monkeypatch.setattr(demanders, "Specialised", lambda task, whole: lambda flips: whole)
     assert decide_all(task, whole) == specialised
 
 
@@ -98,4 +98,4 @@ def test_a_temporal_plans_instance_is_written_whole() -> None:
     task = load(folder / "domain.pddl", folder / "problem.pddl", folder / "plan").task
     whole = instance_facts(task)
     assert instance_facts(task, flips=frozenset()) == whole
-    assert specialised(task, whole, frozenset()) is whole
+    assert Specialised(task, whole)(frozenset()) is whole

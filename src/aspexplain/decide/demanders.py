@@ -52,7 +52,7 @@ from aspexplain.decide.decided import Decisions
 from aspexplain.decide.reuse import WitnessPool
 from aspexplain.decide.superfluous import decide_superfluous
 from aspexplain.solve import solver
-from aspexplain.solve.instance import specialised
+from aspexplain.solve.instance import Specialised
 from aspexplain.solve.questions import Question
 from aspexplain.task.model import Atom, Task
 from aspexplain.task.runs import Runs, StepTests, runs_for
@@ -128,9 +128,11 @@ def decide_all(task: Task, instance: str, shortcuts: bool = True, deadline: Dead
         finished += 1
         progress(lits.n + lits.n * finished // steps_to_search, 2 * lits.n)
 
+    written = Specialised(task, instance)
+
     def instance_for(flips: frozenset[Atom]) -> str:
         # past the deadline the program is not grounded: its instance need not be written
-        return instance if deadline.passed() else specialised(task, instance, flips)
+        return instance if deadline.passed() else written(flips)
 
     answers = solver.decide(instance, open_questions, deadline, solved, pool, instance_for)
     answered = len(answers)  # the answers are those of the questions asked

@@ -34,11 +34,10 @@ from __future__ import annotations
 
 from bisect import bisect_left
 from collections.abc import Iterable
-from functools import partial
 
 from aspexplain.deadline import Deadline
 from aspexplain.solve import solver
-from aspexplain.solve.instance import specialised
+from aspexplain.solve.instance import Specialised
 from aspexplain.task.model import Fact, Task
 from aspexplain.task.runs.strips import StripsRuns
 from aspexplain.task.runs.traces import GreedyTrace
@@ -63,9 +62,8 @@ def witnesses(task: Task, instance: str, demanders: Iterable[tuple[Fact, int]],
     if lits is not None and shortcuts:
         found = _greedy_witnesses(lits, starts, wanted)
     rest = [(fact, t) for fact, t in wanted if (fact, t) not in found]
-    chunk_instance = partial(specialised, task, instance)
     for (fact, t), kept in solver.witness_steps(instance, rest, shortest, deadline,
-                                                chunk_instance).items():
+                                                Specialised(task, instance)).items():
         assert fact is not None
         found[fact, t] = kept
     if lits is not None:

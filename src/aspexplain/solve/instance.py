@@ -201,11 +201,28 @@ def instance_facts(task: Task, deadline: Deadline | None = None, costs: bool = F
     return "\n".join(lines) + "\n"
 
 
-def specialised(task: Task, whole: str, flips: Collection[Atom]) -> str:
-    """The instance of a program whose runs negate at most the atoms in `flips`
-    (instance_facts with `flips`); `whole` (the task's instance as written) for a temporal
-    plan, whose instance is always written whole."""
-    return whole if task.temporal else instance_facts(task, flips=flips)
+class Specialised:
+    """The instances of one task's programs, given the atoms their runs may negate
+    (instance_facts with `flips`); `whole` (the instance as written) for a temporal plan,
+    whose instance is always written whole.
+
+    The instance depends only on the flips that no step writes, so the last one written is
+    kept: consecutive chunks whose questions negate the same such atoms (often none) share
+    it, rather than writing the plan again (0.16 s for hanoi p02)."""
+
+    def __init__(self, task: Task, whole: str) -> None:
+        self.task = task
+        self.whole = whole
+        self.static = frozenset(() if task.temporal else fixed_values(task, ()))
+        self._last: tuple[frozenset[Atom], str] | None = None
+
+    def __call__(self, flips: Collection[Atom]) -> str:
+        if self.task.temporal:
+            return self.whole
+        key = self.static.intersection(flips)
+        if self._last is None or self._last[0] != key:
+            self._last = key, instance_facts(self.task, flips=key)
+        return self._last[1]
 
 
 def _conjunction(lines: list[str], nodes: _Nodes, conjuncts: list[Formula] | None,

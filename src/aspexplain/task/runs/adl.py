@@ -60,6 +60,11 @@ from aspexplain.task.runs.numbering import Numbered, bits_of, ones
 # next_reader and next_producer look up more literals than this one step at a time, fewer
 # literal by literal
 _FEW = 4
+# the negated runs' results kept (AdlRuns.result): at most this many bytes of keys and entries,
+# about 24 MiB more than the plan's runs keep on miconic-fulladl p05, and a bound on a longer
+# plan's
+SPARE_MEMO = 1 << 26
+MEMO_ENTRY = 120  # bytes of an entry besides its key: the dict's slot, the int's header, the value
 
 
 class _Effect(NamedTuple):
@@ -140,6 +145,7 @@ class AdlRuns(Numbered):
         # those literals, serve every run that reaches the step with the same ones
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
         self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
+        self._spare_memo = SPARE_MEMO  # bytes left for the negated runs' results (_spare)
 
     def _goal_conjuncts(self, task: Task) -> int:
         """The goal's literal conjuncts: its facts and the literals its formulas hold through
@@ -299,17 +305,29 @@ class AdlRuns(Numbered):
 
     def result(self, j: int, bits: int, memo: bool = True) -> tuple[bool, int, int]:
         """Whether step j is applicable in state `bits`, and if so the literals it clears and
-        sets (deletes first, then adds, with the conditional effects that fire). `memo`: the
-        runs from the plan's states meet the same literals again; a negated run seldom does,
-        and memoising its results would only hold memory."""
+        sets (deletes first, then adds, with the conditional effects that fire). The runs
+        from the plan's states (`memo`) meet the same literals again and again, and their
+        results are kept. A negated run meets them less often, but still mostly: on
+        miconic-fulladl p05, 31,141 of the greedy negated runs' 40,571 evaluations met a
+        step with literals it had met before, 3,913 of airport p05's 4,574. So theirs are
+        kept too, while the keys kept stay within SPARE_MEMO bytes (_spare)."""
         key = bits & self.actions[j].reads
         known = self._results[j].get(key)
         if known is not None:
             return known
         answer = self.applied(j, bits) if self.applicable(j, bits) else (False, 0, 0)
-        if memo:
+        if memo or self._spare(key):
             self._results[j][key] = answer
         return answer
+
+    def _spare(self, key: int) -> bool:
+        """Whether a negated run's result for `key` may be kept (result): each takes the key's
+        bytes and about MEMO_ENTRY more, out of what is left of SPARE_MEMO."""
+        cost = MEMO_ENTRY + key.bit_length() // 8
+        if cost > self._spare_memo:
+            return False
+        self._spare_memo -= cost
+        return True
 
     def applied(self, j: int, bits: int) -> tuple[bool, int, int]:
         """result() for step j applicable in state `bits`."""
@@ -329,12 +347,13 @@ class AdlRuns(Numbered):
 
     def relaxed_adds(self, j: int, literals: int, memo: bool = True) -> int:
         """The literals the relaxed step j adds to `literals` (none if it may not fire);
-        `memo` as for result()."""
+        `memo` as for result() (miconic p05's relaxed negated runs: 8,713 of 13,682 met
+        before)."""
         key = literals & self.actions[j].reads
         added = self._relaxed_adds[j].get(key)
         if added is None:
             added = self.relaxed_effects(j, literals) if self.applicable(j, literals) else 0
-            if memo:
+            if memo or self._spare(key):
                 self._relaxed_adds[j][key] = added
         return added
 

@@ -95,12 +95,21 @@ def test_the_runs_of_strips_plans_keep_to_the_definitions(name: str, example) ->
     _check(IMPLEMENTATIONS[name](task), task)
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# bytes the ADL runs may keep of the negated runs' results (adl.SPARE_MEMO): the default, and
+# a few entries' worth, so that a run stops keeping them part of the way through
+SPARE = {"default": None, "a few entries": 1_000}
+
+
+@pytest.mark.parametrize("spare", SPARE)
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                   HealthCheck.differing_executors])
 @given(example=adl_plans())
-def test_the_runs_of_adl_plans_keep_to_the_definitions(example) -> None:
+def test_the_runs_of_adl_plans_keep_to_the_definitions(spare: str, example) -> None:
     task = load(example.domain, example.problem, example.plan).task
     runs = runs_for(task)
     assert isinstance(runs, AdlRuns) == task.adl  # a plan with no formulas is STRIPS
+    if isinstance(runs, AdlRuns) and SPARE[spare] is not None:
+        runs._spare_memo = SPARE[spare]
     _check(runs, task)
 
 

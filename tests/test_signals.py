@@ -54,6 +54,14 @@ def _ready(event, args):
 sys.addaudithook(_ready)
 """
 
+def _as_from_a_terminal() -> None:
+    """In the child before it starts: SIGINT as a terminal's shell leaves it. A test run in the
+    background of a non-interactive shell (`pytest &`) has SIGINT ignored, which its children
+    would inherit, and a signal sent during start-up, before `main` sets its handler, would be
+    lost."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _interrupt(command: list[str], delay: float, hook: Path,
                hold: bool = False) -> subprocess.CompletedProcess[str]:
     """Run `command`, send it SIGINT `delay` seconds after its `main` began, and return how it
@@ -67,7 +75,8 @@ def _interrupt(command: list[str], delay: float, hook: Path,
     try:
         child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                  text=True, cwd=REPO, env=env,
-                                 pass_fds=(write, held) if hold else (write,))
+                                 pass_fds=(write, held) if hold else (write,),
+                                 preexec_fn=_as_from_a_terminal)
     finally:
         os.close(write)
         if hold:

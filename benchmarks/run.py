@@ -55,8 +55,9 @@ speedup, and whether the two JSON outputs are the same bytes), and hanoi p01 of 
 under --large-timeout: the questions the search settled in the time (those the sound tests
 leave open, as in `phases`, less those still undecided) and the ratio of questions settled
 per second; then hanoi p01-p03 under the same limit with the default jobs, and the share of
-their open questions settled. It first says how many cores the machine gives two busy
-processes at the time, the bound on any speedup. `batch` runs `aspexplain batch` on the whole
+all their questions decided (of the open ones too, where every step was examined). It
+first says how many cores the machine gives two busy processes at the time, the bound on
+any speedup. `batch` runs `aspexplain batch` on the whole
 corpus with --jobs 1 and --jobs 2 (wall seconds, and whether the JSON files are the same),
 and `dask` explains termes p04 on a LocalCluster of two worker processes against --jobs 1
 (skipped without the dask extra).
@@ -864,10 +865,11 @@ def jobs_part(corpus_folder: Path, large: Path, limit: float = 60.0) -> None:
             if open_questions is not None and code in (0, 3):
                 undecided = json.loads(stdout).get("undecided", {})
                 # the questions the search settled: those the sound tests left, less what is
-                # still undecided (the facts, and every fact of a step never examined)
-                decided.append(open_questions - len(undecided.get("facts", []))
-                               - (len(undecided.get("steps", [])) and open_questions))
-        if decided:
+                # still undecided; a step never examined has its open questions unlisted, and
+                # then the count is not made
+                if not undecided.get("steps"):
+                    decided.append(open_questions - len(undecided.get("facts", [])))
+        if len(decided) == 2:
             rate = (decided[1] / walls[1]) / (decided[0] / walls[0]) if decided[0] else math.nan
             tail = f"{decided[0]:9d} {decided[1]:9d} {rate:11.2f}"
             print(f"{name:16} {timeout:7g} {walls[0]:8.2f} {walls[1]:8.2f} "
@@ -879,26 +881,39 @@ def jobs_part(corpus_folder: Path, large: Path, limit: float = 60.0) -> None:
 
 
 def hanoi_shares(large: Path, limit: float) -> None:
-    """hanoi p01-p03 under --timeout with the default --jobs: the share of the questions the
-    search settled (as jobs_part counts them)."""
+    """hanoi p01-p03 under --timeout with the default --jobs: the share of all the plan's
+    questions decided (one per step and atom, whether the fact holding there demands the step,
+    and one per step, whether it is superfluous), by the sound tests or the search; and, where
+    every step was examined, the share of those the sound tests leave open that the search
+    settled (as jobs_part counts them). The count of the open ones (the `--phases` child) runs
+    the sound tests to the end, 8 minutes on p03, whose sound tests alone outlast the limit
+    many times over: there it is not made."""
     for name in ("p01", "p02", "p03"):
         paths = [str(large / "hanoi" / "domain.pddl"), str(large / "hanoi" / f"{name}.pddl"),
                  str(large / "hanoi" / f"{name}.plan")]
         if not Path(paths[1]).is_file():
             print(f"hanoi {name}: no such triple, skipped")
             continue
-        child = subprocess.run([sys.executable, __file__, "--phases", *paths],
-                               capture_output=True, text=True, check=True)
-        open_questions = int(child.stdout.split()[2])
+        task = load(*paths).task
         seconds, _, code, stdout = run_cli("explain", *paths, "--format", "json", "--timeout",
                                            f"{limit:g}")
         undecided = json.loads(stdout).get("undecided", {}) if code in (0, 3) else {}
-        left = len(undecided.get("facts", []))
-        steps = len(undecided.get("steps", []))
-        print(f"hanoi {name} --timeout {limit:g}, default jobs: {seconds:.1f} s, exit {code}; "
-              f"of {open_questions} questions open after the sound tests, {left} undecided "
-              f"({1 - left / max(open_questions, 1):.0%} settled), {steps} steps unexamined",
-              flush=True)
+        facts, steps = len(undecided.get("facts", [])), len(undecided.get("steps", []))
+        superfluous = len(undecided.get("superfluous", []))
+        n, atoms = len(task.steps), len(task.atoms)
+        # the facts of a step never examined are not listed: each of its atoms is one
+        demands_left = facts + steps * atoms
+        line = (f"hanoi {name} --timeout {limit:g}, default jobs: {seconds:.1f} s, exit {code}; "
+                f"decided {1 - demands_left / (n * atoms):.0%} of {n * atoms} demander "
+                f"questions and {1 - superfluous / n:.0%} of {n} superfluous ones; {steps} "
+                "steps unexamined")
+        if name != "p03" and not steps:
+            child = subprocess.run([sys.executable, __file__, "--phases", *paths],
+                                   capture_output=True, text=True, check=True)
+            open_questions = int(child.stdout.split()[2])
+            line += (f"; of {open_questions} questions open after the sound tests, {facts} "
+                     f"undecided ({1 - facts / max(open_questions, 1):.0%} settled)")
+        print(line, flush=True)
 
 
 def batch_part(corpus_folder: Path) -> None:

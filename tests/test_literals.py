@@ -16,14 +16,19 @@ ATOMS = tuple(Atom("p", (str(i),)) for i in range(6))
 def long_tasks(draw: st.DrawFn) -> Task:
     """A valid plan of up to 400 steps over six atoms: preconditions are drawn from the state
     the plan is in, so that every step is applicable; effects are rare, so that facts stay
-    unmade (and steps unfired in the relaxed runs) for long stretches."""
+    unmade (and steps unfired in the relaxed runs) for long stretches.
+
+    The steps' parts come from a Random that hypothesis seeds (st.randoms): thousands of
+    draws a plan, each through hypothesis's own choices, made three quarters of this file's
+    time, for plans of the same kind."""
+    random = draw(st.randoms(use_true_random=True))
     state = {a for a in ATOMS if draw(st.booleans())}
     init = frozenset(state)
     steps = []
     for index in range(draw(st.integers(min_value=1, max_value=400))):
-        pre = tuple(Fact(a, a in state) for a in ATOMS if draw(st.integers(0, 3)) == 0)
-        add = tuple(a for a in ATOMS if draw(st.integers(0, 9)) == 0)
-        delete = tuple(a for a in ATOMS if a not in add and draw(st.integers(0, 9)) == 0)
+        pre = tuple(Fact(a, a in state) for a in ATOMS if random.randint(0, 3) == 0)
+        add = tuple(a for a in ATOMS if random.randint(0, 9) == 0)
+        delete = tuple(a for a in ATOMS if a not in add and random.randint(0, 9) == 0)
         state = (state - set(delete)) | set(add)
         steps.append(Step(index, f"act{index}", (), pre, add, delete))
     goal = tuple(Fact(a, a in state) for a in ATOMS if draw(st.booleans()))

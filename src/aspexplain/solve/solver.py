@@ -150,13 +150,20 @@ def decide(instance: str, questions: Sequence[Question], deadline: Deadline,
     """
     answers: dict[Question, bool] = {}
     for chunk in _chunks(questions):
-        text = instance
-        if specialise is not None:
-            text = specialise(frozenset(fact.atom for _, asked in chunk for fact, _ in asked
-                                        if fact is not None))
+        text = _chunk_instance(instance, specialise,
+                               [question for _, asked in chunk for question in asked])
         if not _decide_chunk(text, chunk, deadline, progress, reuse, answers):
             break
     return answers
+
+
+def _chunk_instance(instance: str, specialise: Callable[[frozenset[Atom]], str] | None,
+                    questions: Iterable[Question]) -> str:
+    """The instance a chunk of `questions` grounds: `specialise`'s for the atoms they negate,
+    or `instance` without it."""
+    if specialise is None:
+        return instance
+    return specialise(frozenset(fact.atom for fact, _ in questions if fact is not None))
 
 
 def _chunks(questions: Sequence[Question],
@@ -410,9 +417,7 @@ def witness_steps(instance: str, questions: Sequence[Question], shortest: bool,
     for chunk in _chunks(questions, WITNESS_CHUNK):
         asked = [question for _, of_step in chunk for question in of_step]
         facts = "".join(f"candidate({_question_term(q)}).\n" for q in asked)
-        text = instance
-        if specialise is not None:
-            text = specialise(frozenset(fact.atom for fact, _ in asked if fact is not None))
+        text = _chunk_instance(instance, specialise, asked)
         if not deadline.affords(grounding_estimate(text + facts)):
             break
         control = _control(arguments, root, text + facts)

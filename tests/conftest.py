@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import compileall
 import logging
 import os
 import signal
 import subprocess
 import sys
+import tempfile
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -166,6 +168,25 @@ class PathsTaken:
 @pytest.fixture
 def paths_taken(request: pytest.FixtureRequest) -> PathsTaken:
     return PathsTaken(request.node.name)
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Compile the package once, for every Python the tests start.
+
+    Many tests run the CLI in a fresh interpreter, as a user would. Where
+    PYTHONDONTWRITEBYTECODE is set (as on this workplace's machines), no run keeps the bytecode
+    it compiles, so each compiled the whole package again: 0.28 s a run of coke's `explain`
+    against 0.12 s from bytecode. The controller compiles it into a cache outside the tree
+    (PYTHONPYCACHEPREFIX, so nothing is written beside the sources) before pytest-xdist starts
+    its workers; they and every process they start inherit the variable and read from there."""
+    if hasattr(config, "workerinput"):  # an xdist worker: the controller did it
+        return
+    user = getattr(os, "getuid", lambda: "")()
+    prefix = Path(tempfile.gettempdir()) / f"aspexplain-tests-pycache-{user}"
+    os.environ["PYTHONPYCACHEPREFIX"] = str(prefix)
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    sys.pycache_prefix = str(prefix)  # where compileall writes, and this process reads
+    compileall.compile_dir(REPO / "src", quiet=1)
 
 
 def pytest_sessionfinish(session: pytest.Session) -> None:

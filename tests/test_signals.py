@@ -125,7 +125,8 @@ def test_sigint_during_start_up_is_one_line_exit_130(entry: str, hook: Path) -> 
         if result.returncode == 0:  # done before the signal came
             assert (result.stdout, result.stderr) == (finished, ""), delay
         else:
-            assert (result.returncode, result.stderr) == (130, INTERRUPTED), delay
+            assert (result.returncode, result.stderr) == (130, INTERRUPTED), (delay,
+                                                                              result.stderr)
         outcomes.append(result.returncode)
     assert outcomes[0] == 130, "the first signal, at once, must find the run still starting"
 

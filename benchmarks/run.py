@@ -298,15 +298,14 @@ def sat_family() -> None:
 
 def startup(runs: int = 21) -> None:
     """Wall time of the smallest jobs, side by side with a bare interpreter (medians). Byte code
-    may be cached as it is for users (this environment's PYTHONDONTWRITEBYTECODE is unset)."""
-    environment = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    is cached as it is for users (main unsets PYTHONDONTWRITEBYTECODE)."""
 
     def median_wall(command: list[str]) -> float:
         walls = []
         for _ in range(runs):
             started = time.perf_counter()
             subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                           check=False, env=environment)
+                           check=False)
             walls.append(time.perf_counter() - started)
         return statistics.median(walls)
 
@@ -1031,6 +1030,10 @@ def main() -> int:
                         help="seconds the paper tool's algorithm may take per plan")
     arguments = parser.parse_args()
     parts = set(arguments.only.split(","))
+    # every child caches its byte code, as a user's Python does: where PYTHONDONTWRITEBYTECODE
+    # is set (as on this workplace's machines), each run compiled the modules changed since
+    # their cached byte code was written, up to the whole package (0.15 s of coke's 0.28 s)
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
     if "corpus" in parts:
         corpus(arguments.corpus)
     if "large" in parts:

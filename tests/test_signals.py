@@ -175,3 +175,24 @@ def test_an_interrupt_inside_a_call_clingo_makes_into_python_stops_the_solve() -
              "    print('interrupted')\n")
     result = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True)
     assert (result.returncode, result.stdout, result.stderr) == (0, "interrupted\n", "")
+
+
+def test_an_interrupt_wrapped_while_a_class_is_made_is_exit_130(
+        monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """Python 3.11 wraps an exception raised while a class is made (an Enum's members are
+    made by __set_name__) in a RuntimeError: a Ctrl-C while an import defines an Enum came out
+    as an internal error, exit 70 (seen once in a loaded run of the start-up test)."""
+    import aspexplain.cli.run as cli
+
+    class Member:
+        def __set_name__(self, owner: type, name: str) -> None:
+            raise KeyboardInterrupt  # as the SIGINT handler raises it there
+
+    def made_during_an_import(arguments: object) -> int:
+        class Defined:  # its making is interrupted
+            member = Member()
+        return 0
+
+    monkeypatch.setattr(cli, "_run", made_during_an_import)
+    code = cli.main(["explain", str(EXAMPLES / "door")])
+    assert (code, capsys.readouterr().err) == (130, INTERRUPTED)

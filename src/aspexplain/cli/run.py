@@ -351,8 +351,25 @@ def _commands(argv: Sequence[str] | None) -> int:
         _say(f"{where}{error.strerror or error}")
         return EXIT_IO
     except Exception as error:
+        if _wraps_an_interrupt(error):
+            raise KeyboardInterrupt from None
         _say(f"internal error ({type(error).__name__}: {error}); please report it")
         return EXIT_INTERNAL
+
+
+def _wraps_an_interrupt(error: BaseException) -> bool:
+    """Whether `error` was caused by a Ctrl-C. Python 3.11 turns an exception raised while a
+    class is made into a RuntimeError caused by it ("Error calling __set_name__"), and an
+    Enum's members are made so: a Ctrl-C while an import defines an Enum (clingo's, the signal
+    module's) arrives as that RuntimeError, and was reported as an internal error (exit 70)."""
+    seen: set[int] = set()
+    cause: BaseException | None = error
+    while cause is not None and id(cause) not in seen:
+        if isinstance(cause, KeyboardInterrupt):
+            return True
+        seen.add(id(cause))
+        cause = cause.__cause__
+    return False
 
 
 def on_interrupt(signum: int, frame: object) -> None:

@@ -17,8 +17,9 @@ Defines: point(A,K)     a point that may change atom A: K = 2J+1 is step J, K = 
          true(A,P)      A is true after point P in this run.
          run_holds(F,T) fact F holds for consumer T in this run.
 Only steps and points that touch an atom are visited, and the point before another is found
-through lib/order.lp's tree, so the program grows with the plan's effects and preconditions
-(times a logarithm), not with atoms times steps, nor with the square of an atom's points.
+through lib/order.lp's blocks, so the program grows with the plan's effects and preconditions
+(and an atom's points in one block of 64), not with atoms times steps, nor with the square of
+an atom's points.
 
 A negation before step S is applied to the point P of A before 2S rather than being a point
 of its own. The steps before S all run (lib/counterfactual.lp), so nothing writes A between

@@ -1,5 +1,5 @@
 """asp/lib/order.lp: the last element before a key, small sets searched whole, large ones by
-the tree of blocks, checked against bisection."""
+blocks, checked against bisection."""
 
 from __future__ import annotations
 
@@ -42,6 +42,9 @@ def test_last_before_equals_bisection(seed: int) -> None:
             for name, size in sizes.items()}
     queries = [(name, generator.randint(0, top)) for name in sets for _ in range(60)]
     queries += [(name, keys[0]) for name, keys in sets.items()]  # nothing before the first
+    # the first key of every block of order.lp's (64 keys): nothing of its own block is below
+    # it, so its answer is the largest element of the blocks before, empty ones among them
+    queries += [(name, key) for name in ("large", "huge") for key in range(0, top + 1, 64)]
     queries += [("empty", 3)]
     want = {}
     for name, key in queries:

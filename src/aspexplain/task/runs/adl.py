@@ -49,6 +49,7 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from types import CodeType
 from typing import NamedTuple
 
 from aspexplain.deadline import Deadline
@@ -97,6 +98,7 @@ class AdlRuns(Numbered):
         self.deadline = deadline or Deadline(None)
         self._tree_size = 0
         self._compiled: dict[Junction, tuple[Node, Tree]] = {}
+        self._codes: dict[str, CodeType] = {}  # compile_tree's, per shape
         self.actions = [self._action(s) for s in task.steps]
         self.pre = [tuple(ones(a.reads)) for a in self.actions]
         goal_literals = list(dict.fromkeys(self.literal_of[f] for f in task.goal_literals()))
@@ -261,7 +263,7 @@ class AdlRuns(Numbered):
         # when it fits in the time left
         self.deadline.starting(self._tree_size, SECONDS_PER_COMPILED_PART,
                                "compiling the plan's formulas")
-        known = self._compiled[formula] = compile_tree(tree), tree
+        known = self._compiled[formula] = compile_tree(tree, self._codes), tree
         return known
 
     def _tree(self, formula: Junction) -> Tree:

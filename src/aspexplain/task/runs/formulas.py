@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from types import CodeType
 
 # a formula node: (is_and, mask of its literal parts, its node parts)
 Tree = tuple[bool, int, tuple["Tree", ...]]
@@ -13,9 +14,14 @@ Node = Callable[[int], bool]
 SECONDS_PER_COMPILED_PART = 4e-6
 
 
-def compile_tree(tree: Tree) -> Node:
+def compile_tree(tree: Tree, codes: dict[str, CodeType] | None = None) -> Node:
     """One Python expression for the whole tree: runs test thousands of formulas per
-    question, and a walk over the tree costs several times more."""
+    question, and a walk over the tree costs several times more.
+
+    The expression names the masks (m0, m1, ...) and binds them as globals, so its text
+    depends only on the tree's shape. `codes` keeps the code compiled per text: the ground
+    formulas of one action have one shape or a few (miconic-fulladl p05: 231 formulas, 5
+    shapes), and compiling was most of the cost (0.32 s of 0.49 s there)."""
     masks: dict[str, int] = {}
 
     def expression(node: Tree) -> str:
@@ -31,6 +37,11 @@ def compile_tree(tree: Tree) -> Node:
         return (" and " if is_and else " or ").join(parts)
 
     # the text is ours: masks by name, nothing from the input but integers
-    test: Node = eval(f"lambda b: bool({expression(tree)})",
-                       {"__builtins__": {"bool": bool}, **masks})
+    text = f"lambda b: bool({expression(tree)})"
+    code = None if codes is None else codes.get(text)
+    if code is None:
+        code = compile(text, "<formula>", "eval")
+        if codes is not None:
+            codes[text] = code
+    test: Node = eval(code, {"__builtins__": {"bool": bool}, **masks})
     return test

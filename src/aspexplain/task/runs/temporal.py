@@ -37,6 +37,7 @@ Which tests stay, and why they stay sound for time:
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from types import CodeType
 from typing import NamedTuple
 
 from aspexplain.deadline import Deadline
@@ -78,6 +79,7 @@ class TemporalRuns(Numbered):
     def __init__(self, task: Task, deadline: Deadline | None = None) -> None:
         super().__init__(task)
         self.deadline = deadline or Deadline(None)
+        self._codes: dict[str, CodeType] = {}  # compile_tree's, per shape
         self.timeline = timeline = Timeline(task)
         self.m = timeline.m
         self.snaps = [self._snap(h.step, h.snap, timeline.snap(k))
@@ -130,7 +132,7 @@ class TemporalRuns(Numbered):
     # -- compiling -------------------------------------------------------------------------
 
     def _node(self, formula: Junction) -> Node:
-        return compile_tree(self._tree(formula))
+        return compile_tree(self._tree(formula), self._codes)
 
     def _tree(self, formula: Junction) -> Tree:
         self.deadline.poll(1 + len(formula.parts), lambda: "compiling the plan's formulas")

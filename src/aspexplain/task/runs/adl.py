@@ -28,13 +28,14 @@ Which tests stay, and why they stay sound:
   effects, and so only shrinks the difference (the relaxed run: by what it adds; the greedy
   run: by the atoms it writes). Only the steps that read the difference are evaluated, and
   the result is exactly that of the negated run. Where a step reads the difference, its
-  precondition over the run from s_t is read once per step t (_stays): for one literal
-  changed, exactly (critical: its removal alone fails it; enabling: its addition alone makes
-  it hold), for more, soundly (a support, over any superset of which it holds; what it
-  needs, AdlRuns.needs), so that it is settled for the negated run without evaluating it,
-  and when no effect's condition reads the difference its effects are those of the run
-  from s_t. The greedy run is asked first: it
-  holds only literals the relaxed run holds, so its yes leaves the relaxed test nothing.
+  precondition over the run from s_t is read once per step t (_stays; AdlRuns.settling
+  keeps what it reads across the steps t, by the literals the precondition reads): for one
+  literal changed, exactly (critical: its removal alone fails it; enabling: its addition
+  alone makes it hold), for more, soundly (a support, over any superset of which it holds;
+  what it needs, AdlRuns.needs), so that it is settled for the negated run without
+  evaluating it, and when no effect's condition reads the difference its effects are those
+  of the run from s_t. The greedy run is asked first: it holds only literals the relaxed
+  run holds, so its yes leaves the relaxed test nothing.
 - Necessity (_Necessity), by the fixpoint of runs/necessity.py on what a step surely needs
   (its precondition's mask and the literals its formulas hold through "and" alone: a
   disjunction needs no one literal) and surely makes (its unconditional effects, less a
@@ -148,6 +149,10 @@ class AdlRuns(Numbered):
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
         self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
         self._spare_memo = SPARE_MEMO  # bytes left for the negated runs' results (_spare)
+        # per step, the literals its precondition reads (its mask, its formulas'), and the
+        # sets that settle it, kept by those literals of a state (settling)
+        self.precondition_reads = [a.mask | _literals_of(a.trees) for a in self.actions]
+        self._settling: list[dict[tuple[bool, bool, int], int]] = [{} for _ in self.actions]
 
     def _goal_conjuncts(self, task: Task) -> int:
         """The goal's literal conjuncts: its facts and the literals its formulas hold through
@@ -474,6 +479,32 @@ class AdlRuns(Numbered):
                     return 0
         return found
 
+    def settling(self, k: int, base: int, holds: bool, one: bool) -> int:
+        """What settles step k's precondition, which holds (`holds`) or fails over `base`,
+        for literals taken away (holds) or added (fails), one (`one`) or more: one, exactly
+        (critical, enabling: the literals whose removal alone fails it, whose addition alone
+        makes it hold); more, soundly (support: it holds over any set with those literals;
+        needs: it fails over base and any set of literals none of which is needed).
+
+        Each depends only on the literals of base that the precondition reads, and the runs
+        from different steps t meet the same ones before step k again and again (miconic-
+        fulladl p05: 8,071 sets asked, 4,603 different): kept by them, within SPARE_MEMO as
+        result() keeps a negated run's results."""
+        key = base & self.precondition_reads[k]
+        memo = self._settling[k]
+        known = memo.get((holds, one, key))
+        if known is not None:
+            return known
+        if holds:
+            known = self.critical(k, base) if one else self.support(k, base)
+        else:
+            found = self.enabling(k, base) if one else self.needs(k, -1, base)
+            assert found is not None, "the precondition fails over base"
+            known = found
+        if self._spare(key):
+            memo[(holds, one, key)] = known
+        return known
+
     def next_reader(self, literals: int, j: int) -> int:
         """The first step from j on that reads an atom of `literals` (n: none does)."""
         return _first_from(j, literals, self.read_atoms, self.readers, _atoms_of)
@@ -581,6 +612,17 @@ def _enabling(tree: Tree, literals: int) -> int | None:
             failing = True
             found &= part
     return found if failing else None
+
+
+def _literals_of(trees: Iterable[Tree]) -> int:
+    """Every literal of the trees' masks."""
+    found = 0
+    stack = list(trees)
+    while stack:
+        _, mask, children = stack.pop()
+        found |= mask
+        stack += children
+    return found
 
 
 def _atoms_of(literals: int) -> set[int]:
@@ -908,19 +950,11 @@ def _stays(sets: dict[tuple[int, bool], int], lits: AdlRuns, i: int, k: int, bas
            changed: int, holds: bool) -> bool:
     """Whether step k's precondition, which holds (`holds`) or fails over `base`, still does
     with the literals `changed` taken away (holds) or added (fails), read from sets worked
-    out once per step k of a run and kept in `sets`: one literal changed, exactly (critical,
-    enabling: the literals whose removal alone fails it, whose addition alone makes it hold);
-    more, soundly (support: it holds over any set with those literals; AdlRuns.needs: it
-    fails over base and any set of literals none of which is needed)."""
+    out once per step k of a run and kept in `sets` (AdlRuns.settling)."""
     one = not changed & (changed - 1)
     known = sets.get((i, one))
     if known is None:
-        if holds:
-            known = lits.critical(k, base) if one else lits.support(k, base)
-        else:
-            known = lits.enabling(k, base) if one else lits.needs(k, -1, base)
-            assert known is not None, "the precondition fails over base"
-        sets[(i, one)] = known
+        known = sets[(i, one)] = lits.settling(k, base, holds, one)
     return not changed & known
 
 

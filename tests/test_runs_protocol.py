@@ -109,7 +109,7 @@ def test_the_runs_of_adl_plans_keep_to_the_definitions(spare: str, example) -> N
     runs = runs_for(task)
     assert isinstance(runs, AdlRuns) == task.adl  # a plan with no formulas is STRIPS
     if isinstance(runs, AdlRuns) and SPARE[spare] is not None:
-        runs._spare_memo = SPARE[spare]
+        runs = AdlRuns(task, Deadline(None), spare_memo=SPARE[spare])
     _check(runs, task)
 
 

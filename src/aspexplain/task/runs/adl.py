@@ -93,7 +93,8 @@ class _Action(NamedTuple):
 class AdlRuns(Numbered):
     """The task with atoms numbered, its steps compiled to masks and formula nodes (Runs)."""
 
-    def __init__(self, task: Task, deadline: Deadline | None = None) -> None:
+    def __init__(self, task: Task, deadline: Deadline | None = None,
+                 spare_memo: int = SPARE_MEMO) -> None:
         super().__init__(task)
         # compiling a formula of a million nodes takes seconds: polled per node (_tree)
         self.deadline = deadline or Deadline(None)
@@ -148,7 +149,7 @@ class AdlRuns(Numbered):
         # those literals, serve every run that reaches the step with the same ones
         self._relaxed_adds: list[dict[int, int]] = [{} for _ in self.actions]
         self._results: list[dict[int, tuple[bool, int, int]]] = [{} for _ in self.actions]
-        self._spare_memo = SPARE_MEMO  # bytes left for the negated runs' results (_spare)
+        self._spare_memo = spare_memo  # bytes left for the negated runs' results (_spare)
         # per step, the literals its precondition reads (its mask, its formulas'), and the
         # sets that settle it, kept by those literals of a state (settling)
         self.precondition_reads = [a.mask | _literals_of(a.trees) for a in self.actions]
@@ -310,20 +311,21 @@ class AdlRuns(Numbered):
         action = self.actions[j]
         return bits & action.mask == action.mask and all(n(bits) for n in action.nodes)
 
-    def result(self, j: int, bits: int, memo: bool = True) -> tuple[bool, int, int]:
+    def result(self, j: int, bits: int, negated: bool = False) -> tuple[bool, int, int]:
         """Whether step j is applicable in state `bits`, and if so the literals it clears and
         sets (deletes first, then adds, with the conditional effects that fire). The runs
-        from the plan's states (`memo`) meet the same literals again and again, and their
-        results are kept. A negated run meets them less often, but still mostly: on
-        miconic-fulladl p05, 31,141 of the greedy negated runs' 40,571 evaluations met a
-        step with literals it had met before, 3,913 of airport p05's 4,574. So theirs are
-        kept too, while the keys kept stay within SPARE_MEMO bytes (_spare)."""
+        from the plan's states meet the same literals again and again, and their results
+        are kept. A `negated` run (one with a fact negated) meets them less often, but still
+        mostly: on miconic-fulladl p05, 31,141 of the greedy negated runs' 40,571
+        evaluations met a step with literals it had met before, 3,913 of airport p05's
+        4,574. So theirs are kept too, while the keys kept stay within the spare memo's
+        bytes (SPARE_MEMO unless the runs were given another; _spare)."""
         key = bits & self.actions[j].reads
         known = self._results[j].get(key)
         if known is not None:
             return known
         answer = self.applied(j, bits) if self.applicable(j, bits) else (False, 0, 0)
-        if memo or self._spare(key):
+        if not negated or self._spare(key):
             self._results[j][key] = answer
         return answer
 
@@ -348,19 +350,19 @@ class AdlRuns(Numbered):
         neg &= ~(pos << 1)
         return True, (pos << 1) | (neg >> 1), pos | neg
 
-    def relax(self, j: int, literals: int, memo: bool = True) -> int:
+    def relax(self, j: int, literals: int, negated: bool = False) -> int:
         """The relaxed step: the literals after it, if it may fire (else unchanged)."""
-        return literals | self.relaxed_adds(j, literals, memo)
+        return literals | self.relaxed_adds(j, literals, negated)
 
-    def relaxed_adds(self, j: int, literals: int, memo: bool = True) -> int:
+    def relaxed_adds(self, j: int, literals: int, negated: bool = False) -> int:
         """The literals the relaxed step j adds to `literals` (none if it may not fire);
-        `memo` as for result() (miconic p05's relaxed negated runs: 8,713 of 13,682 met
+        `negated` as for result() (miconic p05's relaxed negated runs: 8,713 of 13,682 met
         before)."""
         key = literals & self.actions[j].reads
         added = self._relaxed_adds[j].get(key)
         if added is None:
             added = self.relaxed_effects(j, literals) if self.applicable(j, literals) else 0
-            if memo or self._spare(key):
+            if not negated or self._spare(key):
                 self._relaxed_adds[j][key] = added
         return added
 
@@ -407,7 +409,7 @@ class AdlRuns(Numbered):
             for q, flip in enumerate(flips):
                 state = base ^ flip
                 for j in steps[first:]:
-                    applicable, clear, made = self.result(j, state, memo=False)
+                    applicable, clear, made = self.result(j, state, negated=True)
                     if applicable:
                         state = (state & ~clear) | made
                 if self.reaches_goal(state):
@@ -871,7 +873,7 @@ class AdlStep:
             elif not applicable[i] and (not plus & reads or self._bars(i, k, plus & reads)):
                 after = literals
             else:
-                after = lits.relax(k, literals, memo=False)
+                after = lits.relax(k, literals, negated=True)
             plus, minus = after & ~before[i + 1], before[i + 1] & ~after
             differ = plus | minus
             if not differ:
@@ -933,7 +935,7 @@ class AdlStep:
             given = differ & ~base & reads
             if not given or self._greedy_bars(i, k, given):
                 return known
-        return lits.result(k, state, memo=False)
+        return lits.result(k, state, negated=True)
 
     def _greedy_keeps(self, i: int, k: int, taken: int) -> bool:
         """_keeps for the greedy run from s_t before step k."""

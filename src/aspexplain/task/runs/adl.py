@@ -36,6 +36,13 @@ Which tests stay, and why they stay sound:
   evaluating it, and when no effect's condition reads the difference its effects are those
   of the run from s_t. The greedy run is asked first: it holds only literals the relaxed
   run holds, so its yes leaves the relaxed test nothing.
+- Runs taken together. The negated runs of up to BATCH of a step's questions are followed
+  at once (AdlStep._greedy_together, _relaxed_together), their states held by literal: bit
+  q of a literal's slice tells whether run q holds it, and a formula compiled over slices
+  (formulas.compile_slices) tests every run in one evaluation. Each run is exactly the one
+  it stands for, so the answers are those of the runs alone; on miconic-fulladl p05, where
+  a negated fact changes what most later steps read, the whole explanation takes 0.78 of
+  the CPU it took with the runs one at a time.
 - Necessity (_Necessity), by the fixpoint of runs/necessity.py on what a step surely needs
   (its precondition's mask and the literals its formulas hold through "and" alone: a
   disjunction needs no one literal) and surely makes (its unconditional effects, less a
@@ -55,7 +62,14 @@ from typing import NamedTuple
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Formula, Junction, Step, Task
-from aspexplain.task.runs.formulas import SECONDS_PER_COMPILED_PART, Node, Tree, compile_tree
+from aspexplain.task.runs.formulas import (
+    SECONDS_PER_COMPILED_PART,
+    Node,
+    SliceNode,
+    Tree,
+    compile_slices,
+    compile_tree,
+)
 from aspexplain.task.runs.necessity import necessary_steps
 from aspexplain.task.runs.numbering import Numbered, bits_of, ones
 
@@ -88,6 +102,25 @@ class _Action(NamedTuple):
     reads: int  # every literal the step reads (conditions' atoms both ways)
     trees: tuple[Tree, ...]  # the formulas of `nodes`, as trees (_critical, _enabling, _needs)
     conditions: int  # both literals of every atom its effects' conditions read
+
+
+class _Sliced(NamedTuple):
+    """A step compiled for many runs at once (AdlRuns.sliced): its precondition's literals
+    and formulas, its unconditional effects, and per conditional effect its condition's
+    literals and formulas and what it sets."""
+
+    mask: tuple[int, ...]
+    nodes: tuple[SliceNode, ...]
+    pos: tuple[int, ...]
+    neg: tuple[int, ...]
+    effects: tuple[tuple[tuple[int, ...], tuple[SliceNode, ...], tuple[int, ...],
+                         tuple[int, ...]], ...]
+    relaxed: tuple[int, ...]  # what the relaxed step adds unconditionally (relaxed_effects)
+
+
+# a step's questions go through the greedy runs together (AdlStep.flipped_greedy_reaches)
+# when at least this many are left, and at most this many at a time
+BATCH_FROM, BATCH = 4, 64
 
 
 class AdlRuns(Numbered):
@@ -154,6 +187,10 @@ class AdlRuns(Numbered):
         # sets that settle it, kept by those literals of a state (settling)
         self.precondition_reads = [a.mask | _literals_of(a.trees) for a in self.actions]
         self._settling: list[dict[tuple[bool, bool, int], int]] = [{} for _ in self.actions]
+        # the steps and the goal compiled for many runs at once, when first asked (sliced)
+        self._sliced: list[_Sliced | None] = [None] * self.n
+        self._slice_codes: dict[str, CodeType] = {}
+        self._goal_sliced: tuple[tuple[int, ...], tuple[SliceNode, ...]] | None = None
 
     def _goal_conjuncts(self, task: Task) -> int:
         """The goal's literal conjuncts: its facts and the literals its formulas hold through
@@ -481,6 +518,29 @@ class AdlRuns(Numbered):
                     return 0
         return found
 
+    def sliced(self, k: int) -> _Sliced:
+        """Step k compiled for many runs at once (compile_slices), once."""
+        known = self._sliced[k]
+        if known is None:
+            action, codes = self.actions[k], self._slice_codes
+            effects = tuple((tuple(ones(e.mask)),
+                             tuple(compile_slices(tree, codes) for tree in e.trees),
+                             tuple(ones(e.pos)), tuple(ones(e.neg))) for e in action.effects)
+            known = self._sliced[k] = _Sliced(
+                tuple(ones(action.mask)),
+                tuple(compile_slices(tree, codes) for tree in action.trees),
+                tuple(ones(action.pos)), tuple(ones(action.neg)), effects,
+                tuple(ones(action.pos | (action.neg & ~(action.pos << 1)))))
+        return known
+
+    def goal_sliced(self) -> tuple[tuple[int, ...], tuple[SliceNode, ...]]:
+        """The goal compiled for many runs at once: its literals and its formulas."""
+        if self._goal_sliced is None:
+            trees = [self._node_and_tree(f)[1] for f in self.task.goal_formulas]
+            self._goal_sliced = (tuple(ones(self.goal_mask)), tuple(
+                compile_slices(tree, self._slice_codes) for tree in trees))
+        return self._goal_sliced
+
     def settling(self, k: int, base: int, holds: bool, one: bool) -> int:
         """What settles step k's precondition, which holds (`holds`) or fails over `base`,
         for literals taken away (holds) or added (fails), one (`one`) or more: one, exactly
@@ -721,6 +781,15 @@ class AdlStep:
             self.missing = [(last, g) for last, g in lits.goal_by_last
                             if self.absent >> g & 1][:2]
         self._candidates: int | None = None
+        # the negations asked (worth_asking), and the greedy runs' answers for those taken
+        # together so far (flipped_greedy_reaches)
+        self._pending: list[int] = []
+        self._taken = 0  # how many of them have been looked at for a batch
+        self._greedy_known: dict[int, bool] = {}
+        # and the relaxed runs' (flipped_relaxed_reaches), of those the greedy runs missed
+        self._greedy_missed: list[int] = []
+        self._relaxed_taken = 0
+        self._relaxed_known: dict[int, bool] = {}
         if not lits.reaches_goal(literals):
             self.droppable: bool | None = False
         else:
@@ -731,9 +800,17 @@ class AdlStep:
         those among the candidates (`candidates`), when the relaxed run from s_t misses a goal
         conjunct; else all."""
         if not self.absent:
-            return [n for n in consumed if n not in state]
-        candidates = self.candidates()
-        return [n for n in consumed if n not in state and candidates >> n & 1]
+            asked = [n for n in consumed if n not in state]
+        else:
+            candidates = self.candidates()
+            asked = [n for n in consumed if n not in state and candidates >> n & 1]
+        # for the greedy runs to take together: these, and those decide_all asks when step t
+        # may be left out (demanders._droppable_step: the facts of s_t read later whose
+        # negation nothing later reads). Only which runs go together depends on the list.
+        later = ([n ^ 1 for n in state if n in consumed and n ^ 1 not in consumed]
+                 if self.droppable is not False else [])
+        self._pending, self._taken = asked + later, 0
+        return asked
 
     def candidates(self) -> int:
         """The negations whose relaxed negated run may make every goal conjunct the relaxed
@@ -830,6 +907,112 @@ class AdlStep:
         return None
 
     def flipped_relaxed_reaches(self, negation: int) -> bool:
+        """Whether the relaxed run from s_t with the fact negated reaches the goal: with
+        the other negations the greedy runs taken together missed, when at least BATCH_FROM
+        are still to be run (_relaxed_together), else alone (_flipped_relaxed_alone)."""
+        known = self._relaxed_known.get(negation)
+        if known is not None:
+            return known
+        together = [negation]
+        missed, known_ones = self._greedy_missed, self._relaxed_known
+        while self._relaxed_taken < len(missed) and len(together) < BATCH:
+            other = missed[self._relaxed_taken]
+            self._relaxed_taken += 1
+            if other != negation and other not in known_ones:
+                together.append(other)
+        if len(together) >= BATCH_FROM:
+            reached = self._relaxed_together(together)
+            for q, taken in enumerate(together):
+                self._relaxed_known[taken] = bool(reached >> q & 1)
+            return self._relaxed_known[negation]
+        return self._flipped_relaxed_alone(negation)
+
+    def _relaxed_together(self, negations: list[int]) -> int:
+        """The relaxed runs from s_t with each of `negations` negated, all at once, as
+        _greedy_together runs the greedy ones: bit q of the result tells whether run q
+        reaches the goal. A relaxed run only adds: a step that reads no atom where some run
+        differs from the run from s_t fires, with the same effects, in every run as in that
+        one (relaxed_before, relaxed_added), so it is skipped and its additions copied to
+        every run; one that reads such an atom is evaluated for all the runs at once, its
+        effects' conditions over the literals before it."""
+        lits, t, n = self.lits, self.t, self.lits.n
+        before, added = self.relaxed_before, self.relaxed_added
+        every = (1 << len(negations)) - 1
+        literals = 2 * len(lits.atoms)
+        text = format(before[0], "b")[::-1]
+        slices = [every if c == "1" else 0 for c in text] + [0] * (literals - len(text))
+        differ = 0
+        for q, negation in enumerate(negations):
+            run = 1 << q
+            slices[negation] |= run
+            slices[negation ^ 1] &= ~run
+            differ |= 1 << negation | 1 << (negation ^ 1)
+        j = t + 1
+        while True:
+            k = lits.next_reader(differ, j) if differ else n
+            copied = 0
+            for i in range(j - t - 1, k - t - 1):
+                copied |= added[i]
+            if copied:
+                for literal in ones(copied):
+                    slices[literal] = every
+                differ &= ~copied
+            if k >= n:
+                break
+            if not differ:
+                j = k
+                continue
+            step = lits.sliced(k)
+            applicable = every
+            for literal in step.mask:
+                applicable &= slices[literal]
+                if not applicable:
+                    break
+            for node in step.nodes:
+                if not applicable:
+                    break
+                applicable &= node(slices, every)
+            if applicable:
+                fired: list[tuple[int, tuple[int, ...]]] = [(applicable, step.relaxed)]
+                for mask, nodes, pos, neg in step.effects:
+                    fires = applicable
+                    for literal in mask:
+                        fires &= slices[literal]
+                        if not fires:
+                            break
+                    for node in nodes:
+                        if not fires:
+                            break
+                        fires &= node(slices, every)
+                    if fires:
+                        fired.append((fires, pos + neg))
+                for fires, made in fired:
+                    for literal in made:
+                        slices[literal] |= fires
+            # only the literals a run or the run from s_t adds here change, and with them
+            # whether they differ
+            changed = set(ones(added[k - t - 1]))
+            if applicable:
+                for _, made in fired:
+                    changed.update(made)
+            after = before[k - t]
+            for literal in changed:
+                if slices[literal] == (every if after >> literal & 1 else 0):
+                    differ &= ~(1 << literal)
+                else:
+                    differ |= 1 << literal
+            j = k + 1
+        if not differ:
+            return every if lits.reaches_goal(before[-1]) else 0
+        mask, nodes = lits.goal_sliced()
+        reached = every
+        for literal in mask:
+            reached &= slices[literal]
+        for node in nodes:
+            reached &= node(slices, every)
+        return reached
+
+    def _flipped_relaxed_alone(self, negation: int) -> bool:
         """The relaxed run from s_t with the fact negated, as the literals it has more
         (`plus`) and fewer (`minus`) than the run from s_t: a step that reads the atom of
         neither does the same in both runs, and only takes from `minus` what it adds. So the
@@ -894,7 +1077,126 @@ class AdlStep:
     def flipped_greedy_reaches(self, negation: int) -> bool:
         """The greedy run from s_t with the fact negated, as the atoms where its state
         differs from the run from s_t: a step that reads none of them does the same in both
-        runs, and makes those it writes equal."""
+        runs, and makes those it writes equal. When at least BATCH_FROM of the negations
+        asked are still to be run, they are run together (_greedy_together)."""
+        known = self._greedy_known.get(negation)
+        if known is not None:
+            return known
+        together = [negation]
+        pending, known_ones = self._pending, self._greedy_known
+        while self._taken < len(pending) and len(together) < BATCH:
+            other = pending[self._taken]
+            self._taken += 1
+            if other != negation and other not in known_ones:
+                together.append(other)
+        if len(together) >= BATCH_FROM:
+            reached = self._greedy_together(together)
+            for q, taken in enumerate(together):
+                self._greedy_known[taken] = bool(reached >> q & 1)
+                if not reached >> q & 1:
+                    self._greedy_missed.append(taken)
+            return self._greedy_known[negation]
+        return self._flipped_greedy_alone(negation)
+
+    def _greedy_together(self, negations: list[int]) -> int:
+        """The greedy runs from s_t with each of `negations` negated, all at once: bit q of
+        the result tells whether run q (negations[q]) reaches the goal.
+
+        The runs' states are held by literal: slices[l] has bit q set when run q holds l.
+        As in the run alone, `differ` holds both literals of every atom where some run
+        differs from the run from s_t: a step that reads none of them does in every run what
+        it does in that one (kept, with its writes, in greedy_before and wrote), so it is
+        skipped and its writes are copied; a step that reads one is evaluated for all the
+        runs at once (AdlRuns.sliced): its precondition is the & of its literals' slices and
+        its formulas', each conditional effect fires where that and its condition's hold,
+        and the atoms it may write take their new values, deletes first, then adds, all from
+        the state before it. miconic-fulladl p05's stop reads about 2,000 literals: one
+        expression over the slices is one evaluation where the run alone made one a run."""
+        lits, t, n = self.lits, self.t, self.lits.n
+        before, wrote = self.greedy_before, self.wrote
+        every = (1 << len(negations)) - 1
+        # the slices of s_t (bit l of before[0]: every run holds l), then the negations
+        literals = 2 * len(lits.atoms)
+        text = format(before[0], "b")[::-1]
+        slices = [every if c == "1" else 0 for c in text] + [0] * (literals - len(text))
+        differ = 0
+        for q, negation in enumerate(negations):
+            run = 1 << q
+            slices[negation] |= run
+            slices[negation ^ 1] &= ~run
+            differ |= 1 << negation | 1 << (negation ^ 1)
+        j = t + 1
+        while True:
+            k = lits.next_reader(differ, j) if differ else n
+            skipped = 0
+            for i in range(j - t - 1, k - t - 1):
+                skipped |= wrote[i]
+            if skipped:
+                now = before[k - t - 1]
+                for literal in ones(skipped):
+                    slices[literal] = every if now >> literal & 1 else 0
+                differ &= ~skipped
+            if k >= n:
+                break
+            if not differ:
+                j = k
+                continue
+            step = lits.sliced(k)
+            applicable = every
+            for literal in step.mask:
+                applicable &= slices[literal]
+                if not applicable:
+                    break
+            for node in step.nodes:
+                if not applicable:
+                    break
+                applicable &= node(slices, every)
+            added: dict[int, int] = {}
+            deleted: dict[int, int] = {}
+            if applicable:
+                for literal in step.pos:
+                    added[literal >> 1] = applicable
+                for literal in step.neg:
+                    deleted[literal >> 1] = applicable
+                for mask, nodes, pos, neg in step.effects:
+                    fires = applicable
+                    for literal in mask:
+                        fires &= slices[literal]
+                        if not fires:
+                            break
+                    for node in nodes:
+                        if not fires:
+                            break
+                        fires &= node(slices, every)
+                    if fires:
+                        for literal in pos:
+                            added[literal >> 1] = added.get(literal >> 1, 0) | fires
+                        for literal in neg:
+                            deleted[literal >> 1] = deleted.get(literal >> 1, 0) | fires
+            # only the atoms a run or the run from s_t writes here change, and with them
+            # whether they differ
+            after = before[k - t]
+            for atom in {*added, *deleted, *(literal >> 1 for literal in ones(wrote[k - t - 1]))}:
+                true = 2 * atom
+                holding = (slices[true] & ~deleted.get(atom, 0)) | added.get(atom, 0)
+                slices[true], slices[true + 1] = holding, every & ~holding
+                if holding == (every if after >> true & 1 else 0):
+                    differ &= ~(3 << true)
+                else:
+                    differ |= 3 << true
+            j = k + 1
+        if not differ:
+            return every if lits.reaches_goal(before[-1]) else 0
+        mask, nodes = lits.goal_sliced()
+        reached = every
+        for literal in mask:
+            reached &= slices[literal]
+        for node in nodes:
+            reached &= node(slices, every)
+        return reached
+
+    def _flipped_greedy_alone(self, negation: int) -> bool:
+        """flipped_greedy_reaches for one negation."""
         lits, t = self.lits, self.t
         before, wrote = self.greedy_before, self.wrote
         differ = 1 << negation | 1 << (negation ^ 1)

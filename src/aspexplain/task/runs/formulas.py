@@ -1,14 +1,20 @@
-"""ADL formulas compiled to tests of a state's bits (adl.AdlRuns): one Python expression each."""
+"""ADL formulas compiled to tests of a state's bits (adl.AdlRuns): one Python expression each;
+and to tests of many runs at once, over their states held by literal (compile_slices)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from types import CodeType
+
+from aspexplain.task.runs.numbering import ones
 
 # a formula node: (is_and, mask of its literal parts, its node parts)
 Tree = tuple[bool, int, tuple["Tree", ...]]
 # a formula compiled to a test of a state or set of literals (as bits)
 Node = Callable[[int], bool]
+# a formula compiled to a test of many runs' states at once: given, per literal, the bits of
+# the runs that hold it, and the bits of every run, the bits of the runs where it holds
+SliceNode = Callable[[Sequence[int], int], int]
 # what compiling costs per node and part of a formula (a forall of 64,000 two-literal ors,
 # 260,000 parts: 0.85 s)
 SECONDS_PER_COMPILED_PART = 4e-6
@@ -44,4 +50,35 @@ def compile_tree(tree: Tree, codes: dict[str, CodeType] | None = None) -> Node:
         if codes is not None:
             codes[text] = code
     test: Node = eval(code, {"__builtins__": {"bool": bool}, **masks})
+    return test
+
+
+def compile_slices(tree: Tree, codes: dict[str, CodeType] | None = None) -> SliceNode:
+    """The tree as one expression over slices: `slices[l]` has bit q set when run q holds
+    literal l, and `every` is the bits of all the runs; an "and" is the & of its literals'
+    slices and its children, an "or" their |. The literals are bound as globals by name,
+    so the text, and the code in `codes`, depends only on the tree's shape and the number
+    of literals in each of its masks."""
+    literals: dict[str, int] = {}
+
+    def expression(node: Tree) -> str:
+        is_and, mask, children = node
+        parts = []
+        for literal in ones(mask):
+            name = f"l{len(literals)}"
+            literals[name] = literal
+            parts.append(f"s[{name}]")
+        parts += [f"({expression(child)})" for child in children]
+        if not parts:
+            return "every" if is_and else "0"
+        return (" & " if is_and else " | ").join(parts)
+
+    # the text is ours: literals by name, nothing from the input but integers
+    text = f"lambda s, every: {expression(tree)}"
+    code = None if codes is None else codes.get(text)
+    if code is None:
+        code = compile(text, "<formula>", "eval")
+        if codes is not None:
+            codes[text] = code
+    test: SliceNode = eval(code, {"__builtins__": {}, **literals})
     return test

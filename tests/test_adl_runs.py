@@ -1,8 +1,12 @@
-"""AdlRuns.settling, the sets that settle a step's precondition where two runs differ, held
-against their definitions over sets of literals, worked out here from the task's own
-formulas. The sets are kept across the runs of different steps t by the literals the
-precondition reads, so the bases asked come in families that differ in one literal: a key
-that left out a literal the precondition reads would hand one base another's set."""
+"""What the ADL runs keep or run together, held against what they stand for.
+
+- AdlRuns.settling, the sets that settle a step's precondition where two runs differ,
+  against their definitions over sets of literals, worked out here from the task's own
+  formulas. The sets are kept across the runs of different steps t by the literals the
+  precondition reads, so the bases asked come in families that differ in one literal: a key
+  that left out a literal the precondition reads would hand one base another's set.
+- The greedy and relaxed runs of many negations taken together (AdlStep._greedy_together,
+  _relaxed_together) against the same runs one at a time."""
 
 from __future__ import annotations
 
@@ -13,7 +17,7 @@ from hypothesis import strategies as st
 
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Formula, Step
-from aspexplain.task.runs.adl import AdlRuns
+from aspexplain.task.runs.adl import AdlRuns, AdlStep
 from aspexplain.task.sources import load
 from test_differential_adl import random_plans
 
@@ -70,3 +74,25 @@ def test_the_sets_that_settle_a_precondition_keep_to_their_definitions(
             for i in range(literals):
                 if reads >> i & 1:
                     _check(runs, step, base ^ 1 << i)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_plans())
+def test_runs_taken_together_answer_as_each_run_alone(example) -> None:
+    task = load(example.domain, example.problem, example.plan).task
+    runs = AdlRuns(task, Deadline(None))
+    for t, state, bits in runs.states_backwards():
+        step = runs.step(bits, t)
+        negations = sorted(n ^ 1 for n in state)
+        alone = AdlStep(runs, bits, t)
+        greedy = step._greedy_together(negations)
+        relaxed = step._relaxed_together(negations)
+        for q, negation in enumerate(negations):
+            greedy_alone = alone._flipped_greedy_alone(negation)
+            relaxed_alone = alone._flipped_relaxed_alone(negation)
+            assert bool(greedy >> q & 1) == greedy_alone
+            assert bool(relaxed >> q & 1) == relaxed_alone
+            # a run taken together with no other: where it does nothing at a step that the
+            # run from s_t does something at, they differ from then on
+            assert step._greedy_together([negation]) == greedy_alone
+            assert step._relaxed_together([negation]) == relaxed_alone

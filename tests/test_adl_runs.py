@@ -15,10 +15,12 @@ import random
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import aspexplain.task.runs.adl as adl
 from aspexplain.deadline import Deadline
 from aspexplain.task.model import Fact, Formula, Step
 from aspexplain.task.runs.adl import AdlRuns, AdlStep
 from aspexplain.task.sources import load
+from conftest import EXAMPLES
 from test_differential_adl import random_plans
 
 
@@ -96,3 +98,27 @@ def test_runs_taken_together_answer_as_each_run_alone(example) -> None:
             # run from s_t does something at, they differ from then on
             assert step._greedy_together([negation]) == greedy_alone
             assert step._relaxed_together([negation]) == relaxed_alone
+
+
+def test_a_batch_that_cannot_compile_in_time_leaves_the_runs_alone(monkeypatch) -> None:
+    """Compiling a step for many runs is one call no poll can cut: when the time left does
+    not afford it, the batch gives up (None) and each run goes alone, with the same answer."""
+    paths = (EXAMPLES / "tidy" / name for name in ("domain.pddl", "problem.pddl", "plan"))
+    task = load(*paths).task
+    runs = AdlRuns(task, Deadline(3600))
+    monkeypatch.setattr(adl, "SECONDS_PER_COMPILED_PART", 3600.0)  # an hour a part
+    too_long = [k for k in range(runs.n) if not runs.sliceable(k)]  # those with formulas
+    asked = 0
+    for t, state, bits in runs.states_backwards():
+        step = runs.step(bits, t)
+        negations = sorted(n ^ 1 for n in state)
+        if any(not runs.sliceable(k) for k in range(t + 1, runs.n)):
+            assert step._greedy_together(negations) is None
+            asked += 1
+        alone = AdlStep(runs, bits, t)
+        step._pending = negations
+        for negation in negations:
+            assert step.flipped_greedy_reaches(negation) == alone._flipped_greedy_alone(negation)
+    assert asked
+    assert too_long and all(runs._sliced[k] is None for k in too_long)  # never compiled
+

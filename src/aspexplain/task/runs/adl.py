@@ -533,6 +533,16 @@ class AdlRuns(Numbered):
                 tuple(ones(action.pos | (action.neg & ~(action.pos << 1)))))
         return known
 
+    def sliceable(self, k: int) -> bool:
+        """Whether step k is compiled for many runs at once (sliced), or compiling it, one
+        call into Python's compiler that no poll can cut, fits in the time left."""
+        if self._sliced[k] is not None or self.deadline.end is None:
+            return True
+        action = self.actions[k]
+        parts = sum(_parts(tree) for tree in action.trees)
+        parts += sum(_parts(tree) for effect in action.effects for tree in effect.trees)
+        return self.deadline.affords(parts * SECONDS_PER_COMPILED_PART)
+
     def goal_sliced(self) -> tuple[tuple[int, ...], tuple[SliceNode, ...]]:
         """The goal compiled for many runs at once: its literals and its formulas."""
         if self._goal_sliced is None:
@@ -674,6 +684,12 @@ def _enabling(tree: Tree, literals: int) -> int | None:
             failing = True
             found &= part
     return found if failing else None
+
+
+def _parts(tree: Tree) -> int:
+    """The nodes and literals of a tree: the measure of compiling it."""
+    _, mask, children = tree
+    return 1 + mask.bit_count() + sum(_parts(child) for child in children)
 
 
 def _literals_of(trees: Iterable[Tree]) -> int:
@@ -920,21 +936,21 @@ class AdlStep:
             self._relaxed_taken += 1
             if other != negation and other not in known_ones:
                 together.append(other)
-        if len(together) >= BATCH_FROM:
-            reached = self._relaxed_together(together)
+        reached = self._relaxed_together(together) if len(together) >= BATCH_FROM else None
+        if reached is not None:
             for q, taken in enumerate(together):
                 self._relaxed_known[taken] = bool(reached >> q & 1)
             return self._relaxed_known[negation]
         return self._flipped_relaxed_alone(negation)
 
-    def _relaxed_together(self, negations: list[int]) -> int:
+    def _relaxed_together(self, negations: list[int]) -> int | None:
         """The relaxed runs from s_t with each of `negations` negated, all at once, as
         _greedy_together runs the greedy ones: bit q of the result tells whether run q
         reaches the goal. A relaxed run only adds: a step that reads no atom where some run
         differs from the run from s_t fires, with the same effects, in every run as in that
         one (relaxed_before, relaxed_added), so it is skipped and its additions copied to
         every run; one that reads such an atom is evaluated for all the runs at once, its
-        effects' conditions over the literals before it."""
+        effects' conditions over the literals before it. None as for _greedy_together."""
         lits, t, n = self.lits, self.t, self.lits.n
         before, added = self.relaxed_before, self.relaxed_added
         every = (1 << len(negations)) - 1
@@ -962,6 +978,8 @@ class AdlStep:
             if not differ:
                 j = k
                 continue
+            if not lits.sliceable(k):
+                return None
             step = lits.sliced(k)
             applicable = every
             for literal in step.mask:
@@ -1089,8 +1107,8 @@ class AdlStep:
             self._taken += 1
             if other != negation and other not in known_ones:
                 together.append(other)
-        if len(together) >= BATCH_FROM:
-            reached = self._greedy_together(together)
+        reached = self._greedy_together(together) if len(together) >= BATCH_FROM else None
+        if reached is not None:
             for q, taken in enumerate(together):
                 self._greedy_known[taken] = bool(reached >> q & 1)
                 if not reached >> q & 1:
@@ -1098,7 +1116,7 @@ class AdlStep:
             return self._greedy_known[negation]
         return self._flipped_greedy_alone(negation)
 
-    def _greedy_together(self, negations: list[int]) -> int:
+    def _greedy_together(self, negations: list[int]) -> int | None:
         """The greedy runs from s_t with each of `negations` negated, all at once: bit q of
         the result tells whether run q (negations[q]) reaches the goal.
 
@@ -1111,7 +1129,9 @@ class AdlStep:
         its formulas', each conditional effect fires where that and its condition's hold,
         and the atoms it may write take their new values, deletes first, then adds, all from
         the state before it. miconic-fulladl p05's stop reads about 2,000 literals: one
-        expression over the slices is one evaluation where the run alone made one a run."""
+        expression over the slices is one evaluation where the run alone made one a run.
+        None: a step to evaluate is not compiled so yet, and compiling it does not fit in
+        the time left (AdlRuns.sliceable); the runs then go alone."""
         lits, t, n = self.lits, self.t, self.lits.n
         before, wrote = self.greedy_before, self.wrote
         every = (1 << len(negations)) - 1
@@ -1141,6 +1161,8 @@ class AdlStep:
             if not differ:
                 j = k
                 continue
+            if not lits.sliceable(k):
+                return None
             step = lits.sliced(k)
             applicable = every
             for literal in step.mask:

@@ -116,7 +116,7 @@ def test_a_batch_that_cannot_compile_in_time_leaves_the_runs_alone(monkeypatch) 
             assert step._greedy_together(negations) is None
             asked += 1
         alone = AdlStep(runs, bits, t)
-        step._pending = negations
+        step._greedy.wait(negations)
         for negation in negations:
             assert step.flipped_greedy_reaches(negation) == alone._flipped_greedy_alone(negation)
     assert asked

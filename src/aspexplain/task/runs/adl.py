@@ -686,6 +686,76 @@ def _enabling(tree: Tree, literals: int) -> int | None:
     return found if failing else None
 
 
+class _Batches:
+    """Negations waiting to be run together, in the order given, and what their runs gave
+    (`known`). `missed`, if given, is where the negations whose runs miss the goal wait
+    next (the relaxed runs of those the greedy runs missed)."""
+
+    def __init__(self, missed: _Batches | None = None) -> None:
+        self.waiting: list[int] = []
+        self.taken = 0  # how many of `waiting` have been looked at for a batch
+        self.known: dict[int, bool] = {}
+        self.missed = missed
+
+    def wait(self, negations: list[int]) -> None:
+        self.waiting, self.taken = negations, 0
+
+    def reaches(self, negation: int, together: Callable[[list[int]], int | None],
+                alone: Callable[[int], bool]) -> bool:
+        """Whether the run with `negation` reaches the goal: known, or run `together` with
+        up to BATCH - 1 of the negations waiting, not yet run, when at least BATCH_FROM go
+        (None from it: they cannot go together now), else `alone`."""
+        known = self.known.get(negation)
+        if known is not None:
+            return known
+        batch = [negation]
+        waiting = self.waiting
+        while self.taken < len(waiting) and len(batch) < BATCH:
+            other = waiting[self.taken]
+            self.taken += 1
+            if other != negation and other not in self.known:
+                batch.append(other)
+        reached = together(batch) if len(batch) >= BATCH_FROM else None
+        if reached is None:
+            return alone(negation)
+        for q, taken in enumerate(batch):
+            self.known[taken] = bool(reached >> q & 1)
+        if self.missed is not None:
+            self.missed.waiting.extend(n for q, n in enumerate(batch) if not reached >> q & 1)
+        return self.known[negation]
+
+
+def _slices(start: int, negations: list[int], literals: int) -> tuple[list[int], int, int]:
+    """The states of the runs from `start` with each of `negations` negated, by literal
+    (slices[l]: bit q set when run q holds l), the bits of every run, and both literals of
+    each negated atom (where the runs differ from the run from `start`)."""
+    every = (1 << len(negations)) - 1
+    text = format(start, "b")[::-1]  # bit l of start: every run holds l
+    slices = [every if c == "1" else 0 for c in text] + [0] * (literals - len(text))
+    differ = 0
+    for q, negation in enumerate(negations):
+        run = 1 << q
+        slices[negation] |= run
+        slices[negation ^ 1] &= ~run
+        differ |= 1 << negation | 1 << (negation ^ 1)
+    return slices, every, differ
+
+
+def _holding(runs: int, mask: tuple[int, ...], nodes: tuple[SliceNode, ...],
+             slices: list[int], every: int) -> int:
+    """Of the bits of `runs`, those of the runs where the literals of `mask` and the
+    formulas of `nodes` hold."""
+    for literal in mask:
+        runs &= slices[literal]
+        if not runs:
+            return 0
+    for node in nodes:
+        runs &= node(slices, every)
+        if not runs:
+            return 0
+    return runs
+
+
 def _parts(tree: Tree) -> int:
     """The nodes and literals of a tree: the measure of compiling it."""
     _, mask, children = tree
@@ -797,15 +867,10 @@ class AdlStep:
             self.missing = [(last, g) for last, g in lits.goal_by_last
                             if self.absent >> g & 1][:2]
         self._candidates: int | None = None
-        # the negations asked (worth_asking), and the greedy runs' answers for those taken
-        # together so far (flipped_greedy_reaches)
-        self._pending: list[int] = []
-        self._taken = 0  # how many of them have been looked at for a batch
-        self._greedy_known: dict[int, bool] = {}
-        # and the relaxed runs' (flipped_relaxed_reaches), of those the greedy runs missed
-        self._greedy_missed: list[int] = []
-        self._relaxed_taken = 0
-        self._relaxed_known: dict[int, bool] = {}
+        # the negations whose greedy runs may go together (those asked: worth_asking) and
+        # the relaxed runs' (those the greedy runs missed), with their answers so far
+        self._relaxed = _Batches()
+        self._greedy = _Batches(missed=self._relaxed)
         if not lits.reaches_goal(literals):
             self.droppable: bool | None = False
         else:
@@ -825,7 +890,7 @@ class AdlStep:
         # negation nothing later reads). Only which runs go together depends on the list.
         later = ([n ^ 1 for n in state if n in consumed and n ^ 1 not in consumed]
                  if self.droppable is not False else [])
-        self._pending, self._taken = asked + later, 0
+        self._greedy.wait(asked + later)
         return asked
 
     def candidates(self) -> int:
@@ -926,22 +991,8 @@ class AdlStep:
         """Whether the relaxed run from s_t with the fact negated reaches the goal: with
         the other negations the greedy runs taken together missed, when at least BATCH_FROM
         are still to be run (_relaxed_together), else alone (_flipped_relaxed_alone)."""
-        known = self._relaxed_known.get(negation)
-        if known is not None:
-            return known
-        together = [negation]
-        missed, known_ones = self._greedy_missed, self._relaxed_known
-        while self._relaxed_taken < len(missed) and len(together) < BATCH:
-            other = missed[self._relaxed_taken]
-            self._relaxed_taken += 1
-            if other != negation and other not in known_ones:
-                together.append(other)
-        reached = self._relaxed_together(together) if len(together) >= BATCH_FROM else None
-        if reached is not None:
-            for q, taken in enumerate(together):
-                self._relaxed_known[taken] = bool(reached >> q & 1)
-            return self._relaxed_known[negation]
-        return self._flipped_relaxed_alone(negation)
+        return self._relaxed.reaches(negation, self._relaxed_together,
+                                     self._flipped_relaxed_alone)
 
     def _relaxed_together(self, negations: list[int]) -> int | None:
         """The relaxed runs from s_t with each of `negations` negated, all at once, as
@@ -953,16 +1004,7 @@ class AdlStep:
         effects' conditions over the literals before it. None as for _greedy_together."""
         lits, t, n = self.lits, self.t, self.lits.n
         before, added = self.relaxed_before, self.relaxed_added
-        every = (1 << len(negations)) - 1
-        literals = 2 * len(lits.atoms)
-        text = format(before[0], "b")[::-1]
-        slices = [every if c == "1" else 0 for c in text] + [0] * (literals - len(text))
-        differ = 0
-        for q, negation in enumerate(negations):
-            run = 1 << q
-            slices[negation] |= run
-            slices[negation ^ 1] &= ~run
-            differ |= 1 << negation | 1 << (negation ^ 1)
+        slices, every, differ = _slices(before[0], negations, 2 * len(lits.atoms))
         j = t + 1
         while True:
             k = lits.next_reader(differ, j) if differ else n
@@ -981,27 +1023,11 @@ class AdlStep:
             if not lits.sliceable(k):
                 return None
             step = lits.sliced(k)
-            applicable = every
-            for literal in step.mask:
-                applicable &= slices[literal]
-                if not applicable:
-                    break
-            for node in step.nodes:
-                if not applicable:
-                    break
-                applicable &= node(slices, every)
+            applicable = _holding(every, step.mask, step.nodes, slices, every)
             if applicable:
                 fired: list[tuple[int, tuple[int, ...]]] = [(applicable, step.relaxed)]
                 for mask, nodes, pos, neg in step.effects:
-                    fires = applicable
-                    for literal in mask:
-                        fires &= slices[literal]
-                        if not fires:
-                            break
-                    for node in nodes:
-                        if not fires:
-                            break
-                        fires &= node(slices, every)
+                    fires = _holding(applicable, mask, nodes, slices, every)
                     if fires:
                         fired.append((fires, pos + neg))
                 for fires, made in fired:
@@ -1022,13 +1048,7 @@ class AdlStep:
             j = k + 1
         if not differ:
             return every if lits.reaches_goal(before[-1]) else 0
-        mask, nodes = lits.goal_sliced()
-        reached = every
-        for literal in mask:
-            reached &= slices[literal]
-        for node in nodes:
-            reached &= node(slices, every)
-        return reached
+        return _holding(every, *lits.goal_sliced(), slices, every)
 
     def _flipped_relaxed_alone(self, negation: int) -> bool:
         """The relaxed run from s_t with the fact negated, as the literals it has more
@@ -1097,24 +1117,7 @@ class AdlStep:
         differs from the run from s_t: a step that reads none of them does the same in both
         runs, and makes those it writes equal. When at least BATCH_FROM of the negations
         asked are still to be run, they are run together (_greedy_together)."""
-        known = self._greedy_known.get(negation)
-        if known is not None:
-            return known
-        together = [negation]
-        pending, known_ones = self._pending, self._greedy_known
-        while self._taken < len(pending) and len(together) < BATCH:
-            other = pending[self._taken]
-            self._taken += 1
-            if other != negation and other not in known_ones:
-                together.append(other)
-        reached = self._greedy_together(together) if len(together) >= BATCH_FROM else None
-        if reached is not None:
-            for q, taken in enumerate(together):
-                self._greedy_known[taken] = bool(reached >> q & 1)
-                if not reached >> q & 1:
-                    self._greedy_missed.append(taken)
-            return self._greedy_known[negation]
-        return self._flipped_greedy_alone(negation)
+        return self._greedy.reaches(negation, self._greedy_together, self._flipped_greedy_alone)
 
     def _greedy_together(self, negations: list[int]) -> int | None:
         """The greedy runs from s_t with each of `negations` negated, all at once: bit q of
@@ -1134,17 +1137,7 @@ class AdlStep:
         the time left (AdlRuns.sliceable); the runs then go alone."""
         lits, t, n = self.lits, self.t, self.lits.n
         before, wrote = self.greedy_before, self.wrote
-        every = (1 << len(negations)) - 1
-        # the slices of s_t (bit l of before[0]: every run holds l), then the negations
-        literals = 2 * len(lits.atoms)
-        text = format(before[0], "b")[::-1]
-        slices = [every if c == "1" else 0 for c in text] + [0] * (literals - len(text))
-        differ = 0
-        for q, negation in enumerate(negations):
-            run = 1 << q
-            slices[negation] |= run
-            slices[negation ^ 1] &= ~run
-            differ |= 1 << negation | 1 << (negation ^ 1)
+        slices, every, differ = _slices(before[0], negations, 2 * len(lits.atoms))
         j = t + 1
         while True:
             k = lits.next_reader(differ, j) if differ else n
@@ -1164,15 +1157,7 @@ class AdlStep:
             if not lits.sliceable(k):
                 return None
             step = lits.sliced(k)
-            applicable = every
-            for literal in step.mask:
-                applicable &= slices[literal]
-                if not applicable:
-                    break
-            for node in step.nodes:
-                if not applicable:
-                    break
-                applicable &= node(slices, every)
+            applicable = _holding(every, step.mask, step.nodes, slices, every)
             added: dict[int, int] = {}
             deleted: dict[int, int] = {}
             if applicable:
@@ -1181,15 +1166,7 @@ class AdlStep:
                 for literal in step.neg:
                     deleted[literal >> 1] = applicable
                 for mask, nodes, pos, neg in step.effects:
-                    fires = applicable
-                    for literal in mask:
-                        fires &= slices[literal]
-                        if not fires:
-                            break
-                    for node in nodes:
-                        if not fires:
-                            break
-                        fires &= node(slices, every)
+                    fires = _holding(applicable, mask, nodes, slices, every)
                     if fires:
                         for literal in pos:
                             added[literal >> 1] = added.get(literal >> 1, 0) | fires
@@ -1209,13 +1186,7 @@ class AdlStep:
             j = k + 1
         if not differ:
             return every if lits.reaches_goal(before[-1]) else 0
-        mask, nodes = lits.goal_sliced()
-        reached = every
-        for literal in mask:
-            reached &= slices[literal]
-        for node in nodes:
-            reached &= node(slices, every)
-        return reached
+        return _holding(every, *lits.goal_sliced(), slices, every)
 
     def _flipped_greedy_alone(self, negation: int) -> bool:
         """flipped_greedy_reaches for one negation."""

@@ -43,14 +43,19 @@ def compile_tree(tree: Tree, codes: dict[str, CodeType] | None = None) -> Node:
         return (" and " if is_and else " or ").join(parts)
 
     # the text is ours: masks by name, nothing from the input but integers
-    text = f"lambda b: bool({expression(tree)})"
+    code = _code(f"lambda b: bool({expression(tree)})", codes)
+    test: Node = eval(code, {"__builtins__": {"bool": bool}, **masks})
+    return test
+
+
+def _code(text: str, codes: dict[str, CodeType] | None) -> CodeType:
+    """The text compiled, or its code from `codes`, where it is kept."""
     code = None if codes is None else codes.get(text)
     if code is None:
         code = compile(text, "<formula>", "eval")
         if codes is not None:
             codes[text] = code
-    test: Node = eval(code, {"__builtins__": {"bool": bool}, **masks})
-    return test
+    return code
 
 
 def compile_slices(tree: Tree, codes: dict[str, CodeType] | None = None) -> SliceNode:
@@ -74,11 +79,6 @@ def compile_slices(tree: Tree, codes: dict[str, CodeType] | None = None) -> Slic
         return (" & " if is_and else " | ").join(parts)
 
     # the text is ours: literals by name, nothing from the input but integers
-    text = f"lambda s, every: {expression(tree)}"
-    code = None if codes is None else codes.get(text)
-    if code is None:
-        code = compile(text, "<formula>", "eval")
-        if codes is not None:
-            codes[text] = code
+    code = _code(f"lambda s, every: {expression(tree)}", codes)
     test: SliceNode = eval(code, {"__builtins__": {}, **literals})
     return test

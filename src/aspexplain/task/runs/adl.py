@@ -113,8 +113,11 @@ class _Sliced(NamedTuple):
     nodes: tuple[SliceNode, ...]
     pos: tuple[int, ...]
     neg: tuple[int, ...]
+    # per conditional effect: its condition's literals and formulas, the true literals of
+    # the atoms it adds, the false ones of those it deletes, and both (what it adds to a
+    # relaxed run)
     effects: tuple[tuple[tuple[int, ...], tuple[SliceNode, ...], tuple[int, ...],
-                         tuple[int, ...]], ...]
+                         tuple[int, ...], tuple[int, ...]], ...]
     relaxed: tuple[int, ...]  # what the relaxed step adds unconditionally (relaxed_effects)
 
 
@@ -525,7 +528,8 @@ class AdlRuns(Numbered):
             action, codes = self.actions[k], self._slice_codes
             effects = tuple((tuple(ones(e.mask)),
                              tuple(compile_slices(tree, codes) for tree in e.trees),
-                             tuple(ones(e.pos)), tuple(ones(e.neg))) for e in action.effects)
+                             tuple(ones(e.pos)), tuple(ones(e.neg)), tuple(ones(e.pos | e.neg)))
+                            for e in action.effects)
             known = self._sliced[k] = _Sliced(
                 tuple(ones(action.mask)),
                 tuple(compile_slices(tree, codes) for tree in action.trees),
@@ -1026,10 +1030,10 @@ class AdlStep:
             applicable = _holding(every, step.mask, step.nodes, slices, every)
             if applicable:
                 fired: list[tuple[int, tuple[int, ...]]] = [(applicable, step.relaxed)]
-                for mask, nodes, pos, neg in step.effects:
+                for mask, nodes, _, _, made in step.effects:
                     fires = _holding(applicable, mask, nodes, slices, every)
                     if fires:
-                        fired.append((fires, pos + neg))
+                        fired.append((fires, made))
                 for fires, made in fired:
                     for literal in made:
                         slices[literal] |= fires
@@ -1165,7 +1169,7 @@ class AdlStep:
                     added[literal >> 1] = applicable
                 for literal in step.neg:
                     deleted[literal >> 1] = applicable
-                for mask, nodes, pos, neg in step.effects:
+                for mask, nodes, pos, neg, _ in step.effects:
                     fires = _holding(applicable, mask, nodes, slices, every)
                     if fires:
                         for literal in pos:
